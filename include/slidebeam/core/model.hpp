@@ -1,0 +1,124 @@
+#pragma once
+// A planar beam model as the user describes it: nodes, elements, supports and nodal
+// loads. It holds data only; `BeamSystem` turns it into the residual-form system.
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/error.hpp"
+#include "slidebeam/elements/beam_section.hpp"
+#include "slidebeam/elements/corotational_beam2d.hpp"
+
+namespace slidebeam {
+
+/// Local DOF names of a planar node.
+enum Dof2D : int { U1 = 0, U2 = 1, THETA = 2 };
+
+inline const char* dof2d_name(int d) {
+  static const char* names[] = {"u1", "u2", "theta"};
+  return (d >= 0 && d < 3) ? names[d] : "?";
+}
+
+/// Scale of a load as a function of time (or, in statics, of the load factor).
+/// An empty function means "proportional": scale(t) = t.
+using TimeFunction = std::function<double(double)>;
+
+struct BeamElementSpec {
+  int node1 = 0, node2 = 0;
+  BeamSection2D section{};
+  StrainMeasure measure = StrainMeasure::GreenLagrange;
+};
+
+struct NodalLoad {
+  int node = 0;
+  int dof = 0;          ///< U1, U2 (force) or THETA (moment)
+  double value = 0.0;   ///< reference value, multiplied by scale(t)
+  TimeFunction scale;   ///< empty: proportional to t (the load factor in statics)
+};
+
+class Model2D {
+ public:
+  int add_node(double x, double y) {
+    require_finite("node.x", x);
+    require_finite("node.y", y);
+    nodes_.emplace_back(x, y);
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  int add_beam(int node1, int node2, const BeamSection2D& section,
+               StrainMeasure measure = StrainMeasure::GreenLagrange) {
+    check_node("beam.node1", node1);
+    check_node("beam.node2", node2);
+    if (node1 == node2) throw InputError("beam", "an element needs two distinct nodes, got " + std::to_string(node1) + " twice");
+    section.validate("section");
+    if ((nodes_[node2] - nodes_[node1]).norm() == 0.0)
+      throw InputError("beam", "nodes " + std::to_string(node1) + " and " + std::to_string(node2) +
+                                   " coincide: element length must be > 0");
+    beams_.push_back({node1, node2, section, measure});
+    return static_cast<int>(beams_.size()) - 1;
+  }
+
+  /// A straight beam from A to B meshed with n equal elements; returns its node ids.
+  std::vector<int> add_straight_beam(const Eigen::Vector2d& A, const Eigen::Vector2d& B, int elements,
+                                     const BeamSection2D& section,
+                                     StrainMeasure measure = StrainMeasure::GreenLagrange) {
+    if (elements < 1) throw InputError("mesh.elements", "must be >= 1, got " + std::to_string(elements));
+    if ((B - A).norm() == 0.0 || !(B - A).allFinite())
+      throw InputError("mesh", "start and end must be distinct finite points (beam length must be > 0)");
+    section.validate("section");
+    std::vector<int> ids;
+    ids.reserve(elements + 1);
+    for (int i = 0; i <= elements; ++i) {
+      const Eigen::Vector2d p = A + (B - A) * (static_cast<double>(i) / elements);
+      ids.push_back(add_node(p.x(), p.y()));
+    }
+    for (int i = 0; i < elements; ++i) add_beam(ids[i], ids[i + 1], section, measure);
+    return ids;
+  }
+
+  void fix(int node, int dof) {
+    check_node("support.node", node);
+    if (dof < 0 || dof > 2) throw InputError("support.dof", "must be u1, u2 or theta (0..2), got " + std::to_string(dof));
+    supports_.push_back({node, dof});
+  }
+  void clamp(int node) {
+    for (int d = 0; d < 3; ++d) fix(node, d);
+  }
+
+  void add_load(int node, int dof, double value, TimeFunction scale = {}) {
+    check_node("load.node", node);
+    if (dof < 0 || dof > 2) throw InputError("load.dof", "must be u1, u2 or theta (0..2), got " + std::to_string(dof));
+    require_finite("load.value", value);
+    loads_.push_back({node, dof, value, std::move(scale)});
+  }
+
+  int num_nodes() const noexcept { return static_cast<int>(nodes_.size()); }
+  const std::vector<Eigen::Vector2d>& nodes() const noexcept { return nodes_; }
+  const std::vector<BeamElementSpec>& beams() const noexcept { return beams_; }
+  const std::vector<std::array<int, 2>>& supports() const noexcept { return supports_; }
+  const std::vector<NodalLoad>& loads() const noexcept { return loads_; }
+
+  /// Checks that the model can be analysed (elements exist, no free rigid-body mode left
+  /// unsupported is the user's responsibility: a singular tangent is reported at run time).
+  void validate() const {
+    if (nodes_.empty()) throw InputError("nodes", "the model has no nodes");
+    if (beams_.empty()) throw InputError("elements", "the model has no elements");
+    if (supports_.empty()) throw InputError("supports", "the model has no supports (rigid-body motion is free)");
+  }
+
+ private:
+  void check_node(const char* field, int node) const {
+    if (node < 0 || node >= num_nodes())
+      throw InputError(field, "node " + std::to_string(node) + " does not exist (model has " +
+                                  std::to_string(num_nodes()) + " nodes, 0.." + std::to_string(num_nodes() - 1) + ")");
+  }
+
+  std::vector<Eigen::Vector2d> nodes_;
+  std::vector<BeamElementSpec> beams_;
+  std::vector<std::array<int, 2>> supports_;
+  std::vector<NodalLoad> loads_;
+};
+
+}  // namespace slidebeam

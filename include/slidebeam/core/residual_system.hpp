@@ -1,0 +1,39 @@
+#pragma once
+// The one seam every integrator shares (DESIGN.md "residual form"): given time and
+// state, a system returns
+//   R(t, u, v, a) = inertia + internal + damping - external
+// and the combined Jacobian  J = cK dR/du + cC dR/dv + cM dR/da  on one fixed sparse
+// pattern. Vectors are over the free equations only (prescribed DOFs are eliminated).
+// Static Newton uses (cK, cC, cM) = (1, 0, 0) with t the load factor; Newmark uses
+// (1, a1, a0); IDA evaluates K and C + cj M.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace slidebeam {
+
+struct JacobianCoefficients {
+  double K = 1.0;
+  double C = 0.0;
+  double M = 0.0;
+};
+
+class ResidualSystem {
+ public:
+  using Vector = Eigen::VectorXd;
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+  virtual ~ResidualSystem() = default;
+
+  /// Number of free equations.
+  virtual int size() const = 0;
+  /// True when every Jacobian this system returns is symmetric (selects LDL^T).
+  virtual bool symmetric() const = 0;
+  /// A zero matrix with the system's fixed pattern.
+  virtual Matrix make_jacobian() const = 0;
+  /// Residual (when R != nullptr) and combined Jacobian (when J != nullptr, values
+  /// overwritten in place, pattern unchanged). `dynamic` adds inertia and damping.
+  virtual void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
+                        const JacobianCoefficients& coeffs, Vector* R, Matrix* J) = 0;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,116 @@
+#pragma once
+// Newton-Raphson on a residual R(x) = 0 with a sparse Jacobian, shared by the static
+// load-control solver and the implicit time integrators.
+//
+// Convergence (dissertation 2.1.35): the residual energy E_k = |dx_k . R_k| of iteration
+// k relative to that of the first iteration, E_k <= energy_tolerance * E_1 (or below an
+// optional absolute energy), AND a residual-norm guard ||R|| <= residual_tolerance * scale
+// on the updated state, so that a tiny step on a large residual is never taken for
+// convergence.
+#include <Eigen/Core>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/core/residual_system.hpp"
+
+namespace slidebeam {
+
+enum class NewtonMethod {
+  Full,     ///< tangent re-formed and factorized every iteration (quadratic convergence)
+  Modified  ///< tangent of the start state (last converged) kept for the whole increment
+};
+
+struct NewtonSettings {
+  NewtonMethod method = NewtonMethod::Full;
+  double energy_tolerance = 1e-14;          ///< relative residual energy, E_k / E_1
+  double absolute_energy_tolerance = 0.0;   ///< absolute residual energy (0: off), e.g. 1e-6 lb-in
+  double residual_tolerance = 1e-6;         ///< ||R|| relative to the load scale
+  int max_iterations = 30;                  ///< per increment / time step
+  double divergence_factor = 1e12;          ///< ||R|| above this times the scale: diverged
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  double energy = 0.0;         ///< last residual energy |dx . R|
+  double first_energy = 0.0;   ///< residual energy of iteration 1
+  double residual_norm = 0.0;  ///< ||R|| at the returned state
+  std::string reason;          ///< why it failed, empty on success
+};
+
+struct NewtonWorkspace {
+  Eigen::VectorXd R, dx;
+};
+
+/// Solves R(x) = 0 starting from x. `evaluate(x, R*, J*)` fills the residual and, when J
+/// is non-null, the Jacobian (values in place). `scale` is the force scale of the
+/// residual guard (e.g. ||external load||). On failure x holds the last iterate; callers
+/// restore their converged state.
+template <class Evaluate>
+NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSystem::Matrix& J, LinearSolver& solver,
+                          const NewtonSettings& settings, double scale, NewtonWorkspace& ws) {
+  NewtonReport rep;
+  const Eigen::Index n = x.size();
+  ws.R.resize(n);
+  ws.dx.resize(n);
+  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
+  const double guard = settings.residual_tolerance * scale;
+
+  evaluate(x, &ws.R, nullptr);
+  rep.residual_norm = ws.R.norm();
+  if (!std::isfinite(rep.residual_norm)) {
+    rep.reason = "the residual is not finite (NaN or Inf) at the start state";
+    return rep;
+  }
+  if (rep.residual_norm <= 1e-3 * guard) {  // already in equilibrium
+    rep.converged = true;
+    return rep;
+  }
+  for (int k = 1; k <= settings.max_iterations; ++k) {
+    if (settings.method == NewtonMethod::Full || k == 1) {
+      evaluate(x, nullptr, &J);
+      if (!solver.factorize(J)) {
+        std::ostringstream os;
+        os << "the tangent matrix is singular (iteration " << k << "; a limit or bifurcation point, or a mechanism)";
+        rep.reason = os.str();
+        rep.iterations = k;
+        return rep;
+      }
+    }
+    solver.solve(-ws.R, ws.dx);
+    const double E = std::abs(ws.dx.dot(ws.R));
+    if (k == 1) rep.first_energy = E;
+    rep.energy = E;
+    x += ws.dx;
+    evaluate(x, &ws.R, nullptr);
+    rep.residual_norm = ws.R.norm();
+    rep.iterations = k;
+    if (!std::isfinite(rep.residual_norm) || !std::isfinite(E)) {
+      rep.reason = "the residual became NaN or Inf at iteration " + std::to_string(k);
+      return rep;
+    }
+    if (rep.residual_norm > settings.divergence_factor * scale) {
+      std::ostringstream os;
+      os << "diverged at iteration " << k << ": residual norm " << rep.residual_norm << " exceeds "
+         << settings.divergence_factor << " x the load scale " << scale;
+      rep.reason = os.str();
+      return rep;
+    }
+    const bool energy_ok = E <= settings.energy_tolerance * rep.first_energy ||
+                           (settings.absolute_energy_tolerance > 0.0 && E <= settings.absolute_energy_tolerance) ||
+                           rep.first_energy == 0.0;
+    if (energy_ok && rep.residual_norm <= guard) {
+      rep.converged = true;
+      return rep;
+    }
+  }
+  std::ostringstream os;
+  os << "no convergence in " << settings.max_iterations << " iterations (residual energy " << rep.energy
+     << ", first " << rep.first_energy << ", residual norm " << rep.residual_norm << ")";
+  rep.reason = os.str();
+  return rep;
+}
+
+}  // namespace slidebeam

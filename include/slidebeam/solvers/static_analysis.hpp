@@ -1,0 +1,124 @@
+#pragma once
+// Load-control static analysis (dissertation section 2.1.1.6): the reference loads are
+// scaled by the load factor lambda, applied in equal increments, each brought to
+// equilibrium by full or modified Newton-Raphson. A failed increment is cut back
+// (halved) up to `max_cutbacks` times; if it still fails the analysis stops with a
+// message naming the increment and the load factor, and every converged state is kept.
+#include <Eigen/Core>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/error.hpp"
+#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/solvers/newton.hpp"
+
+namespace slidebeam {
+
+struct StaticSettings {
+  int increments = 10;             ///< equal load increments from 0 to final_load_factor
+  double final_load_factor = 1.0;  ///< lambda at the end of the analysis
+  NewtonSettings newton{};
+  int max_cutbacks = 0;            ///< halvings of a failing increment before giving up
+};
+
+/// One converged equilibrium state.
+struct StaticStep {
+  int increment = 0;        ///< 1-based increment number (a cut-back sub-step keeps its increment's number)
+  double load_factor = 0.0;
+  int iterations = 0;
+  Eigen::VectorXd u;        ///< free-DOF displacement vector
+};
+
+struct StaticResult {
+  std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state
+  bool completed = false;
+  std::string message;            ///< why the analysis stopped early (empty if completed)
+  int total_iterations() const {
+    int n = 0;
+    for (const auto& s : steps) n += s.iterations;
+    return n;
+  }
+};
+
+inline void validate(const StaticSettings& s) {
+  if (s.increments < 1) throw InputError("analysis.increments", "must be >= 1, got " + std::to_string(s.increments));
+  require_finite("analysis.load_factor", s.final_load_factor);
+  if (s.newton.max_iterations < 1)
+    throw InputError("analysis.max_iterations", "must be >= 1, got " + std::to_string(s.newton.max_iterations));
+  require_positive("analysis.energy_tolerance", s.newton.energy_tolerance);
+  require_positive("analysis.residual_tolerance", s.newton.residual_tolerance);
+  if (s.max_cutbacks < 0 || s.max_cutbacks > 30)
+    throw InputError("analysis.max_cutbacks", "must be in 0..30, got " + std::to_string(s.max_cutbacks));
+}
+
+/// Runs the load-control analysis. `external(lambda, F)` gives the external load vector
+/// (used for the residual guard's scale); `on_step` is called after every converged
+/// state (e.g. to write a CSV row immediately).
+inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& settings,
+                                 const std::function<void(const StaticStep&)>& on_step = {},
+                                 const std::function<double(double)>& load_scale = {}) {
+  validate(settings);
+  StaticResult result;
+  const int n = system.size();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), u_trial(n);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  ResidualSystem::Matrix J = system.make_jacobian();
+  LinearSolver solver(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
+  NewtonWorkspace ws;
+
+  StaticStep start;
+  start.u = u;
+  result.steps.push_back(start);
+  if (on_step) on_step(result.steps.back());
+
+  const double d_lambda = settings.final_load_factor / settings.increments;
+  double lambda = 0.0;
+  for (int inc = 1; inc <= settings.increments; ++inc) {
+    const double target = settings.final_load_factor * static_cast<double>(inc) / settings.increments;
+    double step = d_lambda;
+    int cutbacks = 0;
+    while (true) {
+      const double trial = (std::abs(target - lambda) <= std::abs(step) * (1 + 1e-12)) ? target : lambda + step;
+      u_trial = u;
+      auto evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd* R, ResidualSystem::Matrix* Jm) {
+        system.evaluate(trial, x, zero, zero, false, JacobianCoefficients{1.0, 0.0, 0.0}, R, Jm);
+      };
+      double scale = load_scale ? load_scale(trial) : 0.0;
+      if (!(scale > 0.0)) scale = 1.0;
+      const NewtonReport rep = newton_solve(evaluate, u_trial, J, solver, settings.newton, scale, ws);
+      if (rep.converged) {
+        u = u_trial;
+        lambda = trial;
+        StaticStep st;
+        st.increment = inc;
+        st.load_factor = lambda;
+        st.iterations = rep.iterations;
+        st.u = u;
+        result.steps.push_back(std::move(st));
+        if (on_step) on_step(result.steps.back());
+        if (lambda == target) break;
+        continue;  // a cut-back sub-step: keep the reduced step until the target
+      }
+      if (cutbacks < settings.max_cutbacks) {
+        ++cutbacks;
+        step *= 0.5;
+        continue;
+      }
+      std::ostringstream os;
+      os.precision(10);
+      os << "static analysis stopped at increment " << inc << " of " << settings.increments << ": Newton failed going from load factor "
+         << lambda << " to " << trial << " (" << rep.reason << ")";
+      if (settings.max_cutbacks > 0) os << " after " << cutbacks << " cutbacks";
+      os << "; " << result.steps.size() - 1 << " converged states kept, the last at load factor " << lambda;
+      result.message = os.str();
+      return result;
+    }
+  }
+  result.completed = true;
+  return result;
+}
+
+}  // namespace slidebeam

@@ -1,0 +1,13 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+file(GLOB_RECURSE SLIDEBEAM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
+add_executable(slidebeam_tests main.cpp ${SLIDEBEAM_TEST_SOURCES})
+target_link_libraries(slidebeam_tests PRIVATE slidebeam::slidebeam)
+if(TARGET slidebeam_io)
+  target_link_libraries(slidebeam_tests PRIVATE slidebeam::io)
+endif()
+target_include_directories(slidebeam_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(slidebeam_tests PRIVATE -Wall -Wextra ${SLIDEBEAM_SANITIZER_FLAGS})
+target_link_options(slidebeam_tests PRIVATE ${SLIDEBEAM_SANITIZER_FLAGS})
+catch_discover_tests(slidebeam_tests)
