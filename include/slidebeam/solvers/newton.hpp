@@ -6,8 +6,11 @@
 // k relative to that of the first iteration, E_k <= energy_tolerance * E_1 (or below an
 // optional absolute energy), AND a residual-norm guard ||R|| <= residual_tolerance * scale
 // on the updated state, so that a tiny step on a large residual is never taken for
-// convergence.
+// convergence. Near round-off a third test ends the iteration: a correction below
+// `increment_tolerance` relative to the state (very stiff axial members put the residual
+// floor above any force tolerance; the state is then exact to machine precision).
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -27,6 +30,7 @@ struct NewtonSettings {
   double energy_tolerance = 1e-14;          ///< relative residual energy, E_k / E_1
   double absolute_energy_tolerance = 0.0;   ///< absolute residual energy (0: off), e.g. 1e-6 lb-in
   double residual_tolerance = 1e-6;         ///< ||R|| relative to the load scale
+  double increment_tolerance = 1e-13;       ///< ||dx|| / max(||x||, 1): converged at round-off
   int max_iterations = 30;                  ///< per increment / time step
   double divergence_factor = 1e12;          ///< ||R|| above this times the scale: diverged
 };
@@ -86,6 +90,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     x += ws.dx;
     evaluate(x, &ws.R, nullptr);
     rep.residual_norm = ws.R.norm();
+
     rep.iterations = k;
     if (!std::isfinite(rep.residual_norm) || !std::isfinite(E)) {
       rep.reason = "the residual became NaN or Inf at iteration " + std::to_string(k);
@@ -101,7 +106,8 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const bool energy_ok = E <= settings.energy_tolerance * rep.first_energy ||
                            (settings.absolute_energy_tolerance > 0.0 && E <= settings.absolute_energy_tolerance) ||
                            rep.first_energy == 0.0;
-    if (energy_ok && rep.residual_norm <= guard) {
+    const bool at_roundoff = k > 1 && ws.dx.norm() <= settings.increment_tolerance * std::max(1.0, x.norm());
+    if ((energy_ok && rep.residual_norm <= guard) || at_roundoff) {
       rep.converged = true;
       return rep;
     }

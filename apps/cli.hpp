@@ -1,0 +1,141 @@
+#pragma once
+// The slidebeam command line: parses arguments, loads a case (file or built-in
+// example), runs it through the library's case runner and writes the CSV. Shared by the
+// native executable and the Python console script, so both behave identically.
+//
+// Exit codes: 0 success; 1 internal error; 2 bad input or usage; 3 the analysis stopped
+// early (the CSV holds every converged state).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "slidebeam/io/case_runner.hpp"
+#include "slidebeam_builtin_examples.hpp"
+
+namespace slidebeam::app {
+
+enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kAnalysisFailed = 3 };
+
+inline const char* find_example(const std::string& name) {
+  for (const auto& [n, text] : builtin_examples())
+    if (name == n) return text;
+  return nullptr;
+}
+
+inline std::vector<std::string> example_names() {
+  std::vector<std::string> names;
+  for (const auto& e : builtin_examples()) names.emplace_back(e.first);
+  return names;
+}
+
+inline void print_table(std::ostream& out, const io::ResultTable& t, std::size_t max_rows = 12) {
+  char buf[64];
+  for (const auto& c : t.columns) {
+    std::snprintf(buf, sizeof buf, "%14s", c.c_str());
+    out << buf;
+  }
+  out << '\n';
+  const std::size_t n = t.rows.size();
+  std::vector<std::size_t> pick;
+  if (n <= max_rows) {
+    for (std::size_t i = 0; i < n; ++i) pick.push_back(i);
+  } else {
+    for (std::size_t k = 0; k + 1 < max_rows; ++k) pick.push_back(k * (n - 1) / (max_rows - 1));
+    pick.push_back(n - 1);
+  }
+  for (std::size_t i : pick) {
+    for (double v : t.rows[i]) {
+      std::snprintf(buf, sizeof buf, "%14.7g", v);
+      out << buf;
+    }
+    out << '\n';
+  }
+}
+
+inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::cout, std::ostream& err = std::cerr) {
+  CLI::App app{"slidebeam: geometrically nonlinear and sliding beams"};
+  app.require_subcommand(1);
+  std::string case_path, example, csv_path;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "Run a case file or a built-in example and write a CSV");
+  run->add_option("case", case_path, "Case file (TOML)");
+  run->add_option("--example,-e", example, "Run a built-in example instead (see 'slidebeam examples')");
+  run->add_option("-o,--output", csv_path, "CSV output file (default: <example or case name>.csv)");
+  run->add_flag("-q,--quiet", quiet, "Print nothing but errors");
+  CLI::App* examples = app.add_subcommand("examples", "List the built-in examples");
+  std::string validate_path;
+  CLI::App* validate = app.add_subcommand("validate", "Check a case file without running it");
+  validate->add_option("case", validate_path, "Case file (TOML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e, out, err) == 0 ? kOk : kBadInput;
+  }
+
+  try {
+    if (*examples) {
+      for (const auto& [name, text] : builtin_examples()) {
+        const io::CaseSpec c = io::parse_case(text, name);
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "%-16s %s\n", name, c.title.c_str());
+        out << buf;
+      }
+      return kOk;
+    }
+    if (*validate) {
+      const io::CaseSpec c = io::load_case_file(validate_path);
+      BeamSystem2D system(io::build_model(c));  // also checks supports and connectivity
+      out << validate_path << ": ok (" << c.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
+      return kOk;
+    }
+    // run
+    if (case_path.empty() == example.empty()) {
+      err << "slidebeam run: give either a case file or --example NAME\n";
+      return kBadInput;
+    }
+    io::CaseSpec c;
+    std::string stem;
+    if (!example.empty()) {
+      const char* text = find_example(example);
+      if (!text) {
+        err << "slidebeam run: unknown example '" << example << "'" << did_you_mean(example, example_names())
+            << "; available: " << join(example_names()) << "\n";
+        return kBadInput;
+      }
+      c = io::parse_case(text, example);
+      stem = example;
+    } else {
+      c = io::load_case_file(case_path);
+      stem = case_path;
+      const auto slash = stem.find_last_of('/');
+      if (slash != std::string::npos) stem = stem.substr(slash + 1);
+      const auto dot = stem.rfind('.');
+      if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+    }
+    if (csv_path.empty()) csv_path = stem + ".csv";
+    io::CsvWriter csv(csv_path);
+    if (!quiet && !c.title.empty()) out << c.title << "\n";
+    const io::RunOutcome r = io::run_case(
+        c, [&](const std::vector<std::string>& cols) { csv.header(cols); }, [&](const std::vector<double>& row) { csv.row(row); });
+    if (!quiet) {
+      print_table(out, r.table);
+      out << r.table.rows.size() << " states written to " << csv_path << "\n";
+    }
+    if (!r.completed) {
+      err << "slidebeam: " << r.message << "\n";
+      return kAnalysisFailed;
+    }
+    return kOk;
+  } catch (const InputError& e) {
+    err << "slidebeam: invalid input: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    err << "slidebeam: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+}
+
+}  // namespace slidebeam::app

@@ -1,0 +1,262 @@
+#pragma once
+// Case files (TOML): section, material, mesh, supports, loads, analysis settings and
+// what to record. The same parsed case runs from the CLI and from Python. Every key is
+// checked; see docs/case-files.md for the reference of keys, units and defaults.
+#include <Eigen/Core>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/model.hpp"
+#include "slidebeam/io/toml_reader.hpp"
+#include "slidebeam/solvers/static_analysis.hpp"
+
+namespace slidebeam::io {
+
+struct SupportSpec {
+  int node = 0;
+  std::vector<int> dofs;
+};
+
+struct LoadSpec {
+  int node = 0;
+  double fx = 0.0, fy = 0.0, moment = 0.0;
+};
+
+struct CaseSpec {
+  std::string title;
+  std::string description;
+  BeamSection2D section;
+  StrainMeasure formulation = StrainMeasure::GreenLagrange;
+  // Mesh: a straight beam (start, end, elements) or explicit nodes and elements.
+  bool straight = true;
+  Eigen::Vector2d start{0, 0}, end{1, 0};
+  int elements = 0;
+  std::vector<Eigen::Vector2d> nodes;
+  std::vector<std::array<int, 2>> connectivity;
+  std::vector<SupportSpec> supports;
+  std::vector<LoadSpec> loads;
+  StaticSettings analysis;
+  int tip_node = -1;               ///< node whose state is written as tip_*; default: last node
+  std::vector<int> record_nodes;   ///< further nodes written as n<i>_u1, n<i>_u2, n<i>_theta
+
+  int num_nodes() const { return straight ? elements + 1 : static_cast<int>(nodes.size()); }
+};
+
+namespace detail {
+
+/// A node reference: an index, or "start"/"end"/"tip" for a straight beam.
+inline int node_ref(const TableReader& r, const std::string& key, const CaseSpec& c) {
+  const toml::node* n = r.node(key);
+  if (!n) throw InputError(r.field(key), "is required (a node index, or \"start\"/\"end\")");
+  const int count = c.num_nodes();
+  int id;
+  if (auto s = n->value_exact<std::string>()) {
+    if (*s == "start") id = 0;
+    else if (*s == "end" || *s == "tip") id = count - 1;
+    else throw InputError(r.field(key), "unknown node name '" + *s + "'" + did_you_mean(*s, {"start", "end", "tip"}) + "; use an index or start/end");
+  } else if (auto i = n->value_exact<int64_t>()) {
+    id = static_cast<int>(*i);
+  } else {
+    throw InputError(r.field(key), "must be a node index or \"start\"/\"end\", got " + TableReader::describe(*n));
+  }
+  if (id < 0 || id >= count)
+    throw InputError(r.field(key), "node " + std::to_string(id) + " does not exist (the mesh has nodes 0.." + std::to_string(count - 1) + ")");
+  return id;
+}
+
+inline int dof_from_name(const std::string& field, const std::string& name) {
+  if (name == "u1") return U1;
+  if (name == "u2") return U2;
+  if (name == "theta") return THETA;
+  throw InputError(field, "unknown DOF '" + name + "'" + did_you_mean(name, {"u1", "u2", "theta"}) + "; use u1, u2, theta");
+}
+
+inline const toml::array* array_of_tables(const toml::table& root, const std::string& key) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) throw InputError(key, "must be an array of tables ([[" + key + "]])");
+  return a;
+}
+
+}  // namespace detail
+
+/// Parses and validates a case from TOML text. `source` names the file in errors.
+inline CaseSpec parse_case(const std::string& text, const std::string& source = "case") {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": " << e.description();
+    throw InputError(source, os.str());
+  }
+  CaseSpec c;
+  const TableReader top(root, "", {"title", "description", "material", "section", "mesh", "supports", "loads", "analysis", "output"});
+  c.title = top.string("title", std::string());
+  c.description = top.string("description", std::string());
+
+  {
+    const TableReader m(*top.subtable("material", true), "material", {"E", "rho", "name"});
+    c.section.E = m.number("E");
+    c.section.rho = m.number("rho", 0.0);
+    const TableReader s(*top.subtable("section", true), "section", {"A", "I", "name"});
+    c.section.A = s.number("A");
+    c.section.I = s.number("I");
+    require_positive("material.E", c.section.E);
+    require_non_negative("material.rho", c.section.rho);
+    require_positive("section.A", c.section.A);
+    require_positive("section.I", c.section.I);
+  }
+  {
+    const TableReader m(*top.subtable("mesh", true), "mesh", {"start", "end", "elements", "nodes", "connectivity", "formulation"});
+    const std::string f = m.choice("formulation", {"cgsm", "cesm"}, std::string("cgsm"));
+    c.formulation = f == "cesm" ? StrainMeasure::Engineering : StrainMeasure::GreenLagrange;
+    if (m.has("nodes")) {
+      c.straight = false;
+      if (m.has("start") || m.has("end") || m.has("elements"))
+        throw InputError("mesh", "give either start/end/elements (a straight beam) or nodes/connectivity, not both");
+      const toml::array* nodes = m.node("nodes")->as_array();
+      if (!nodes || nodes->empty()) throw InputError("mesh.nodes", "must be a non-empty array of points [[x, y], ...]");
+      for (std::size_t i = 0; i < nodes->size(); ++i) {
+        const toml::array* p = nodes->get(i)->as_array();
+        if (!p || p->size() != 2) throw InputError("mesh.nodes[" + std::to_string(i) + "]", "must be a point [x, y]");
+        Eigen::Vector2d x;
+        for (int k = 0; k < 2; ++k) {
+          auto v = p->get(k)->value<double>();
+          if (!v) throw InputError("mesh.nodes[" + std::to_string(i) + "]", "coordinates must be numbers");
+          require_finite("mesh.nodes[" + std::to_string(i) + "]", *v);
+          x[k] = *v;
+        }
+        c.nodes.push_back(x);
+      }
+      const toml::node* conn = m.node("connectivity");
+      if (!conn || !conn->is_array()) throw InputError("mesh.connectivity", "is required with mesh.nodes (an array of [node1, node2])");
+      const toml::array& ca = *conn->as_array();
+      for (std::size_t i = 0; i < ca.size(); ++i) {
+        const toml::array* e = ca.get(i)->as_array();
+        const std::string fld = "mesh.connectivity[" + std::to_string(i) + "]";
+        if (!e || e->size() != 2) throw InputError(fld, "must be a pair [node1, node2]");
+        std::array<int, 2> ids{};
+        for (int k = 0; k < 2; ++k) {
+          auto v = e->get(k)->value_exact<int64_t>();
+          if (!v) throw InputError(fld, "node indices must be integers");
+          if (*v < 0 || *v >= static_cast<int64_t>(c.nodes.size()))
+            throw InputError(fld, "node " + std::to_string(*v) + " does not exist (0.." + std::to_string(c.nodes.size() - 1) + ")");
+          ids[k] = static_cast<int>(*v);
+        }
+        c.connectivity.push_back(ids);
+      }
+      if (c.connectivity.empty()) throw InputError("mesh.connectivity", "must list at least one element");
+    } else {
+      c.start = m.point2("start");
+      c.end = m.point2("end");
+      c.elements = m.integer("elements");
+      if (c.elements < 1) throw InputError("mesh.elements", "must be >= 1, got " + std::to_string(c.elements));
+      if (c.elements > 10000000) throw InputError("mesh.elements", "must be <= 10000000, got " + std::to_string(c.elements));
+      if ((c.end - c.start).norm() == 0.0) throw InputError("mesh.end", "must differ from mesh.start (beam length must be > 0)");
+    }
+  }
+  if (const toml::array* sup = detail::array_of_tables(root, "supports")) {
+    for (std::size_t i = 0; i < sup->size(); ++i) {
+      const std::string path = "supports[" + std::to_string(i) + "]";
+      const TableReader r(*sup->get(i)->as_table(), path, {"node", "fix"});
+      SupportSpec s;
+      s.node = detail::node_ref(r, "node", c);
+      const toml::node* fix = r.node("fix");
+      const toml::array* fa = fix ? fix->as_array() : nullptr;
+      if (!fa || fa->empty()) throw InputError(r.field("fix"), "is required: a list of DOFs such as [\"u1\", \"u2\", \"theta\"]");
+      for (const auto& d : *fa) {
+        auto name = d.value_exact<std::string>();
+        if (!name) throw InputError(r.field("fix"), "entries must be DOF names u1, u2, theta");
+        s.dofs.push_back(detail::dof_from_name(r.field("fix"), *name));
+      }
+      c.supports.push_back(s);
+    }
+  }
+  if (c.supports.empty()) throw InputError("supports", "at least one [[supports]] entry is required (otherwise the beam is free to move as a rigid body)");
+  if (const toml::array* loads = detail::array_of_tables(root, "loads")) {
+    for (std::size_t i = 0; i < loads->size(); ++i) {
+      const std::string path = "loads[" + std::to_string(i) + "]";
+      const TableReader r(*loads->get(i)->as_table(), path, {"node", "force", "moment"});
+      LoadSpec l;
+      l.node = detail::node_ref(r, "node", c);
+      if (r.has("force")) {
+        const Eigen::Vector2d f = r.point2("force");
+        l.fx = f.x();
+        l.fy = f.y();
+      }
+      l.moment = r.number("moment", 0.0);
+      require_finite(r.field("moment"), l.moment);
+      if (!r.has("force") && !r.has("moment")) throw InputError(path, "a load needs force = [fx, fy] and/or moment = m");
+      c.loads.push_back(l);
+    }
+  }
+  {
+    const toml::table* at = top.subtable("analysis", true);
+    const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
+                                          "residual_tolerance", "max_iterations", "max_cutbacks"});
+    a.choice("type", {"static"}, std::string("static"));
+    c.analysis.increments = a.integer("increments", 10);
+    c.analysis.final_load_factor = a.number("load_factor", 1.0);
+    c.analysis.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+    c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
+    c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
+    require_non_negative("analysis.absolute_energy_tolerance", c.analysis.newton.absolute_energy_tolerance);
+    c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
+    const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;
+    c.analysis.newton.max_iterations = a.integer("max_iterations", default_iters);
+    c.analysis.max_cutbacks = a.integer("max_cutbacks", 0);
+    if (c.analysis.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
+    validate(c.analysis);
+  }
+  c.tip_node = c.num_nodes() - 1;
+  if (const toml::table* ot = top.subtable("output", false)) {
+    const TableReader o(*ot, "output", {"tip_node", "nodes"});
+    if (o.has("tip_node")) c.tip_node = detail::node_ref(o, "tip_node", c);
+    if (const toml::node* n = o.node("nodes")) {
+      const toml::array* a = n->as_array();
+      if (!a) throw InputError("output.nodes", "must be an array of node indices");
+      for (const auto& e : *a) {
+        auto v = e.value_exact<int64_t>();
+        if (!v || *v < 0 || *v >= c.num_nodes())
+          throw InputError("output.nodes", "entries must be node indices 0.." + std::to_string(c.num_nodes() - 1));
+        c.record_nodes.push_back(static_cast<int>(*v));
+      }
+    }
+  }
+  return c;
+}
+
+inline std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("case", "cannot open case file '" + path + "'");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+inline CaseSpec load_case_file(const std::string& path) { return parse_case(read_text_file(path), path); }
+
+/// The model a case describes.
+inline Model2D build_model(const CaseSpec& c) {
+  Model2D m;
+  if (c.straight) {
+    m.add_straight_beam(c.start, c.end, c.elements, c.section, c.formulation);
+  } else {
+    for (const auto& x : c.nodes) m.add_node(x.x(), x.y());
+    for (const auto& e : c.connectivity) m.add_beam(e[0], e[1], c.section, c.formulation);
+  }
+  for (const auto& s : c.supports)
+    for (int d : s.dofs) m.fix(s.node, d);
+  for (const auto& l : c.loads) {
+    if (l.fx != 0.0) m.add_load(l.node, U1, l.fx);
+    if (l.fy != 0.0) m.add_load(l.node, U2, l.fy);
+    if (l.moment != 0.0) m.add_load(l.node, THETA, l.moment);
+  }
+  return m;
+}
+
+}  // namespace slidebeam::io

@@ -1,0 +1,34 @@
+"""slidebeam: geometrically nonlinear and sliding beams.
+
+A C++17 finite-element engine (co-rotational beams with consistent tangents) driven
+from Python. Quick start::
+
+    import slidebeam as sb
+    sec = sb.Section(E=1e7, A=1.0, I=1 / 12)          # psi, in^2, in^4
+    m = sb.Model()
+    nodes = m.add_straight_beam((0, 0), (100, 0), 16, sec, formulation="cgsm")
+    m.clamp(nodes[0])
+    m.add_load(nodes[-1], fy=833.3333)                 # lb
+    res = sb.solve_static(m, increments=10)
+    print(res.tip(nodes[-1]))                          # (u1, u2, theta) per load factor
+"""
+from __future__ import annotations
+
+from ._core import InputError, Model, Section
+from .results import AnalysisError, StaticResult, Table
+from .cases import examples, example_text, run_case, solve_static, validate_case
+
+__all__ = [
+    "AnalysisError",
+    "InputError",
+    "Model",
+    "Section",
+    "StaticResult",
+    "Table",
+    "example_text",
+    "examples",
+    "run_case",
+    "solve_static",
+    "validate_case",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,81 @@
+"""Running cases (files, dicts, built-in examples) and static analyses from Python."""
+from __future__ import annotations
+
+import os
+from typing import List, Tuple, Union
+
+from . import _core
+from ._toml import dumps
+from .results import AnalysisError, StaticResult, Table
+
+
+def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
+    if isinstance(case, dict):
+        return dumps(case), "case"
+    path = os.fspath(case)
+    if not os.path.exists(path):
+        for name, text in _core.examples():
+            if name == path:
+                return text, name
+        raise _core.InputError(f"case: no such case file or built-in example '{path}'")
+    with open(path, "r", encoding="utf-8") as f:
+        return f.read(), path
+
+
+def run_case(case: Union[str, os.PathLike, dict]) -> Table:
+    """Runs a case file path, a built-in example name, or a case dict (the same keys as
+    a TOML case file) and returns the table the CLI writes to CSV.
+
+    Raises InputError for invalid input and AnalysisError (with `.partial`, the rows
+    computed so far) when the analysis stops early."""
+    text, source = _case_text(case)
+    columns, rows, completed, message = _core.run_case_text(text, source)
+    table = Table(columns, rows, completed, message)
+    if not completed:
+        raise AnalysisError(message, table)
+    return table
+
+
+def validate_case(case: Union[str, os.PathLike, dict]) -> int:
+    """Checks a case without running it; returns the number of free DOFs."""
+    text, source = _case_text(case)
+    return _core.validate_case_text(text, source)
+
+
+def examples() -> List[Tuple[str, str]]:
+    """(name, title) of each built-in example."""
+    out = []
+    for name, text in _core.examples():
+        title = ""
+        for line in text.splitlines():
+            if line.startswith("title"):
+                title = line.split("=", 1)[1].strip().strip('"')
+                break
+        out.append((name, title))
+    return out
+
+
+def example_text(name: str) -> str:
+    """The TOML text of a built-in example."""
+    for n, text in _core.examples():
+        if n == name:
+            return text
+    raise _core.InputError(f"example: unknown example '{name}'; available: {', '.join(n for n, _ in _core.examples())}")
+
+
+def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",
+                 energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-6, max_iterations: int = 0,
+                 max_cutbacks: int = 0) -> StaticResult:
+    """Load-control static analysis with full or modified Newton-Raphson.
+
+    The loads of `model` are multiplied by the load factor, raised in `increments` equal
+    steps to `load_factor`. Convergence: relative residual energy `energy_tolerance`
+    plus a residual-norm guard `residual_tolerance` (relative to the load). A failing
+    increment is halved up to `max_cutbacks` times; then AnalysisError is raised with
+    the converged states in `.partial`."""
+    r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
+                           max_cutbacks)
+    result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"])
+    if not result.completed:
+        raise AnalysisError(result.message, result)
+    return result

@@ -1,0 +1,76 @@
+"""Result containers: named numpy columns, nodal states, and the partial result an
+AnalysisError carries when a run stops early."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Dict, List
+
+import numpy as np
+
+
+class Table:
+    """A result table: named columns (numpy arrays) of equal length, as the CLI writes
+    to CSV (`load_factor`, `tip_u1`, `tip_u2`, `tip_theta`, `iterations`, ...)."""
+
+    def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = ""):
+        self.columns = list(columns)
+        self.data = np.asarray(data, dtype=float).reshape(-1, len(self.columns))
+        self.completed = bool(completed)
+        self.message = message
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self.data[:, self.columns.index(name)]
+        except ValueError:
+            raise KeyError(f"no column {name!r}; columns are {', '.join(self.columns)}") from None
+
+    def __len__(self) -> int:
+        return self.data.shape[0]
+
+    def __repr__(self) -> str:
+        return f"Table({len(self)} rows, columns={self.columns})"
+
+    def to_dict(self) -> Dict[str, np.ndarray]:
+        return {c: self[c] for c in self.columns}
+
+    def to_pandas(self):
+        """A pandas DataFrame of the table (pandas must be installed)."""
+        import pandas as pd  # optional dependency
+
+        return pd.DataFrame(self.data, columns=self.columns)
+
+    def to_csv(self, path: str) -> None:
+        """Writes the table as the CLI does (shortest round-trip numbers)."""
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(",".join(self.columns) + "\n")
+            for row in self.data:
+                f.write(",".join(repr(float(v)) for v in row) + "\n")
+
+
+@dataclass
+class StaticResult:
+    """Converged states of a static analysis.
+
+    load_factor: (n,) load factors; displacements: (n, nodes, 3) with u1, u2, theta per
+    node; iterations: Newton iterations of each state.
+    """
+
+    load_factor: np.ndarray
+    displacements: np.ndarray
+    iterations: np.ndarray
+    completed: bool = True
+    message: str = ""
+    extra: dict = field(default_factory=dict)
+
+    def tip(self, node: int = -1) -> np.ndarray:
+        """(n, 3) history of node `node` (default: the last node): u1, u2, theta."""
+        return self.displacements[:, node, :]
+
+
+class AnalysisError(RuntimeError):
+    """The analysis stopped before the end (Newton divergence, singular tangent, ...).
+    `partial` holds every state converged before the failure."""
+
+    def __init__(self, message: str, partial):
+        super().__init__(message)
+        self.partial = partial

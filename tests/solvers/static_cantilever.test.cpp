@@ -1,0 +1,132 @@
+// Static verification of the co-rotational beam against exact elastica solutions
+// (../shared/REFERENCES.md, "Statics of the cantilever elastica"). Tolerances come from
+// the mesh-convergence study below (printed with -s): both strain measures converge at
+// second order in the element size, so the error at n elements is bounded by the change
+// from n/2 to n elements; EA = 1e9 EI/L^2 keeps the axial-strain (extensibility) error,
+// absent from the inextensible references, near 2e-9.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "reference/elastica.hpp"
+#include "solvers/cantilever_fixture.hpp"
+
+using namespace slidebeam;
+using namespace slidebeam::testing;
+
+namespace {
+const char* name(StrainMeasure m) { return m == StrainMeasure::Engineering ? "CESM" : "CGSM"; }
+double order(double e_coarse, double e_fine) { return std::log2(e_coarse / e_fine); }
+}  // namespace
+
+TEST_CASE("end moment: the beam rolls up through a = 2 pi and a = 4 pi", "[static][end-moment]") {
+  // Exact: the beam bends into an arc of radius EI/M; at a = 2 pi k the tip is back at the
+  // root with rotation a (REFERENCES.md, end moment). 20 increments = steps of pi/5 or 2 pi/5.
+  for (auto m : {StrainMeasure::Engineering, StrainMeasure::GreenLagrange})
+    for (double a : {2 * M_PI, 4 * M_PI})
+      for (int n : {4, 8, 16, 32}) {
+        const TipState t = solve_cantilever(n, m, 0, 0, a, 20);
+        INFO(name(m) << " a=" << a << " n=" << n);
+        REQUIRE(t.completed);
+        CHECK(std::abs(t.x) < 1e-12);
+        CHECK(std::abs(t.y) < 1e-12);
+        CHECK(t.theta == Approx(a).epsilon(1e-12));
+      }
+}
+
+TEST_CASE("end moment: tip error vs the exact arc converges at second order", "[static][end-moment]") {
+  // At a = 2 pi the closed polygon hides the discretisation error; measure it at
+  // a = pi/2, pi, 3 pi/2 (exact tip L sin(a)/a, L (1 - cos a)/a).
+  for (auto m : {StrainMeasure::Engineering, StrainMeasure::GreenLagrange})
+    for (double a : {M_PI / 2, M_PI, 1.5 * M_PI}) {
+      const auto exact = reference::cantilever_end_moment(a);
+      double err[4];
+      const int ns[4] = {4, 8, 16, 32};
+      for (int i = 0; i < 4; ++i) {
+        const TipState t = solve_cantilever(ns[i], m, 0, 0, a, 10);
+        REQUIRE(t.completed);
+        err[i] = std::hypot(t.x - exact.x, t.y - exact.y);
+        WARN(name(m) << " a=" << a << " n=" << ns[i] << " tip error " << err[i]);
+      }
+      for (int i = 0; i < 3; ++i) {
+        INFO(name(m) << " a=" << a << " n=" << ns[i] << "->" << ns[i + 1]);
+        CHECK(order(err[i], err[i + 1]) == Approx(2.0).margin(0.05));
+      }
+      // Midpoint-rule polygon: error ~ a^2/(24 n^2) L  relative; 32 elements gives < 3e-4.
+      CHECK(err[3] < 3e-4);
+    }
+}
+
+TEST_CASE("tip load: CGSM matches the elastica table, CESM converges to it", "[static][tip-load]") {
+  // REFERENCES.md, transverse dead tip load (Mattiasson 1981, recomputed), k = PL^2/EI.
+  struct Row { double k, v, u, theta; };
+  const Row table[] = {{1, 0.30172077, 0.05643324, 0.46135195},
+                       {2, 0.49345748, 0.16064172, 0.78174983},
+                       {5, 0.71379152, 0.38762836, 1.21536811},
+                       {10, 0.81060902, 0.55499559, 1.43028553}};
+  for (const Row& r : table) {
+    INFO("k=" << r.k);
+    // The independent reference helper reproduces the table (it is what the tests
+    // below compare against at more digits).
+    const auto ref = reference::cantilever_dead_tip_load(0.0, r.k);
+    CHECK(std::abs(ref.y - r.v) < 5e-9);
+    CHECK(std::abs((1 - ref.x) - r.u) < 5e-9);
+    CHECK(std::abs(ref.theta - r.theta) < 5e-9);
+
+    const TipState c64 = solve_cantilever(64, StrainMeasure::GreenLagrange, 0, r.k, 0, 10, NewtonMethod::Full);
+    const TipState c32 = solve_cantilever(32, StrainMeasure::GreenLagrange, 0, r.k, 0, 10, NewtonMethod::Full);
+    REQUIRE(c64.completed);
+    REQUIRE(c32.completed);
+    // Convergence study (n = 32 -> 64 changes are <= 7e-8): error bound 5e-8 at n = 64,
+    // and the Richardson extrapolation (4 f64 - f32)/3 agrees with the exact solution
+    // to the extensibility level.
+    CHECK(std::abs(c64.y - ref.y) < 5e-8);
+    CHECK(std::abs(c64.x - ref.x) < 5e-8);
+    CHECK(std::abs(c64.theta - ref.theta) < 5e-8);
+    CHECK(std::abs((4 * c64.y - c32.y) / 3 - ref.y) < 1e-8);
+    CHECK(std::abs((4 * c64.theta - c32.theta) / 3 - ref.theta) < 1e-8);
+
+    // The dissertation's observation (section 2.1.3.3): on coarse meshes (2 and 4
+    // elements) CGSM is markedly more accurate than CESM.
+    for (int n : {2, 4}) {
+      const TipState e = solve_cantilever(n, StrainMeasure::Engineering, 0, r.k, 0, 10);
+      const TipState g = solve_cantilever(n, StrainMeasure::GreenLagrange, 0, r.k, 0, 10);
+      REQUIRE(e.completed);
+      REQUIRE(g.completed);
+      const double err_e = std::hypot(e.x - ref.x, e.y - ref.y), err_g = std::hypot(g.x - ref.x, g.y - ref.y);
+      WARN("k=" << r.k << " n=" << n << " tip error CESM " << err_e << " CGSM " << err_g);
+      CHECK(err_g < 0.5 * err_e);
+    }
+    // CESM converges to the same answer at second order.
+    const TipState e16 = solve_cantilever(16, StrainMeasure::Engineering, 0, r.k, 0, 10);
+    const TipState e32 = solve_cantilever(32, StrainMeasure::Engineering, 0, r.k, 0, 10);
+    const double o = order(std::abs(e16.y - ref.y), std::abs(e32.y - ref.y));
+    CHECK(o == Approx(2.0).margin(0.1));
+  }
+}
+
+TEST_CASE("tip load: modified Newton reaches the same equilibrium with more iterations", "[static][tip-load]") {
+  const TipState full = solve_cantilever(16, StrainMeasure::GreenLagrange, 0, 2.0, 0, 10, NewtonMethod::Full);
+  const TipState mod = solve_cantilever(16, StrainMeasure::GreenLagrange, 0, 2.0, 0, 10, NewtonMethod::Modified, 2000);
+  REQUIRE(mod.completed);
+  CHECK(std::abs(mod.y - full.y) < 1e-9);
+  CHECK(std::abs(mod.theta - full.theta) < 1e-9);
+  CHECK(mod.iterations > full.iterations);
+}
+
+TEST_CASE("post-buckling: axial tip load with a 0.1 % transverse perturbation", "[static][post-buckling]") {
+  // The dissertation's set-up (section 2.1.3.3): compressive tip load P > P_cr = pi^2 EI/(4 L^2)
+  // with a transverse tip load of 0.1 % of P. Reference: the perturbed elastica solved by
+  // shooting (tests/reference/elastica.hpp), an independent method; the unperturbed closed
+  // form (elliptic integrals) is close to it.
+  for (double k : {3.0, 5.0, 10.0}) {
+    INFO("k=" << k << " (P/Pcr=" << k / (M_PI * M_PI / 4) << ")");
+    const auto ref = reference::cantilever_dead_tip_load(-k, 1e-3 * k);
+    const TipState t = solve_cantilever(64, StrainMeasure::GreenLagrange, -k, 1e-3 * k, 0, 40);
+    REQUIRE(t.completed);
+    CHECK(std::abs(t.x - ref.x) < 2e-7);
+    CHECK(std::abs(t.y - ref.y) < 2e-7);
+    CHECK(std::abs(t.theta - ref.theta) < 2e-7);
+    const auto pure = reference::cantilever_axial_postbuckling_exact(k);
+    CHECK(std::abs(t.theta - pure.theta) < 0.05 * pure.theta);  // 0.1 % perturbation: a nearby branch
+  }
+}
