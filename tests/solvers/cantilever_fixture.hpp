@@ -25,9 +25,12 @@ inline BeamSection2D unit_section() {
 
 /// Static cantilever with tip loads (fx, fy, m) at load factor 1.
 inline TipState solve_cantilever(int elements, StrainMeasure measure, double fx, double fy, double m,
-                                 int increments, NewtonMethod method = NewtonMethod::Full, int max_iterations = 30) {
+                                 int increments, NewtonMethod method = NewtonMethod::Full, int max_iterations = 30,
+                                 double EA = 1e9) {
   Model2D model;
-  const auto ids = model.add_straight_beam({0, 0}, {1, 0}, elements, unit_section(), measure);
+  BeamSection2D section = unit_section();
+  section.A = EA;
+  const auto ids = model.add_straight_beam({0, 0}, {1, 0}, elements, section, measure);
   model.clamp(ids.front());
   const int tip = ids.back();
   if (fx != 0) model.add_load(tip, U1, fx);
@@ -38,6 +41,7 @@ inline TipState solve_cantilever(int elements, StrainMeasure measure, double fx,
   settings.increments = increments;
   settings.newton.method = method;
   settings.newton.max_iterations = max_iterations;
+  settings.max_cutbacks = 10;
   const double scale = std::sqrt(fx * fx + fy * fy + m * m);
   const StaticResult res = solve_static(system, settings, {}, [&](double l) { return std::abs(l) * scale; });
   const Eigen::VectorXd u = system.expand(res.steps.back().u);
