@@ -71,11 +71,14 @@ TEST_CASE("tip load: CGSM matches the elastica table, CESM converges to it", "[s
   for (const Row& r : table) {
     INFO("k=" << r.k);
     // The independent reference helper reproduces the table (it is what the tests
-    // below compare against at more digits).
+    // below compare against at more digits). The table's digits are truncated, not
+    // rounded: e.g. theta(k=5) = 1.2153681176 and theta(k=10) = 1.4302855388 (shooting
+    // with RK4 here and, independently, a Python RK4 shooting script), so it is matched to
+    // one unit of its 8th digit, 1e-8.
     const auto ref = reference::cantilever_dead_tip_load(0.0, r.k);
-    CHECK(std::abs(ref.y - r.v) < 5e-9);
-    CHECK(std::abs((1 - ref.x) - r.u) < 5e-9);
-    CHECK(std::abs(ref.theta - r.theta) < 5e-9);
+    CHECK(std::abs(ref.y - r.v) < 1e-8);
+    CHECK(std::abs((1 - ref.x) - r.u) < 1e-8);
+    CHECK(std::abs(ref.theta - r.theta) < 1e-8);
 
     const TipState c64 = solve_cantilever(64, StrainMeasure::GreenLagrange, 0, r.k, 0, 10, NewtonMethod::Full);
     const TipState c32 = solve_cantilever(32, StrainMeasure::GreenLagrange, 0, r.k, 0, 10, NewtonMethod::Full);
