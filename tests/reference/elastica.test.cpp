@@ -147,6 +147,11 @@ TEST_CASE("dead transverse tip load agrees with the elliptic solution up to larg
     CHECK_THAT(a.y, WithinAbs(b.y, 1e-12));
     CHECK_THAT(a.theta, WithinAbs(b.theta, 1e-12));
   }
+  // Very large load: the tip rotation is within 1e-13 of pi/2 (80-digit reference values).
+  const ref::ElasticaTip big = ref::cantilever_dead_tip_load(0.0, 1000.0);
+  CHECK_THAT(big.y, WithinAbs(0.98147580634662821, 1e-13));
+  CHECK_THAT(1.0 - big.x, WithinAbs(0.95527864045000421, 1e-13));
+  CHECK_THAT(0.5 * kPi - big.theta, WithinAbs(6.1195138365287605e-14, 1e-15));
   // Mirror symmetry: a downward load gives the mirrored configuration.
   const ref::ElasticaTip up = ref::cantilever_dead_tip_load(0.0, 4.0);
   const ref::ElasticaTip down = ref::cantilever_dead_tip_load(0.0, -4.0);

@@ -204,8 +204,12 @@ def projection_force(x21, lo_v, rA, rI, q, qdv_, qddv_):
     lc = sp.sqrt(dx**2 + dy**2)
     phi = sp.atan2(dy, dx)
     phio = math.atan2(x21[1], x21[0])
-    th1 = qs[2] + phio - phi
-    th2 = qs[5] + phio - phi
+    # th = atan2(e1 x a, e1 . a) equals angle + phio - phi up to a locally constant 2 pi k
+    _, _, _, phi_v, th1_v, th2_v = state_prims(x21, q)
+    k1 = round((q[2] + phio - phi_v - th1_v) / (2 * math.pi))
+    k2 = round((q[5] + phio - phi_v - th2_v) / (2 * math.pi))
+    th1 = qs[2] + phio - phi - 2 * sp.pi * k1
+    th2 = qs[5] + phio - phi - 2 * sp.pi * k2
     ub = (lc**2 - lo_v**2) / (lc + lo_v)       # (2.1.44)
     n3 = N3.subs(lo, lo_v)
     n6 = N6.subs(lo, lo_v)

@@ -52,26 +52,32 @@ struct NewtonWorkspace {
 /// is non-null, the Jacobian (values in place). `scale` is the force scale of the
 /// residual guard (e.g. ||external load||). On failure x holds the last iterate; callers
 /// restore their converged state.
-template <class Evaluate>
+/// `state_norm(x)` measures the state the round-off test is relative to (default ||x||;
+/// time steppers iterate on an increment and pass the norm of the full state).
+template <class Evaluate, class StateNorm>
 NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSystem::Matrix& J, LinearSolver& solver,
-                          const NewtonSettings& settings, double scale, NewtonWorkspace& ws) {
+                          const NewtonSettings& settings, double scale, NewtonWorkspace& ws, StateNorm&& state_norm) {
   NewtonReport rep;
   const Eigen::Index n = x.size();
   ws.R.resize(n);
   ws.dx.resize(n);
-  if (!(scale > 0.0) || !std::isfinite(scale)) scale = 1.0;
-  const double guard = settings.residual_tolerance * scale;
-
   evaluate(x, &ws.R, nullptr);
   rep.residual_norm = ws.R.norm();
   if (!std::isfinite(rep.residual_norm)) {
     rep.reason = "the residual is not finite (NaN or Inf) at the start state";
     return rep;
   }
-  if (rep.residual_norm <= 1e-3 * guard) {  // already in equilibrium
-    rep.converged = true;
+  // The guard's force scale: the given load scale, or the start residual (the
+  // out-of-balance force of the increment or time step) when that is larger or no load
+  // scale is known, so that small physical forces are never mistaken for equilibrium.
+  const bool have_scale = scale > 0.0 && std::isfinite(scale);
+  if (!have_scale) scale = 0.0;
+  if (rep.residual_norm == 0.0 || (have_scale && rep.residual_norm <= 1e-3 * settings.residual_tolerance * scale)) {
+    rep.converged = true;  // already in equilibrium
     return rep;
   }
+  scale = std::max(scale, rep.residual_norm);
+  const double guard = settings.residual_tolerance * scale;
   for (int k = 1; k <= settings.max_iterations; ++k) {
     if (settings.method == NewtonMethod::Full || k == 1) {
       evaluate(x, nullptr, &J);
@@ -106,7 +112,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const bool energy_ok = E <= settings.energy_tolerance * rep.first_energy ||
                            (settings.absolute_energy_tolerance > 0.0 && E <= settings.absolute_energy_tolerance) ||
                            rep.first_energy == 0.0;
-    const bool at_roundoff = k > 1 && ws.dx.norm() <= settings.increment_tolerance * std::max(1.0, x.norm());
+    const bool at_roundoff = k > 1 && ws.dx.norm() <= settings.increment_tolerance * state_norm(x);
     if ((energy_ok && rep.residual_norm <= guard) || at_roundoff) {
       rep.converged = true;
       return rep;
@@ -117,6 +123,12 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
      << ", first " << rep.first_energy << ", residual norm " << rep.residual_norm << ")";
   rep.reason = os.str();
   return rep;
+}
+
+template <class Evaluate>
+NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSystem::Matrix& J, LinearSolver& solver,
+                          const NewtonSettings& settings, double scale, NewtonWorkspace& ws) {
+  return newton_solve(evaluate, x, J, solver, settings, scale, ws, [](const Eigen::VectorXd& y) { return y.norm(); });
 }
 
 }  // namespace slidebeam

@@ -1,0 +1,231 @@
+#pragma once
+// Implicit time integration of any residual-form system R(t, u, v, a) = 0
+// (DESIGN.md): Newmark-beta for nonlinear systems (dissertation 2.2.1)-(2.2.7) and the
+// generalized-alpha method of Chung & Hulbert (1993), both with full or modified Newton
+// on the displacement increment and the residual-energy criterion of 2.1.35.
+//
+// Newmark (2.2.3)-(2.2.5): with du = u_{n+1} - u_n,
+//   a_{n+1} = (du - dt v_n - dt^2 (1/2 - beta) a_n) / (beta dt^2)
+//   v_{n+1} = v_n + dt ((1 - gamma) a_n + gamma a_{n+1})
+//   J = K + gamma/(beta dt) C + 1/(beta dt^2) M.
+// Generalized-alpha: the residual is evaluated at u, v interpolated at 1 - alpha_f and a
+// at 1 - alpha_m, time t_{n+1-alpha_f}; alpha_m = (2 rho - 1)/(rho + 1),
+// alpha_f = rho/(rho + 1), gamma = 1/2 - alpha_m + alpha_f, beta = (1 - alpha_m + alpha_f)^2/4
+// (rho = rho_inf, the spectral radius at infinite frequency; 1 gives no numerical damping).
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/error.hpp"
+#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/solvers/newton.hpp"
+
+namespace slidebeam {
+
+enum class TimeScheme { Newmark, GeneralizedAlpha };
+
+struct TimeIntegrationSettings {
+  TimeScheme scheme = TimeScheme::Newmark;
+  double beta = 0.25;       ///< Newmark beta (the dissertation's alpha); 1/4: average acceleration
+  double gamma = 0.5;       ///< Newmark gamma (the dissertation's delta)
+  double rho_inf = 1.0;     ///< generalized-alpha spectral radius in [0, 1]
+  double dt = 0.0;          ///< time step
+  double t_end = 0.0;       ///< end time
+  double t_start = 0.0;
+  NewtonSettings newton{};  ///< full or modified (tangent kept from the start of the step)
+  int max_cutbacks = 4;     ///< halvings of a failing step before the run stops
+  int record_every = 1;     ///< report every k-th step to the observer (the last is always reported)
+};
+
+struct DynamicState {
+  double t = 0.0;
+  int step = 0;
+  int iterations = 0;
+  Eigen::VectorXd u, v, a;
+};
+
+struct DynamicResult {
+  std::vector<DynamicState> states;  ///< recorded states, the first is the initial state
+  bool completed = false;
+  std::string message;
+  long total_iterations = 0;
+  long steps = 0;
+};
+
+inline void validate(const TimeIntegrationSettings& s) {
+  require_positive("analysis.dt", s.dt);
+  require_finite("analysis.t_start", s.t_start);
+  require_finite("analysis.t_end", s.t_end);
+  if (!(s.t_end > s.t_start))
+    throw InputError("analysis.t_end", "must be greater than the start time " + detail::format_value(s.t_start) + ", got " +
+                                           detail::format_value(s.t_end));
+  if ((s.t_end - s.t_start) / s.dt > 1e9) throw InputError("analysis.dt", "more than 1e9 steps to reach t_end: increase dt");
+  if (s.scheme == TimeScheme::Newmark) {
+    require_positive("analysis.beta", s.beta);
+    require_positive("analysis.gamma", s.gamma);
+  } else if (!(s.rho_inf >= 0.0 && s.rho_inf <= 1.0)) {
+    throw InputError("analysis.rho_inf", "must be in [0, 1], got " + detail::format_value(s.rho_inf));
+  }
+  if (s.max_cutbacks < 0 || s.max_cutbacks > 30)
+    throw InputError("analysis.max_cutbacks", "must be in 0..30, got " + std::to_string(s.max_cutbacks));
+  if (s.record_every < 1) throw InputError("output.every", "must be >= 1, got " + std::to_string(s.record_every));
+}
+
+class TimeIntegrator {
+ public:
+  using Vector = Eigen::VectorXd;
+
+  TimeIntegrator(ResidualSystem& system, const TimeIntegrationSettings& settings)
+      : sys_(system),
+        s_(settings),
+        solver_(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU) {
+    validate(s_);
+    if (s_.scheme == TimeScheme::GeneralizedAlpha) {
+      const double r = s_.rho_inf;
+      am_ = (2 * r - 1) / (r + 1);
+      af_ = r / (r + 1);
+      gamma_ = 0.5 - am_ + af_;
+      beta_ = 0.25 * (1 - am_ + af_) * (1 - am_ + af_);
+    } else {
+      am_ = af_ = 0.0;
+      gamma_ = s_.gamma;
+      beta_ = s_.beta;
+    }
+    J_ = sys_.make_jacobian();
+  }
+
+  /// Consistent initial acceleration: M a0 = -R(t0, u0, v0, 0).
+  Vector initial_acceleration(const Vector& u0, const Vector& v0) {
+    const Vector zero = Vector::Zero(sys_.size());
+    Vector R(sys_.size());
+    sys_.evaluate(s_.t_start, u0, v0, zero, true, JacobianCoefficients{0.0, 0.0, 1.0}, &R, &J_);
+    LinearSolver mass_solver(sys_.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
+    if (!mass_solver.factorize(J_))
+      throw AnalysisError("the mass matrix is singular: every free DOF needs mass (rotational inertia or a point mass)");
+    Vector a0;
+    mass_solver.solve(-R, a0);
+    return a0;
+  }
+
+  /// Integrates from (u0, v0) to t_end. `observer` sees every recorded state.
+  DynamicResult run(const Vector& u0, const Vector& v0, const std::function<void(const DynamicState&)>& observer = {},
+                    const std::function<double(double)>& load_scale = {}) {
+    DynamicResult res;
+    DynamicState cur;
+    cur.t = s_.t_start;
+    cur.u = u0;
+    cur.v = v0;
+    cur.a = initial_acceleration(u0, v0);
+    record(res, cur, observer);
+    const double T = s_.t_end;
+    const long nominal_steps = std::lround((T - s_.t_start) / s_.dt);
+    long step = 0;
+    while (cur.t < T - 1e-12 * s_.dt) {
+      // Land exactly on the nominal grid t0 + k dt (no drift from repeated additions).
+      double target = s_.t_start + static_cast<double>(step + 1) * s_.dt;
+      if (step + 1 >= nominal_steps) target = T;
+      double h = target - cur.t;
+      int cut = 0;
+      DynamicState next;
+      std::string reason;
+      while (true) {
+        if (attempt(cur, h, next, reason, load_scale)) break;
+        if (cut >= s_.max_cutbacks) {
+          std::ostringstream os;
+          os.precision(10);
+          os << "time integration stopped at t = " << cur.t << " (step " << step + 1 << ", dt = " << h << "): " << reason;
+          if (s_.max_cutbacks > 0) os << " after " << cut << " step halvings";
+          os << "; " << res.steps << " steps computed, results up to t = " << cur.t << " kept";
+          res.message = os.str();
+          if (s_.record_every > 1 && res.states.back().t != cur.t) record(res, cur, observer);
+          return res;
+        }
+        ++cut;
+        h *= 0.5;
+      }
+      res.total_iterations += next.iterations;
+      ++res.steps;
+      const bool on_grid = std::abs(next.t - target) <= 1e-12 * s_.dt;
+      if (on_grid) {
+        ++step;
+        next.t = target;
+      }
+      next.step = step;
+      cur = std::move(next);
+      if (on_grid && (step % s_.record_every == 0 || cur.t >= T - 1e-12 * s_.dt)) record(res, cur, observer);
+    }
+    res.completed = true;
+    return res;
+  }
+
+  double alpha_m() const { return am_; }
+  double alpha_f() const { return af_; }
+  double beta() const { return beta_; }
+  double gamma() const { return gamma_; }
+
+ private:
+  static void record(DynamicResult& res, const DynamicState& st, const std::function<void(const DynamicState&)>& obs) {
+    res.states.push_back(st);
+    if (obs) obs(st);
+  }
+
+  bool attempt(const DynamicState& cur, double h, DynamicState& next, std::string& reason,
+               const std::function<double(double)>& load_scale) {
+    const int n = sys_.size();
+    const double b = beta_, g = gamma_, am = am_, af = af_;
+    const double t_alpha = cur.t + (1 - af) * h;
+    Vector du = Vector::Zero(n);
+    // Predictor du = dt v_n + dt^2/2 a_n would be another choice; du = 0 is the
+    // dissertation's (last equilibrium state as the first iterate).
+    ua_.resize(n);
+    va_.resize(n);
+    aa_.resize(n);
+    auto kinematics = [&](const Vector& d, Vector& a1, Vector& v1) {
+      a1 = (d - h * cur.v - h * h * (0.5 - b) * cur.a) / (b * h * h);
+      v1 = cur.v + h * ((1 - g) * cur.a + g * a1);
+    };
+    Vector a1(n), v1(n);
+    const JacobianCoefficients c{1 - af, (1 - af) * g / (b * h), (1 - am) / (b * h * h)};
+    auto evaluate = [&](const Vector& d, Vector* R, ResidualSystem::Matrix* Jm) {
+      kinematics(d, a1, v1);
+      ua_ = cur.u + (1 - af) * d;
+      va_ = (1 - af) * v1 + af * cur.v;
+      aa_ = (1 - am) * a1 + am * cur.a;
+      sys_.evaluate(t_alpha, ua_, va_, aa_, true, c, R, Jm);
+    };
+    double scale = load_scale ? load_scale(t_alpha) : 0.0;
+    if (!(scale > 0.0)) scale = 1.0;
+    const double un = cur.u.norm();
+    const NewtonReport rep =
+        newton_solve(evaluate, du, J_, solver_, s_.newton, scale, ws_, [&](const Vector& d) { return un + d.norm(); });
+    if (!rep.converged) {
+      reason = rep.reason;
+      return false;
+    }
+    kinematics(du, a1, v1);
+    next.t = cur.t + h;
+    next.u = cur.u + du;
+    next.v = v1;
+    next.a = a1;
+    next.iterations = rep.iterations;
+    if (!next.u.allFinite() || !next.v.allFinite() || !next.a.allFinite()) {
+      reason = "the state became NaN or Inf";
+      return false;
+    }
+    return true;
+  }
+
+  ResidualSystem& sys_;
+  TimeIntegrationSettings s_;
+  double am_ = 0, af_ = 0, gamma_ = 0.5, beta_ = 0.25;
+  LinearSolver solver_;
+  ResidualSystem::Matrix J_;
+  NewtonWorkspace ws_;
+  Vector ua_, va_, aa_;
+};
+
+}  // namespace slidebeam
