@@ -310,18 +310,32 @@ def generate_cpp(f_l, M_l, C_l, K_l):
     lines.append("  (void)L; (void)iL; (void)TH1; (void)TH2; (void)rhoI;")
     for k in range(6):
         lines.append("  (void)qd%d; (void)qdd%d;" % (k, k))
+    def emit(decl, name, e):
+        # Long sums are accumulated term by term: keeps AutoDiffScalar expression templates
+        # shallow (compile time / memory) and changes nothing numerically that matters.
+        terms = list(e.args) if e.is_Add and len(e.args) > 2 else [e]
+        out = ["  %s%s = %s;" % (decl, name, pr.doprint(terms[0]))]
+        for t in terms[1:]:
+            if t.could_extract_minus_sign():
+                out.append("  %s -= %s;" % (name, pr.doprint(-t)))
+            else:
+                out.append("  %s += %s;" % (name, pr.doprint(t)))
+        if len(terms) > 1 and decl:
+            out[0] = out[0].replace("const ", "", 1)
+        return out
+
     nops = 0
     for sym, e in reps:
         nops += sp.count_ops(e)
         if e.free_symbols <= dbl:
             dbl.add(sym)
-            lines.append("  const double %s = %s;" % (sym, pr.doprint(e)))
+            lines += emit("const double ", str(sym), e)
         else:
-            lines.append("  const Scalar %s = %s;" % (sym, pr.doprint(e)))
+            lines += emit("const Scalar ", str(sym), e)
     lines.append("  f.setZero(); M.setZero(); C.setZero(); K.setZero();")
     for (name, _), e in zip(nonzero, red):
         nops += sp.count_ops(e)
-        lines.append("  %s = %s;" % (name, pr.doprint(e)))
+        lines += emit("", name, e)
     lines.append("}")
     return "\n".join(lines) + "\n", len(reps), nops
 

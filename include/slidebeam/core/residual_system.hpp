@@ -34,6 +34,16 @@ class ResidualSystem {
   /// overwritten in place, pattern unchanged). `dynamic` adds inertia and damping.
   virtual void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
                         const JacobianCoefficients& coeffs, Vector* R, Matrix* J) = 0;
+  /// Called by every solver once a state has converged (a load increment or a time step),
+  /// before the next one starts. Path-dependent systems update their reference here
+  /// (updated Lagrangian: the last equilibrium configuration and its stresses; sliding
+  /// beams: the channel state). Stateless systems ignore it.
+  virtual void commit_state(double t, const Vector& u, const Vector& v, const Vector& a) {
+    (void)t;
+    (void)u;
+    (void)v;
+    (void)a;
+  }
 };
 
 }  // namespace slidebeam

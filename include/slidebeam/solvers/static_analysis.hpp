@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "slidebeam/core/cancellation.hpp"
 #include "slidebeam/core/error.hpp"
 #include "slidebeam/core/linear_solver.hpp"
 #include "slidebeam/core/residual_system.hpp"
@@ -35,6 +36,7 @@ struct StaticStep {
 struct StaticResult {
   std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state
   bool completed = false;
+  bool interrupted = false;       ///< stopped by a cancellation request (Ctrl-C)
   std::string message;            ///< why the analysis stopped early (empty if completed)
   int total_iterations() const {
     int n = 0;
@@ -81,6 +83,15 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
     double step = d_lambda;
     int cutbacks = 0;
     while (true) {
+      if (cancel_requested()) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "static analysis interrupted at load factor " << lambda << " (increment " << inc << " of " << settings.increments
+           << "); " << result.steps.size() - 1 << " converged states kept";
+        result.message = os.str();
+        result.interrupted = true;
+        return result;
+      }
       const double trial = (std::abs(target - lambda) <= std::abs(step) * (1 + 1e-12)) ? target : lambda + step;
       u_trial = u;
       auto evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd* R, ResidualSystem::Matrix* Jm) {
@@ -92,6 +103,7 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
       if (rep.converged) {
         u = u_trial;
         lambda = trial;
+        system.commit_state(lambda, u, zero, zero);
         StaticStep st;
         st.increment = inc;
         st.load_factor = lambda;

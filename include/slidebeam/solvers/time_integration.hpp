@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "slidebeam/core/cancellation.hpp"
 #include "slidebeam/core/error.hpp"
 #include "slidebeam/core/linear_solver.hpp"
 #include "slidebeam/core/residual_system.hpp"
@@ -51,6 +52,7 @@ struct DynamicState {
 struct DynamicResult {
   std::vector<DynamicState> states;  ///< recorded states, the first is the initial state
   bool completed = false;
+  bool interrupted = false;  ///< stopped by a cancellation request (Ctrl-C)
   std::string message;
   long total_iterations = 0;
   long steps = 0;
@@ -125,6 +127,16 @@ class TimeIntegrator {
     const long nominal_steps = std::lround((T - s_.t_start) / s_.dt);
     long step = 0;
     while (cur.t < T - 1e-12 * s_.dt) {
+      if (cancel_requested()) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "time integration interrupted at t = " << cur.t << "; " << res.steps << " steps computed, results up to t = " << cur.t
+           << " kept";
+        res.message = os.str();
+        res.interrupted = true;
+        if (res.states.back().t != cur.t) record(res, cur, observer);
+        return res;
+      }
       // Land exactly on the nominal grid t0 + k dt (no drift from repeated additions).
       double target = s_.t_start + static_cast<double>(step + 1) * s_.dt;
       if (step + 1 >= nominal_steps) target = T;
@@ -147,6 +159,7 @@ class TimeIntegrator {
         ++cut;
         h *= 0.5;
       }
+      sys_.commit_state(next.t, next.u, next.v, next.a);
       res.total_iterations += next.iterations;
       ++res.steps;
       const bool on_grid = std::abs(next.t - target) <= 1e-12 * s_.dt;
