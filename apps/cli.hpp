@@ -4,19 +4,69 @@
 // native executable and the Python console script, so both behave identically.
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input or usage; 3 the analysis stopped
-// early (the CSV holds every converged state).
+// early (the CSV holds every converged state); 130 interrupted by Ctrl-C (SIGINT) during
+// `run` (the CSV holds every converged state, as for 3).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "slidebeam/core/cancellation.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam_builtin_examples.hpp"
 
 namespace slidebeam::app {
 
-enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kAnalysisFailed = 3 };
+enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kAnalysisFailed = 3, kInterrupted = 130 };
+
+namespace detail {
+/// SIGINT handler: only sets the lock-free cancellation flag (async-signal-safe). The
+/// solvers poll it and stop cleanly at the next iteration, keeping every converged state.
+extern "C" inline void on_sigint(int) { request_cancel(); }
+}  // namespace detail
+
+/// Routes SIGINT to slidebeam::request_cancel() while alive and restores the previous
+/// disposition (e.g. Python's handler when the CLI runs as the console script) afterwards.
+/// The handler is one-shot (SA_RESETHAND): a second Ctrl-C, should the run not stop
+/// promptly, terminates the process the default way. If SIGINT was ignored when the
+/// guard was made (a background job), it stays ignored.
+class SigintGuard {
+ public:
+  SigintGuard() {
+    clear_cancel();
+#if defined(__unix__) || defined(__APPLE__)
+    struct sigaction sa {};
+    sa.sa_handler = &detail::on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    if (sigaction(SIGINT, nullptr, &old_) == 0 && old_.sa_handler != SIG_IGN) installed_ = sigaction(SIGINT, &sa, nullptr) == 0;
+#else
+    old_ = std::signal(SIGINT, &detail::on_sigint);
+    installed_ = old_ != SIG_ERR;
+    if (installed_ && old_ == SIG_IGN) std::signal(SIGINT, SIG_IGN), installed_ = false;
+#endif
+  }
+  ~SigintGuard() {
+#if defined(__unix__) || defined(__APPLE__)
+    if (installed_) sigaction(SIGINT, &old_, nullptr);
+#else
+    if (installed_) std::signal(SIGINT, old_);
+#endif
+    clear_cancel();
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+#if defined(__unix__) || defined(__APPLE__)
+  struct sigaction old_ {};
+#else
+  void (*old_)(int) = nullptr;
+#endif
+  bool installed_ = false;
+};
 
 inline const char* find_example(const std::string& name) {
   for (const auto& [n, text] : builtin_examples())
@@ -118,11 +168,19 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     if (csv_path.empty()) csv_path = stem + ".csv";
     io::CsvWriter csv(csv_path);
     if (!quiet && !c.title.empty()) out << c.title << "\n";
-    const io::RunOutcome r = io::run_case(
-        c, [&](const std::vector<std::string>& cols) { csv.header(cols); }, [&](const std::vector<double>& row) { csv.row(row); });
+    io::RunOutcome r;
+    {
+      const SigintGuard sigint;  // Ctrl-C stops the run cleanly; the CSV keeps every converged row
+      r = io::run_case(
+          c, [&](const std::vector<std::string>& cols) { csv.header(cols); }, [&](const std::vector<double>& row) { csv.row(row); });
+    }
     if (!quiet) {
       print_table(out, r.table);
       out << r.table.rows.size() << " states written to " << csv_path << "\n";
+    }
+    if (r.interrupted) {
+      err << "slidebeam: " << r.message << "\n";
+      return kInterrupted;
     }
     if (!r.completed) {
       err << "slidebeam: " << r.message << "\n";

@@ -8,6 +8,7 @@
 //     from the spec kinematics with a second-order jet type; plus values printed by the sympy script
 //  6. Lagrange structure: d/dt (1/2 qd^T M qd) == qd^T f along a trajectory (finite differences)
 //  7. exact (a) mass == conventional (b) mass in rigid-body configurations, differs when deformed
+//  8. velocity terms are quadratic: C qd = 2 (f - M qdd); no velocity -> f = M qdd, C = 0
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -460,5 +461,22 @@ TEST_CASE("corotational_beam2d_inertia: exact mass vs conventional Q^T F2 Q", "[
     const auto ra2 = eval(s, BeamMassModel::Corotational);
     const auto rb2 = eval(s, BeamMassModel::Conventional);
     CHECK(rel_err(ra2.M, rb2.M) > 1e-4);
+  }
+}
+
+TEST_CASE("corotational_beam2d_inertia: velocity terms are quadratic, C qd = 2 h", "[elements][inertia]") {
+  // f = M qdd + h(q, qd) with h quadratic in qd, so the exact tangent satisfies C qd = 2 h
+  // (a secant "c_eq" with c_eq qd = h, as in (2.2.37), is half of it along qd).
+  std::mt19937 gen(31);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = random_state(gen, trial % 2 == 0);
+    const auto r = eval(s, BeamMassModel::Corotational);
+    const Vec6 h = r.force - r.M * s.qdd;
+    CHECK(rel_err(r.C * s.qd, 2.0 * h) < 1e-12);
+    State s0 = s;
+    s0.qd.setZero();
+    const auto r0 = eval(s0, BeamMassModel::Corotational);
+    CHECK(rel_err(r0.force, r0.M * s.qdd) < 1e-13);  // no velocity -> no gyroscopic force
+    CHECK(r0.C.cwiseAbs().maxCoeff() < 1e-13);
   }
 }

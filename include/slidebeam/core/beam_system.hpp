@@ -1,15 +1,18 @@
 #pragma once
-// BeamSystem2D: a planar model compiled into the residual form. Owns the DOF map, the
-// element kernels, the cached-pattern assembler and the reference load vector.
+// BeamSystem2D: a planar model compiled into the residual form (DESIGN.md). Owns the DOF
+// map, one element group per kernel type (co-rotational beams, point masses, springs),
+// the cached-pattern assembler shared by all groups, and the load vectors.
 #include <Eigen/Core>
 #include <array>
 #include <vector>
 
 #include "slidebeam/core/dof_map.hpp"
+#include "slidebeam/core/element_group.hpp"
 #include "slidebeam/core/model.hpp"
 #include "slidebeam/core/residual_system.hpp"
 #include "slidebeam/core/sparse_assembler.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
+#include "slidebeam/elements/point_mass.hpp"
 
 namespace slidebeam {
 
@@ -21,34 +24,55 @@ class BeamSystem2D : public ResidualSystem {
     for (const auto& s : model_.supports()) dofs_.fix(s[0], s[1]);
     if (dofs_.num_free() == 0) throw InputError("supports", "every DOF is fixed: nothing to solve");
 
-    std::vector<std::vector<int>> element_equations;
     const auto& X = model_.nodes();
     for (const auto& b : model_.beams()) {
-      beams_.emplace_back(X[b.node1], X[b.node2], b.section, b.measure);
       std::array<int, 6> g{};
       for (int d = 0; d < 3; ++d) {
         g[d] = dofs_.index(b.node1, d);
         g[3 + d] = dofs_.index(b.node2, d);
       }
-      beam_dofs_.push_back(g);
-      std::vector<int> eq(6);
-      for (int i = 0; i < 6; ++i) eq[i] = dofs_.equation(g[i]);
-      element_equations.push_back(eq);
+      beams_.add(CorotationalBeam2D(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia()), g);
     }
-    assembler_ = SparseAssembler(dofs_.num_free(), element_equations);
-    full_u_ = Vector::Zero(dofs_.num_total());
-    full_v_ = Vector::Zero(dofs_.num_total());
-    full_a_ = Vector::Zero(dofs_.num_total());
-    full_R_ = Vector::Zero(dofs_.num_total());
+    for (const auto& m : model_.point_masses())
+      masses_.add(PointMass2D(m.mass, m.rotary_inertia), {dofs_.index(m.node, 0), dofs_.index(m.node, 1), dofs_.index(m.node, 2)});
+    for (const auto& s : model_.springs()) springs_.add(GroundSpring(s.stiffness, s.damping), {dofs_.index(s.node, s.dof)});
+
+    std::vector<std::vector<int>> eqs;
+    auto eq = [&](int g) { return dofs_.equation(g); };
+    beams_.set_first_index(0);
+    beams_.append_equations(eqs, eq);
+    masses_.set_first_index(static_cast<int>(eqs.size()));
+    masses_.append_equations(eqs, eq);
+    springs_.set_first_index(static_cast<int>(eqs.size()));
+    springs_.append_equations(eqs, eq);
+    assembler_ = SparseAssembler(dofs_.num_free(), eqs);
+
+    // Gravity as lumped nodal dead loads: half of each element's weight at each end.
+    gravity_nodal_ = Eigen::VectorXd::Zero(dofs_.num_total());
+    const Eigen::Vector2d g = model_.gravity();
+    for (const auto& b : model_.beams()) {
+      const double w = 0.5 * b.section.rho * b.section.A * (X[b.node2] - X[b.node1]).norm();
+      for (int n : {b.node1, b.node2})
+        for (int d = 0; d < 2; ++d) gravity_nodal_[dofs_.index(n, d)] += w * g[d];
+    }
+    for (const auto& m : model_.point_masses())
+      for (int d = 0; d < 2; ++d) gravity_nodal_[dofs_.index(m.node, d)] += m.mass * g[d];
+
+    const int nt = dofs_.num_total();
+    full_u_ = Vector::Zero(nt);
+    full_v_ = Vector::Zero(nt);
+    full_a_ = Vector::Zero(nt);
+    full_R_ = Vector::Zero(nt);
   }
 
   int size() const override { return dofs_.num_free(); }
-  bool symmetric() const override { return true; }  // conservative statics: dead loads
+  bool symmetric() const override { return true; }  // conservative: dead loads, hyperelastic beams
+  bool symmetric_dynamic() const override { return model_.mass_model() == BeamMassModel::Lumped; }
   Matrix make_jacobian() const override { return assembler_.make_matrix(); }
 
   const DofMap& dofs() const noexcept { return dofs_; }
   const Model2D& model() const noexcept { return model_; }
-  const std::vector<CorotationalBeam2D>& beams() const noexcept { return beams_; }
+  const std::vector<CorotationalBeam2D>& beams() const noexcept { return beams_.elements(); }
 
   /// Full-length vector (all nodes x 3) from a free-DOF vector; prescribed DOFs are zero.
   Vector expand(const Vector& free) const {
@@ -59,57 +83,84 @@ class BeamSystem2D : public ResidualSystem {
 
   /// External load vector on the free equations at time / load factor t.
   void external_load(double t, Vector& F) const {
-    F.setZero(size());
-    for (const auto& l : model_.loads()) {
-      const int eq = dofs_.equation(dofs_.index(l.node, l.dof));
-      if (eq < 0) continue;  // a load on a support is taken by the reaction
-      F[eq] += l.value * (l.scale ? l.scale(t) : t);
-    }
+    full_F_.setZero(dofs_.num_total());
+    add_external(t, full_F_);
+    F.resize(size());
+    for (int eq = 0; eq < size(); ++eq) F[eq] = full_F_[dofs_.global_of_equation(eq)];
   }
 
-  /// Total strain energy at the free-DOF state u.
+  /// Total strain energy (beams and springs) at the free-DOF state u.
   double strain_energy(const Vector& u) {
     scatter_free(u, full_u_);
     double U = 0.0;
-    for (std::size_t e = 0; e < beams_.size(); ++e) U += beams_[e].strain_energy(gather(beam_dofs_[e], full_u_));
+    const auto& g = beams_.dofs();
+    for (std::size_t e = 0; e < beams_.size(); ++e) U += beams_.elements()[e].strain_energy(gather6(g[e], full_u_));
+    for (std::size_t e = 0; e < springs_.size(); ++e) U += springs_.elements()[e].strain_energy(full_u_[springs_.dofs()[e][0]]);
     return U;
   }
 
-  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
-                const JacobianCoefficients& coeffs, Vector* R, Matrix* J) override {
-    (void)v;
-    (void)a;
-    (void)dynamic;
+  /// Total kinetic energy at the free-DOF state (u, v).
+  double kinetic_energy(const Vector& u, const Vector& v) {
     scatter_free(u, full_u_);
-    if (J) SparseAssembler::set_zero(*J);
-    if (R) full_R_.setZero();
-    ElementInput<double, 6> in;
-    in.t = t;
-    in.request.K = J != nullptr;
-    ElementOutput<double, 6> out;
-    for (std::size_t e = 0; e < beams_.size(); ++e) {
-      const auto& g = beam_dofs_[e];
-      in.u = gather(g, full_u_);
-      beams_[e].evaluate(in, out);
-      if (R)
-        for (int i = 0; i < 6; ++i) full_R_[g[i]] += out.residual[i];
-      if (J) {
-        out.K *= coeffs.K;
-        assembler_.scatter(static_cast<int>(e), out.K, *J);
-      }
+    scatter_free(v, full_v_);
+    double T = 0.0;
+    const auto& g = beams_.dofs();
+    for (std::size_t e = 0; e < beams_.size(); ++e)
+      T += beams_.elements()[e].kinetic_energy(gather6(g[e], full_u_), gather6(g[e], full_v_));
+    for (std::size_t e = 0; e < masses_.size(); ++e) {
+      const auto& d = masses_.dofs()[e];
+      T += masses_.elements()[e].kinetic_energy(Eigen::Vector3d(full_v_[d[0]], full_v_[d[1]], full_v_[d[2]]));
     }
+    return T;
+  }
+
+  /// Power dissipated by the viscous dampers at velocity v.
+  double damping_power(const Vector& v) {
+    scatter_free(v, full_v_);
+    double P = 0.0;
+    for (std::size_t e = 0; e < springs_.size(); ++e) {
+      const double ve = full_v_[springs_.dofs()[e][0]];
+      P += springs_.elements()[e].damping() * ve * ve;
+    }
+    return P;
+  }
+
+  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& coeffs,
+                Vector* R, Matrix* J) override {
+    scatter_free(u, full_u_);
+    if (dynamic) {
+      scatter_free(v, full_v_);
+      scatter_free(a, full_a_);
+    }
+    if (J) SparseAssembler::set_zero(*J);
+    Vector* fullR = nullptr;
     if (R) {
+      full_R_.setZero();
+      fullR = &full_R_;
+    }
+    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    if (R) {
+      full_F_.setZero(dofs_.num_total());
+      add_external(t, full_F_);
       R->resize(size());
-      for (int eq = 0; eq < size(); ++eq) (*R)[eq] = full_R_[dofs_.global_of_equation(eq)];
-      for (const auto& l : model_.loads()) {
-        const int eq = dofs_.equation(dofs_.index(l.node, l.dof));
-        if (eq >= 0) (*R)[eq] -= l.value * (l.scale ? l.scale(t) : t);
+      for (int eq = 0; eq < size(); ++eq) {
+        const int gidx = dofs_.global_of_equation(eq);
+        (*R)[eq] = full_R_[gidx] - full_F_[gidx];
       }
     }
   }
 
  private:
-  static Eigen::Matrix<double, 6, 1> gather(const std::array<int, 6>& g, const Vector& full) {
+  void add_external(double t, Vector& full) const {
+    for (const auto& l : model_.loads()) full[dofs_.index(l.node, l.dof)] += l.value * (l.scale ? l.scale(t) : t);
+    if (model_.gravity().squaredNorm() > 0.0) {
+      const double s = model_.gravity_scale() ? model_.gravity_scale()(t) : 1.0;
+      full.noalias() += s * gravity_nodal_;
+    }
+  }
+  static Eigen::Matrix<double, 6, 1> gather6(const std::array<int, 6>& g, const Vector& full) {
     Eigen::Matrix<double, 6, 1> x;
     for (int i = 0; i < 6; ++i) x[i] = full[g[i]];
     return x;
@@ -121,10 +172,13 @@ class BeamSystem2D : public ResidualSystem {
 
   Model2D model_;
   DofMap dofs_;
-  std::vector<CorotationalBeam2D> beams_;
-  std::vector<std::array<int, 6>> beam_dofs_;
+  ElementGroup<CorotationalBeam2D> beams_;
+  ElementGroup<PointMass2D> masses_;
+  ElementGroup<GroundSpring> springs_;
   SparseAssembler assembler_;
+  Vector gravity_nodal_;
   Vector full_u_, full_v_, full_a_, full_R_;
+  mutable Vector full_F_;
 };
 
 }  // namespace slidebeam

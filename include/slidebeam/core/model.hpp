@@ -31,6 +31,16 @@ struct BeamElementSpec {
   StrainMeasure measure = StrainMeasure::GreenLagrange;
 };
 
+struct PointMassSpec {
+  int node = 0;
+  double mass = 0.0, rotary_inertia = 0.0;
+};
+
+struct SpringSpec {
+  int node = 0, dof = 0;
+  double stiffness = 0.0, damping = 0.0;
+};
+
 struct NodalLoad {
   int node = 0;
   int dof = 0;          ///< U1, U2 (force) or THETA (moment)
@@ -94,18 +104,56 @@ class Model2D {
     loads_.push_back({node, dof, value, std::move(scale)});
   }
 
+  /// A point mass (and rotary inertia) at a node.
+  void add_point_mass(int node, double mass, double rotary_inertia = 0.0) {
+    check_node("point_mass.node", node);
+    require_non_negative("point_mass.mass", mass);
+    require_non_negative("point_mass.rotary_inertia", rotary_inertia);
+    masses_.push_back({node, mass, rotary_inertia});
+  }
+  /// A linear spring (stiffness) and viscous damper (damping) from a DOF to ground.
+  void add_spring(int node, int dof, double stiffness, double damping = 0.0) {
+    check_node("spring.node", node);
+    if (dof < 0 || dof > 2) throw InputError("spring.dof", "must be u1, u2 or theta (0..2), got " + std::to_string(dof));
+    require_non_negative("spring.stiffness", stiffness);
+    require_non_negative("spring.damping", damping);
+    springs_.push_back({node, dof, stiffness, damping});
+  }
+  /// Beam inertia model (section 2.2.2): the exact co-rotational inertia with all dQ/dt
+  /// terms (default), the conventional transformed consistent mass, or a lumped mass.
+  void set_mass_model(BeamMassModel m, bool rotary_inertia = false) {
+    mass_model_ = m;
+    rotary_inertia_ = rotary_inertia;
+  }
+  BeamMassModel mass_model() const noexcept { return mass_model_; }
+  bool rotary_inertia() const noexcept { return rotary_inertia_; }
+  /// Uniform gravity (acceleration vector) acting on beam and point masses, applied as
+  /// lumped nodal dead loads (rho A g l / 2 per element end), scaled like any load by
+  /// `scale` (empty: constant 1).
+  void set_gravity(const Eigen::Vector2d& g, TimeFunction scale = {}) {
+    require_finite("gravity.x", g.x());
+    require_finite("gravity.y", g.y());
+    gravity_ = g;
+    gravity_scale_ = std::move(scale);
+  }
+  const Eigen::Vector2d& gravity() const noexcept { return gravity_; }
+  const TimeFunction& gravity_scale() const noexcept { return gravity_scale_; }
+
   int num_nodes() const noexcept { return static_cast<int>(nodes_.size()); }
   const std::vector<Eigen::Vector2d>& nodes() const noexcept { return nodes_; }
   const std::vector<BeamElementSpec>& beams() const noexcept { return beams_; }
   const std::vector<std::array<int, 2>>& supports() const noexcept { return supports_; }
   const std::vector<NodalLoad>& loads() const noexcept { return loads_; }
+  const std::vector<PointMassSpec>& point_masses() const noexcept { return masses_; }
+  const std::vector<SpringSpec>& springs() const noexcept { return springs_; }
 
   /// Checks that the model can be analysed (elements exist, no free rigid-body mode left
   /// unsupported is the user's responsibility: a singular tangent is reported at run time).
   void validate() const {
     if (nodes_.empty()) throw InputError("nodes", "the model has no nodes");
-    if (beams_.empty()) throw InputError("elements", "the model has no elements");
-    if (supports_.empty()) throw InputError("supports", "the model has no supports (rigid-body motion is free)");
+    if (beams_.empty() && masses_.empty() && springs_.empty()) throw InputError("elements", "the model has no elements");
+    if (supports_.empty() && springs_.empty())
+      throw InputError("supports", "the model has no supports (rigid-body motion is free)");
   }
 
  private:
@@ -119,6 +167,12 @@ class Model2D {
   std::vector<BeamElementSpec> beams_;
   std::vector<std::array<int, 2>> supports_;
   std::vector<NodalLoad> loads_;
+  std::vector<PointMassSpec> masses_;
+  std::vector<SpringSpec> springs_;
+  BeamMassModel mass_model_ = BeamMassModel::Corotational;
+  bool rotary_inertia_ = false;
+  Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();
+  TimeFunction gravity_scale_;
 };
 
 }  // namespace slidebeam

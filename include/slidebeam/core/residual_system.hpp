@@ -26,8 +26,11 @@ class ResidualSystem {
 
   /// Number of free equations.
   virtual int size() const = 0;
-  /// True when every Jacobian this system returns is symmetric (selects LDL^T).
+  /// True when the static Jacobian (dynamic = false) is symmetric (selects LDL^T).
   virtual bool symmetric() const = 0;
+  /// True when the dynamic Jacobian cK K + cC C + cM M is symmetric too (gyroscopic and
+  /// rotating-frame inertia terms make it unsymmetric).
+  virtual bool symmetric_dynamic() const { return symmetric(); }
   /// A zero matrix with the system's fixed pattern.
   virtual Matrix make_jacobian() const = 0;
   /// Residual (when R != nullptr) and combined Jacobian (when J != nullptr, values

@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "slidebeam/elements/beam_section.hpp"
+#include "slidebeam/elements/corotational_beam2d_inertia.hpp"
 #include "slidebeam/elements/element.hpp"
 
 namespace slidebeam {
@@ -52,8 +53,9 @@ class CorotationalBeam2D {
   using Mat = Eigen::Matrix<S, 6, 6>;
 
   CorotationalBeam2D(const Eigen::Vector2d& X1, const Eigen::Vector2d& X2, const BeamSection2D& section,
-                     StrainMeasure measure = StrainMeasure::GreenLagrange)
-      : x21_(X2 - X1), section_(section), measure_(measure) {
+                     StrainMeasure measure = StrainMeasure::GreenLagrange,
+                     BeamMassModel mass_model = BeamMassModel::Corotational, bool rotary_inertia = false)
+      : x21_(X2 - X1), section_(section), measure_(measure), mass_model_(mass_model), rotary_inertia_(rotary_inertia) {
     lo_ = x21_.norm();
     require_positive("element length", lo_);
     phi0_ = std::atan2(x21_.y(), x21_.x());
@@ -166,16 +168,43 @@ class CorotationalBeam2D {
     return U;
   }
 
-  /// Residual-form kernel (static part): R_e = f_int, K = dR/du.
+  BeamMassModel mass_model() const noexcept { return mass_model_; }
+
+  /// Residual-form kernel: R_e = f_int(u) (+ f_inertia(u, v, a) when in.request.inertia),
+  /// K = dR/du, C = dR/dv, M = dR/da (section 2.2.2, (2.2.35)-(2.2.41)).
   template <class S>
   void evaluate(const ElementInput<S, 6>& in, ElementOutput<S, 6>& out) const {
     internal_force(in.u, out.residual, in.request.K ? &out.K : nullptr);
+    if (in.request.inertia && section_.rho > 0.0) {
+      BeamInertiaResult<S> inertia;
+      const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
+      corotational_beam2d_inertia<S>(x21_, rhoA, rhoI, mass_model_, in.u, in.v, in.a, inertia);
+      out.residual += inertia.force;
+      if (in.request.K) out.K += inertia.K;
+      if (in.request.C) out.C = inertia.C;
+      if (in.request.M) out.M = inertia.M;
+    } else {
+      if (in.request.C) out.C.setZero();
+      if (in.request.M) out.M.setZero();
+    }
+  }
+
+  /// Kinetic energy of the element at (u, v) for its mass model: 1/2 v^T M(u) v (the
+  /// kinetic co-energy (2.2.11) is quadratic in the velocities).
+  double kinetic_energy(const Vec<double>& u, const Vec<double>& v) const {
+    if (section_.rho <= 0.0) return 0.0;
+    BeamInertiaResult<double> inertia;
+    const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
+    corotational_beam2d_inertia<double>(x21_, rhoA, rhoI, mass_model_, u, v, Vec<double>::Zero(), inertia);
+    return 0.5 * v.dot(inertia.M * v);
   }
 
  private:
   Eigen::Vector2d x21_;
   BeamSection2D section_;
   StrainMeasure measure_;
+  BeamMassModel mass_model_ = BeamMassModel::Corotational;
+  bool rotary_inertia_ = false;
   double lo_ = 0.0;
   double phi0_ = 0.0;
 };

@@ -13,7 +13,8 @@ namespace slidebeam::io {
 struct RunOutcome {
   ResultTable table;
   bool completed = false;
-  std::string message;  ///< why the run stopped early
+  bool interrupted = false;  ///< stopped by a cancellation request (Ctrl-C); `table` holds the converged states
+  std::string message;       ///< why the run stopped early
 };
 
 inline std::vector<std::string> result_columns(const CaseSpec& c) {
@@ -46,6 +47,7 @@ inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std
   };
   const StaticResult res = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
   out.completed = res.completed;
+  out.interrupted = res.interrupted;
   out.message = res.message;
   return out;
 }

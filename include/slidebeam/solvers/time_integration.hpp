@@ -84,7 +84,7 @@ class TimeIntegrator {
   TimeIntegrator(ResidualSystem& system, const TimeIntegrationSettings& settings)
       : sys_(system),
         s_(settings),
-        solver_(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU) {
+        solver_(system.symmetric_dynamic() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU) {
     validate(s_);
     if (s_.scheme == TimeScheme::GeneralizedAlpha) {
       const double r = s_.rho_inf;
@@ -105,7 +105,7 @@ class TimeIntegrator {
     const Vector zero = Vector::Zero(sys_.size());
     Vector R(sys_.size());
     sys_.evaluate(s_.t_start, u0, v0, zero, true, JacobianCoefficients{0.0, 0.0, 1.0}, &R, &J_);
-    LinearSolver mass_solver(sys_.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
+    LinearSolver mass_solver(sys_.symmetric_dynamic() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
     if (!mass_solver.factorize(J_))
       throw AnalysisError("the mass matrix is singular: every free DOF needs mass (rotational inertia or a point mass)");
     Vector a0;

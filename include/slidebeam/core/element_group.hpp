@@ -1,0 +1,81 @@
+#pragma once
+// A homogeneous group of elements of one kernel type E (E::num_dofs DOFs each) with
+// their global DOF indices: gathers the element slices of t, u, v, a, calls the templated
+// kernel with fixed-size types, and scatters the residual and the combined Jacobian
+// cK K + cC C + cM M through the cached assembler positions. One group per element type
+// keeps the hot loop free of virtual calls and allocation.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/elements/element.hpp"
+
+namespace slidebeam {
+
+template <class E>
+class ElementGroup {
+ public:
+  static constexpr int N = E::num_dofs;
+  using Dofs = std::array<int, N>;
+
+  void add(const E& element, const Dofs& dofs) {
+    elements_.push_back(element);
+    dofs_.push_back(dofs);
+  }
+  std::size_t size() const noexcept { return elements_.size(); }
+  const std::vector<E>& elements() const noexcept { return elements_; }
+  std::vector<E>& elements() noexcept { return elements_; }
+  const std::vector<Dofs>& dofs() const noexcept { return dofs_; }
+
+  /// Equation numbers of each element (for the assembler), via `equation(global)`.
+  template <class EquationOf>
+  void append_equations(std::vector<std::vector<int>>& out, EquationOf&& equation) const {
+    for (const auto& g : dofs_) {
+      std::vector<int> eq(N);
+      for (int i = 0; i < N; ++i) eq[i] = equation(g[i]);
+      out.push_back(eq);
+    }
+  }
+  void set_first_index(int first) noexcept { first_ = first; }
+
+  /// Adds the group's residual into `full_R` (full-length) and its Jacobian into `J`.
+  void assemble(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a, bool dynamic,
+                const JacobianCoefficients& c, Eigen::VectorXd* full_R, ResidualSystem::Matrix* J,
+                const SparseAssembler& assembler) const {
+    ElementInput<double, N> in;
+    in.t = t;
+    in.request.K = J && c.K != 0.0;
+    in.request.C = J && dynamic && c.C != 0.0;
+    in.request.M = J && dynamic && c.M != 0.0;
+    in.request.inertia = dynamic;
+    ElementOutput<double, N> out;
+    Eigen::Matrix<double, N, N> Je;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      const Dofs& g = dofs_[e];
+      for (int i = 0; i < N; ++i) {
+        in.u[i] = u[g[i]];
+        in.v[i] = v[g[i]];
+        in.a[i] = a[g[i]];
+      }
+      elements_[e].evaluate(in, out);
+      if (full_R)
+        for (int i = 0; i < N; ++i) (*full_R)[g[i]] += out.residual[i];
+      if (J) {
+        Je.setZero();
+        if (in.request.K) Je.noalias() += c.K * out.K;
+        if (in.request.C) Je.noalias() += c.C * out.C;
+        if (in.request.M) Je.noalias() += c.M * out.M;
+        assembler.scatter(first_ + static_cast<int>(e), Je, *J);
+      }
+    }
+  }
+
+ private:
+  std::vector<E> elements_;
+  std::vector<Dofs> dofs_;
+  int first_ = 0;
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,220 @@
+#pragma once
+// Prescribed axial motion L(t) of a sliding beam (length outside the channel) with its
+// derivatives V = dL/dt, dV/dt and d2V/dt2. Shared by the Galerkin modal models
+// (chapter 4) and the variable-domain finite elements (chapter 5); it knows nothing
+// of either. Laws of the dissertation:
+//   quadratic    (4.1.32)/(6.1.2): L = L0 + V0 t + a0 t^2 / 2
+//   repositional (4.1.33)/(6.1.3): L = L0 + (c0/t0) [t - t0/(2 pi) sin(2 pi t / t0)]
+//   perturbed    (4.1.34)/(6.1.4): L = L0 (1 + eps sin(omega_hat t)) + V0 t
+//   parabolic    (6.1.5):          L = alpha sqrt(t)  (V infinite at t = 0: rejected there)
+//   periodic     (6.5.1):          L = L0 (1 - a cos(omega t))
+//   user-defined: L, V, dV/dt as std::function (d2V/dt2 by central differences of dV/dt
+//                 unless given).
+// The perturbed law's omega_hat is a constant here; the dissertation's "11 omega_1" is
+// the caller's choice of constant (e.g. 11 beta_1^2 sqrt(EI / (rho A L0^4))).
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "slidebeam/core/error.hpp"
+
+namespace slidebeam {
+
+/// Axial state at one instant: length, velocity and its first two time derivatives.
+struct AxialState {
+  double L = 0.0;    ///< free length outside the channel [m]
+  double V = 0.0;    ///< dL/dt [m/s]
+  double dV = 0.0;   ///< dV/dt [m/s^2]
+  double d2V = 0.0;  ///< d2V/dt2 [m/s^3]
+};
+
+class AxialMotion {
+ public:
+  enum class Kind { Quadratic, Repositional, Perturbed, Parabolic, Periodic, User };
+  using Function = std::function<double(double)>;
+
+  /// (4.1.32)/(6.1.2): L = L0 + V0 t + a0 t^2 / 2.
+  static AxialMotion quadratic(double L0, double V0, double a0 = 0.0) {
+    require_positive("axial_motion.L0", L0);
+    require_finite("axial_motion.V0", V0);
+    require_finite("axial_motion.a0", a0);
+    AxialMotion m(Kind::Quadratic);
+    m.p_[0] = L0, m.p_[1] = V0, m.p_[2] = a0;
+    return m;
+  }
+  /// (4.1.33)/(6.1.3): L = L0 + (c0/t0) [t - t0/(2 pi) sin(2 pi t/t0)]; c0 < 0 retracts.
+  static AxialMotion repositional(double L0, double c0, double t0) {
+    require_positive("axial_motion.L0", L0);
+    require_finite("axial_motion.c0", c0);
+    require_positive("axial_motion.t0", t0);
+    AxialMotion m(Kind::Repositional);
+    m.p_[0] = L0, m.p_[1] = c0, m.p_[2] = t0;
+    return m;
+  }
+  /// (4.1.34)/(6.1.4): L = L0 (1 + eps sin(omega_hat t)) + V0 t.
+  static AxialMotion perturbed(double L0, double eps, double omega_hat, double V0) {
+    require_positive("axial_motion.L0", L0);
+    require_finite("axial_motion.eps", eps);
+    require_non_negative("axial_motion.omega_hat", omega_hat);
+    require_finite("axial_motion.V0", V0);
+    AxialMotion m(Kind::Perturbed);
+    m.p_[0] = L0, m.p_[1] = eps, m.p_[2] = omega_hat, m.p_[3] = V0;
+    return m;
+  }
+  /// (6.1.5): L = alpha sqrt(t), the similarity solution of Tabarrok et al. (1974).
+  /// V = alpha / (2 sqrt t) is infinite at t = 0: evaluating at t <= 0 throws; start the
+  /// analysis at some t_start > 0 (L(t_start) = alpha sqrt(t_start)).
+  static AxialMotion parabolic(double alpha) {
+    require_positive("axial_motion.alpha", alpha);
+    AxialMotion m(Kind::Parabolic);
+    m.p_[0] = alpha;
+    return m;
+  }
+  /// (6.5.1): L = L0 (1 - a cos(omega t)), |a| < 1.
+  static AxialMotion periodic(double L0, double a, double omega) {
+    require_positive("axial_motion.L0", L0);
+    require_finite("axial_motion.a", a);
+    if (!(std::abs(a) < 1.0))
+      throw InputError("axial_motion.a", "must satisfy |a| < 1 (L would reach zero), got " + detail::format_value(a));
+    require_non_negative("axial_motion.omega", omega);
+    AxialMotion m(Kind::Periodic);
+    m.p_[0] = L0, m.p_[1] = a, m.p_[2] = omega;
+    return m;
+  }
+  /// A user law with its derivatives; d2V (optional) defaults to central differences of dV.
+  static AxialMotion user(Function L, Function V, Function dV, Function d2V = {}) {
+    if (!L) throw InputError("axial_motion.L", "the user-defined length function is empty");
+    if (!V) throw InputError("axial_motion.V", "the user-defined velocity function is empty");
+    if (!dV) throw InputError("axial_motion.dV", "the user-defined acceleration function is empty");
+    AxialMotion m(Kind::User);
+    m.L_ = std::move(L), m.V_ = std::move(V), m.dV_ = std::move(dV), m.d2V_ = std::move(d2V);
+    return m;
+  }
+  /// Constant length (V = 0): the fixed beam.
+  static AxialMotion constant(double L0) { return quadratic(L0, 0.0, 0.0); }
+
+  Kind kind() const noexcept { return kind_; }
+
+  /// L, V, dV/dt, d2V/dt2 at time t [s].
+  AxialState at(double t) const {
+    AxialState s;
+    constexpr double two_pi = 6.283185307179586476925286766559;
+    switch (kind_) {
+      case Kind::Quadratic:
+        s.L = p_[0] + p_[1] * t + 0.5 * p_[2] * t * t;
+        s.V = p_[1] + p_[2] * t;
+        s.dV = p_[2];
+        s.d2V = 0.0;
+        break;
+      case Kind::Repositional: {
+        const double c0 = p_[1], t0 = p_[2], w = two_pi / t0, r = c0 / t0;
+        s.L = p_[0] + r * (t - std::sin(w * t) / w);
+        s.V = r * (1.0 - std::cos(w * t));
+        s.dV = r * w * std::sin(w * t);
+        s.d2V = r * w * w * std::cos(w * t);
+        break;
+      }
+      case Kind::Perturbed: {
+        const double L0 = p_[0], e = p_[1], w = p_[2];
+        s.L = L0 * (1.0 + e * std::sin(w * t)) + p_[3] * t;
+        s.V = L0 * e * w * std::cos(w * t) + p_[3];
+        s.dV = -L0 * e * w * w * std::sin(w * t);
+        s.d2V = -L0 * e * w * w * w * std::cos(w * t);
+        break;
+      }
+      case Kind::Parabolic: {
+        if (!(t > 0.0))
+          throw InputError("axial_motion.t", "the parabolic law L = alpha sqrt(t) (6.1.5) has an infinite velocity at t = 0; "
+                                             "evaluate it only for t > 0 (start the analysis at t_start > 0), got t = " +
+                                                 detail::format_value(t));
+        const double a = p_[0], r = std::sqrt(t);
+        s.L = a * r;
+        s.V = 0.5 * a / r;
+        s.dV = -0.25 * a / (r * t);
+        s.d2V = 0.375 * a / (r * t * t);
+        break;
+      }
+      case Kind::Periodic: {
+        const double L0 = p_[0], a = p_[1], w = p_[2];
+        s.L = L0 * (1.0 - a * std::cos(w * t));
+        s.V = L0 * a * w * std::sin(w * t);
+        s.dV = L0 * a * w * w * std::cos(w * t);
+        s.d2V = -L0 * a * w * w * w * std::sin(w * t);
+        break;
+      }
+      case Kind::User: {
+        s.L = L_(t);
+        s.V = V_(t);
+        s.dV = dV_(t);
+        if (d2V_) {
+          s.d2V = d2V_(t);
+        } else {
+          const double h = 1e-5 * std::max(1.0, std::abs(t));
+          s.d2V = (dV_(t + h) - dV_(t - h)) / (2 * h);
+        }
+        break;
+      }
+    }
+    return s;
+  }
+  double L(double t) const { return at(t).L; }
+  double V(double t) const { return at(t).V; }
+  double dV(double t) const { return at(t).dV; }
+
+  /// Throws InputError naming the first time in [t0, t1] at which L(t) leaves
+  /// [L_min, L_max] (or is not finite). The span is sampled densely (at least 4096
+  /// samples and 64 per period of the oscillating laws) and the crossing is located by
+  /// bisection to 1e-9 of the span.
+  void check_bounds(double t0, double t1, double L_min, double L_max) const {
+    require_finite("analysis.t_start", t0);
+    require_finite("analysis.t_end", t1);
+    if (!(t1 >= t0)) throw InputError("analysis.t_end", "must be >= t_start " + detail::format_value(t0) + ", got " + detail::format_value(t1));
+    require_non_negative("axial_motion.L_min", L_min);
+    if (!(L_max > L_min))
+      throw InputError("axial_motion.L_max", "must exceed L_min " + detail::format_value(L_min) + ", got " + detail::format_value(L_max));
+    if (kind_ == Kind::Parabolic && !(t0 > 0.0))
+      throw InputError("analysis.t_start", "the parabolic law L = alpha sqrt(t) (6.1.5) is singular at t = 0: t_start must be > 0, got " +
+                                               detail::format_value(t0));
+    auto bad = [&](double t) {
+      const double l = at(t).L;
+      return !std::isfinite(l) || l < L_min || l > L_max;
+    };
+    double period = std::numeric_limits<double>::infinity();
+    constexpr double two_pi = 6.283185307179586476925286766559;
+    if (kind_ == Kind::Repositional) period = p_[2];
+    if (kind_ == Kind::Perturbed && p_[2] > 0) period = two_pi / p_[2];
+    if (kind_ == Kind::Periodic && p_[2] > 0) period = two_pi / p_[2];
+    double n = 4096.0;
+    if (std::isfinite(period)) n = std::max(n, 64.0 * (t1 - t0) / period);
+    n = std::min(n, 1e7);
+    const long ns = static_cast<long>(std::ceil(n));
+    double prev = t0;
+    for (long k = 0; k <= ns; ++k) {
+      const double t = (k == ns) ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(ns);
+      if (bad(t)) {
+        double lo = prev, hi = t;  // lo is inside (or t0 itself is outside)
+        if (k > 0) {
+          while (hi - lo > 1e-9 * std::max(t1 - t0, 1e-300)) {
+            const double mid = 0.5 * (lo + hi);
+            (bad(mid) ? hi : lo) = mid;
+          }
+        }
+        const double l = at(hi).L;
+        throw InputError("axial_motion", "the free length L(t) leaves [" + detail::format_value(L_min) + ", " +
+                                             detail::format_value(L_max) + "] at t = " + detail::format_value(hi) +
+                                             " s (L = " + detail::format_value(l) + " m) inside the analysis span [" +
+                                             detail::format_value(t0) + ", " + detail::format_value(t1) + "] s");
+      }
+      prev = t;
+    }
+  }
+
+ private:
+  explicit AxialMotion(Kind k) : kind_(k) {}
+  Kind kind_;
+  double p_[4] = {0, 0, 0, 0};
+  Function L_, V_, dV_, d2V_;
+};
+
+}  // namespace slidebeam
