@@ -38,6 +38,9 @@ if(tomlplusplus_FOUND)
   target_link_libraries(slidebeam_io INTERFACE slidebeam tomlplusplus::tomlplusplus)
 endif()
 
+# Optional SUNDIALS IDA integrator: target slidebeam::ida when SUNDIALS is found.
+include(cmake/ida.cmake OPTIONAL)
+
 if(SLIDEBEAM_SANITIZE)
   set(SLIDEBEAM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
 endif()

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Memory-safety check: builds the C++ tests and the CLI with AddressSanitizer and
+# UndefinedBehaviorSanitizer (-DSLIDEBEAM_SANITIZE=ON) in build-asan/ and runs ctest there.
+# Exits non-zero if any test fails or any sanitizer report (ASan, LeakSanitizer, UBSan)
+# is written -- including reports from tests that are expected to fail (WILL_FAIL), which
+# ctest alone would count as passing.
+#
+#   tools/sanitize.sh                 # configure + build + ctest
+#   JOBS=1 tools/sanitize.sh          # build/ctest parallelism (default: nproc)
+#   tools/sanitize.sh -R io           # extra arguments go to ctest (here: only io tests)
+#
+# Environment: BUILD_DIR (default build-asan), CMAKE_BUILD_TYPE (default RelWithDebInfo),
+# CXX (compiler, default the system one), SLIDEBEAM_CMAKE_ARGS (extra cmake arguments).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+BUILD_DIR=${BUILD_DIR:-build-asan}
+JOBS=${JOBS:-$(nproc 2>/dev/null || echo 2)}
+GEN=()
+command -v ninja >/dev/null 2>&1 && GEN=(-G Ninja)
+if [ -f "$BUILD_DIR/CMakeCache.txt" ]; then GEN=(); fi  # keep the generator an existing tree was made with
+
+cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-RelWithDebInfo}" \
+  -DSLIDEBEAM_SANITIZE=ON -DSLIDEBEAM_BUILD_TESTS=ON -DSLIDEBEAM_BUILD_APPS=ON -DSLIDEBEAM_BUILD_BENCHMARKS=OFF \
+  ${SLIDEBEAM_CMAKE_ARGS:-} >/dev/null
+cmake --build "$BUILD_DIR" -j"$JOBS" --target slidebeam_tests slidebeam_cli_exe
+
+# Every sanitizer report goes to a file (one per process) under $LOGS as well as being
+# fatal to that process; any file there afterwards fails the script.
+LOGS="$ROOT/$BUILD_DIR/sanitizer-logs"
+rm -rf "$LOGS" && mkdir -p "$LOGS"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1:log_path=$LOGS/asan${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$LOGS/ubsan${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+export LSAN_OPTIONS="log_path=$LOGS/lsan${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+
+status=0
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" "$@" || status=$?
+
+reports=$(find "$LOGS" -type f 2>/dev/null | sort)
+if [ -n "$reports" ]; then
+  echo "tools/sanitize.sh: sanitizer reports found:" >&2
+  for f in $reports; do echo "==== $f" >&2; cat "$f" >&2; done
+  [ "$status" -ne 0 ] || status=1
+fi
+if [ "$status" -eq 0 ]; then
+  echo "tools/sanitize.sh: all tests passed, no ASan/UBSan/LSan reports"
+else
+  echo "tools/sanitize.sh: FAILED (ctest status or sanitizer reports above)" >&2
+fi
+exit "$status"
