@@ -1,1 +1,26 @@
+# slidebeam benchmarks (issue #8). Every executable prints JSON lines on stdout; see
+# benchmarks/README.md and docs/performance.md. Benchmarks report ratios measured in one
+# run; nothing here asserts on time.
+#
+#   bench_end_to_end  Newmark + Newton cantilever (plain C++, no dependency)
+#   bench_kernels     element kernels (Google Benchmark)
+#   bench_assembly    assembly of K, C, M and R, n = 10 ... 1e5 (Google Benchmark)
+#
+# Google Benchmark is optional: when it is missing its targets are skipped with a message
+# and the build goes on.
 
+add_executable(bench_end_to_end bench_end_to_end.cpp)
+target_link_libraries(bench_end_to_end PRIVATE slidebeam::slidebeam)
+target_compile_options(bench_end_to_end PRIVATE -Wall -Wextra)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  foreach(_b bench_kernels bench_assembly)
+    add_executable(${_b} ${_b}.cpp)
+    target_link_libraries(${_b} PRIVATE slidebeam::slidebeam benchmark::benchmark)
+    target_compile_options(${_b} PRIVATE -Wall -Wextra)
+  endforeach()
+else()
+  message(STATUS "slidebeam: Google Benchmark not found (Debian: libbenchmark-dev): "
+                 "skipping bench_kernels and bench_assembly; bench_end_to_end is still built")
+endif()

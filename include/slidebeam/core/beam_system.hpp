@@ -13,6 +13,7 @@
 #include "slidebeam/core/sparse_assembler.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
 #include "slidebeam/elements/point_mass.hpp"
+#include "slidebeam/elements/truss2d.hpp"
 
 namespace slidebeam {
 
@@ -22,6 +23,16 @@ class BeamSystem2D : public ResidualSystem {
     model_.validate();
     dofs_ = DofMap(model_.num_nodes(), 3);
     for (const auto& s : model_.supports()) dofs_.fix(s[0], s[1]);
+    // A node that no beam, rotary inertia or rotational spring touches has no rotational
+    // stiffness or mass (truss joints, bare point masses): its rotation is eliminated.
+    std::vector<bool> has_rotation(model_.num_nodes(), false);
+    for (const auto& b : model_.beams()) has_rotation[b.node1] = has_rotation[b.node2] = true;
+    for (const auto& m : model_.point_masses())
+      if (m.rotary_inertia > 0.0) has_rotation[m.node] = true;
+    for (const auto& s : model_.springs())
+      if (s.dof == THETA) has_rotation[s.node] = true;
+    for (int n = 0; n < model_.num_nodes(); ++n)
+      if (!has_rotation[n] && !dofs_.is_fixed(dofs_.index(n, THETA))) dofs_.fix(n, THETA);
     if (dofs_.num_free() == 0) throw InputError("supports", "every DOF is fixed: nothing to solve");
 
     const auto& X = model_.nodes();
@@ -31,8 +42,13 @@ class BeamSystem2D : public ResidualSystem {
         g[d] = dofs_.index(b.node1, d);
         g[3 + d] = dofs_.index(b.node2, d);
       }
-      beams_.add(CorotationalBeam2D(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia()), g);
+      CorotationalBeam2D beam(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia());
+      beam.set_rayleigh(model_.rayleigh_alpha(), model_.rayleigh_beta());
+      beams_.add(beam, g);
     }
+    for (const auto& t : model_.trusses())
+      trusses_.add(Truss2D(X[t.node1], X[t.node2], t.E, t.A, t.rho, t.lumped_mass),
+                   {dofs_.index(t.node1, 0), dofs_.index(t.node1, 1), dofs_.index(t.node2, 0), dofs_.index(t.node2, 1)});
     for (const auto& m : model_.point_masses())
       masses_.add(PointMass2D(m.mass, m.rotary_inertia), {dofs_.index(m.node, 0), dofs_.index(m.node, 1), dofs_.index(m.node, 2)});
     for (const auto& s : model_.springs()) springs_.add(GroundSpring(s.stiffness, s.damping), {dofs_.index(s.node, s.dof)});
@@ -41,6 +57,8 @@ class BeamSystem2D : public ResidualSystem {
     auto eq = [&](int g) { return dofs_.equation(g); };
     beams_.set_first_index(0);
     beams_.append_equations(eqs, eq);
+    trusses_.set_first_index(static_cast<int>(eqs.size()));
+    trusses_.append_equations(eqs, eq);
     masses_.set_first_index(static_cast<int>(eqs.size()));
     masses_.append_equations(eqs, eq);
     springs_.set_first_index(static_cast<int>(eqs.size()));
@@ -53,6 +71,11 @@ class BeamSystem2D : public ResidualSystem {
     for (const auto& b : model_.beams()) {
       const double w = 0.5 * b.section.rho * b.section.A * (X[b.node2] - X[b.node1]).norm();
       for (int n : {b.node1, b.node2})
+        for (int d = 0; d < 2; ++d) gravity_nodal_[dofs_.index(n, d)] += w * g[d];
+    }
+    for (const auto& t : model_.trusses()) {
+      const double w = 0.5 * t.rho * t.A * (X[t.node2] - X[t.node1]).norm();
+      for (int n : {t.node1, t.node2})
         for (int d = 0; d < 2; ++d) gravity_nodal_[dofs_.index(n, d)] += w * g[d];
     }
     for (const auto& m : model_.point_masses())
@@ -96,6 +119,7 @@ class BeamSystem2D : public ResidualSystem {
     const auto& g = beams_.dofs();
     for (std::size_t e = 0; e < beams_.size(); ++e) U += beams_.elements()[e].strain_energy(gather6(g[e], full_u_));
     for (std::size_t e = 0; e < springs_.size(); ++e) U += springs_.elements()[e].strain_energy(full_u_[springs_.dofs()[e][0]]);
+    for (std::size_t e = 0; e < trusses_.size(); ++e) U += trusses_.elements()[e].strain_energy(gather4(trusses_.dofs()[e], full_u_));
     return U;
   }
 
@@ -107,6 +131,7 @@ class BeamSystem2D : public ResidualSystem {
     const auto& g = beams_.dofs();
     for (std::size_t e = 0; e < beams_.size(); ++e)
       T += beams_.elements()[e].kinetic_energy(gather6(g[e], full_u_), gather6(g[e], full_v_));
+    for (std::size_t e = 0; e < trusses_.size(); ++e) T += trusses_.elements()[e].kinetic_energy(gather4(trusses_.dofs()[e], full_v_));
     for (std::size_t e = 0; e < masses_.size(); ++e) {
       const auto& d = masses_.dofs()[e];
       T += masses_.elements()[e].kinetic_energy(Eigen::Vector3d(full_v_[d[0]], full_v_[d[1]], full_v_[d[2]]));
@@ -114,10 +139,14 @@ class BeamSystem2D : public ResidualSystem {
     return T;
   }
 
-  /// Power dissipated by the viscous dampers at velocity v.
-  double damping_power(const Vector& v) {
+  /// Power dissipated by the viscous dampers and Rayleigh damping at (u, v).
+  double damping_power(const Vector& u, const Vector& v) {
+    scatter_free(u, full_u_);
     scatter_free(v, full_v_);
     double P = 0.0;
+    const auto& g = beams_.dofs();
+    for (std::size_t e = 0; e < beams_.size(); ++e)
+      P += beams_.elements()[e].damping_power(gather6(g[e], full_u_), gather6(g[e], full_v_));
     for (std::size_t e = 0; e < springs_.size(); ++e) {
       const double ve = full_v_[springs_.dofs()[e][0]];
       P += springs_.elements()[e].damping() * ve * ve;
@@ -139,6 +168,7 @@ class BeamSystem2D : public ResidualSystem {
       fullR = &full_R_;
     }
     beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     if (R) {
@@ -160,6 +190,9 @@ class BeamSystem2D : public ResidualSystem {
       full.noalias() += s * gravity_nodal_;
     }
   }
+  static Eigen::Vector4d gather4(const std::array<int, 4>& g, const Vector& full) {
+    return Eigen::Vector4d(full[g[0]], full[g[1]], full[g[2]], full[g[3]]);
+  }
   static Eigen::Matrix<double, 6, 1> gather6(const std::array<int, 6>& g, const Vector& full) {
     Eigen::Matrix<double, 6, 1> x;
     for (int i = 0; i < 6; ++i) x[i] = full[g[i]];
@@ -173,6 +206,7 @@ class BeamSystem2D : public ResidualSystem {
   Model2D model_;
   DofMap dofs_;
   ElementGroup<CorotationalBeam2D> beams_;
+  ElementGroup<Truss2D> trusses_;
   ElementGroup<PointMass2D> masses_;
   ElementGroup<GroundSpring> springs_;
   SparseAssembler assembler_;

@@ -36,6 +36,12 @@ struct PointMassSpec {
   double mass = 0.0, rotary_inertia = 0.0;
 };
 
+struct TrussSpec {
+  int node1 = 0, node2 = 0;
+  double E = 0.0, A = 0.0, rho = 0.0;
+  bool lumped_mass = false;
+};
+
 struct SpringSpec {
   int node = 0, dof = 0;
   double stiffness = 0.0, damping = 0.0;
@@ -104,6 +110,29 @@ class Model2D {
     loads_.push_back({node, dof, value, std::move(scale)});
   }
 
+  /// A large-displacement truss bar between two nodes (translations only).
+  int add_truss(int node1, int node2, double E, double A, double rho = 0.0, bool lumped_mass = false) {
+    check_node("truss.node1", node1);
+    check_node("truss.node2", node2);
+    if (node1 == node2) throw InputError("truss", "a truss needs two distinct nodes, got " + std::to_string(node1) + " twice");
+    require_positive("truss.E", E);
+    require_positive("truss.A", A);
+    require_non_negative("truss.rho", rho);
+    if ((nodes_[node2] - nodes_[node1]).norm() == 0.0) throw InputError("truss", "the two nodes coincide: length must be > 0");
+    trusses_.push_back({node1, node2, E, A, rho, lumped_mass});
+    return static_cast<int>(trusses_.size()) - 1;
+  }
+  /// Rayleigh damping of the beams: C = alpha M + beta K (stiffness part on the local
+  /// deformation rates, so rigid-body motion is undamped).
+  void set_rayleigh_damping(double alpha, double beta) {
+    require_non_negative("damping.alpha", alpha);
+    require_non_negative("damping.beta", beta);
+    rayleigh_alpha_ = alpha;
+    rayleigh_beta_ = beta;
+  }
+  double rayleigh_alpha() const noexcept { return rayleigh_alpha_; }
+  double rayleigh_beta() const noexcept { return rayleigh_beta_; }
+
   /// A point mass (and rotary inertia) at a node.
   void add_point_mass(int node, double mass, double rotary_inertia = 0.0) {
     check_node("point_mass.node", node);
@@ -146,12 +175,14 @@ class Model2D {
   const std::vector<NodalLoad>& loads() const noexcept { return loads_; }
   const std::vector<PointMassSpec>& point_masses() const noexcept { return masses_; }
   const std::vector<SpringSpec>& springs() const noexcept { return springs_; }
+  const std::vector<TrussSpec>& trusses() const noexcept { return trusses_; }
 
   /// Checks that the model can be analysed (elements exist, no free rigid-body mode left
   /// unsupported is the user's responsibility: a singular tangent is reported at run time).
   void validate() const {
     if (nodes_.empty()) throw InputError("nodes", "the model has no nodes");
-    if (beams_.empty() && masses_.empty() && springs_.empty()) throw InputError("elements", "the model has no elements");
+    if (beams_.empty() && trusses_.empty() && masses_.empty() && springs_.empty())
+      throw InputError("elements", "the model has no elements");
     if (supports_.empty() && springs_.empty())
       throw InputError("supports", "the model has no supports (rigid-body motion is free)");
   }
@@ -169,6 +200,8 @@ class Model2D {
   std::vector<NodalLoad> loads_;
   std::vector<PointMassSpec> masses_;
   std::vector<SpringSpec> springs_;
+  std::vector<TrussSpec> trusses_;
+  double rayleigh_alpha_ = 0.0, rayleigh_beta_ = 0.0;
   BeamMassModel mass_model_ = BeamMassModel::Corotational;
   bool rotary_inertia_ = false;
   Eigen::Vector2d gravity_ = Eigen::Vector2d::Zero();

@@ -160,6 +160,48 @@ class CorotationalBeam2D {
   }
 
   template <class S>
+  void add_stiffness_damping(const ElementInput<S, 6>& in, ElementOutput<S, 6>& out) const {
+    const CorotationalLocalState<S> st = local_state(in.u);
+    Vec<S> r, z;
+    r << -st.c, -st.s, S(0.0), st.c, st.s, S(0.0);
+    z << st.s, -st.c, S(0.0), -st.s, st.c, S(0.0);
+    Eigen::Matrix<S, 3, 6> B;
+    const S inv_lc = S(1.0) / st.lc;
+    B.row(0) = r.transpose();
+    B.row(1) = z.transpose() * (-inv_lc);
+    B.row(2) = B.row(1);
+    B(1, 2) += 1.0;
+    B(2, 5) += 1.0;
+    // Material (linear) local stiffness (2.1.75).
+    const double EA = section_.EA(), EI = section_.EI();
+    Eigen::Matrix<S, 3, 3> Dm = Eigen::Matrix<S, 3, 3>::Zero();
+    Dm(0, 0) = EA / lo_;
+    Dm(1, 1) = Dm(2, 2) = 4.0 * EI / lo_;
+    Dm(1, 2) = Dm(2, 1) = 2.0 * EI / lo_;
+    const Mat<S> Cb = beta_ * (B.transpose() * Dm * B);
+    out.residual.noalias() += Cb * in.v;
+    if (in.request.C) out.C += Cb;
+  }
+
+  /// Power dissipated by the Rayleigh damping at (u, v).
+  double damping_power(const Vec<double>& u, const Vec<double>& v) const {
+    if (alpha_ == 0.0 && beta_ == 0.0) return 0.0;
+    ElementInput<double, 6> in;
+    in.u = u;
+    in.v = v;
+    in.request.inertia = true;
+    in.request.K = false;
+    in.request.C = false;
+    in.request.M = false;
+    ElementOutput<double, 6> with, without;
+    evaluate(in, with);
+    CorotationalBeam2D undamped = *this;
+    undamped.alpha_ = undamped.beta_ = 0.0;
+    undamped.evaluate(in, without);
+    return (with.residual - without.residual).dot(v);
+  }
+
+  template <class S>
   S strain_energy(const Vec<S>& q) const {
     S U;
     Eigen::Matrix<S, 3, 1> g;
@@ -169,6 +211,17 @@ class CorotationalBeam2D {
   }
 
   BeamMassModel mass_model() const noexcept { return mass_model_; }
+
+  /// Rayleigh damping C = alpha M + beta K_m. The stiffness part acts on the rate of the
+  /// local deformations only (B v, (2.1.71)), so rigid-body motion is not damped and the
+  /// damping force is objective. Its dependence on u is left out of K (a secant damping
+  /// tangent): Newton stays convergent but not exactly quadratic when beta > 0.
+  void set_rayleigh(double alpha, double beta) {
+    require_non_negative("damping.alpha", alpha);
+    require_non_negative("damping.beta", beta);
+    alpha_ = alpha;
+    beta_ = beta;
+  }
 
   /// Residual-form kernel: R_e = f_int(u) (+ f_inertia(u, v, a) when in.request.inertia),
   /// K = dR/du, C = dR/dv, M = dR/da (section 2.2.2, (2.2.35)-(2.2.41)).
@@ -183,10 +236,15 @@ class CorotationalBeam2D {
       if (in.request.K) out.K += inertia.K;
       if (in.request.C) out.C = inertia.C;
       if (in.request.M) out.M = inertia.M;
+      if (alpha_ > 0.0) {
+        out.residual.noalias() += alpha_ * (inertia.M * in.v);
+        if (in.request.C) out.C.noalias() += alpha_ * inertia.M;
+      }
     } else {
       if (in.request.C) out.C.setZero();
       if (in.request.M) out.M.setZero();
     }
+    if (in.request.inertia && beta_ > 0.0) add_stiffness_damping(in, out);
   }
 
   /// Kinetic energy of the element at (u, v) for its mass model: 1/2 v^T M(u) v (the
@@ -205,6 +263,7 @@ class CorotationalBeam2D {
   StrainMeasure measure_;
   BeamMassModel mass_model_ = BeamMassModel::Corotational;
   bool rotary_inertia_ = false;
+  double alpha_ = 0.0, beta_ = 0.0;
   double lo_ = 0.0;
   double phi0_ = 0.0;
 };

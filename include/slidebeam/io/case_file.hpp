@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "slidebeam/core/model.hpp"
+#include "slidebeam/io/case_dynamic.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 
@@ -22,6 +23,7 @@ struct SupportSpec {
 struct LoadSpec {
   int node = 0;
   double fx = 0.0, fy = 0.0, moment = 0.0;
+  LoadHistory history{};  ///< dynamics: f(t) scaling the load (statics: the load factor)
 };
 
 struct CaseSpec {
@@ -38,6 +40,9 @@ struct CaseSpec {
   std::vector<SupportSpec> supports;
   std::vector<LoadSpec> loads;
   StaticSettings analysis;
+  bool dynamic = false;
+  DynamicCase dyn;
+  int record_every = 1;
   int tip_node = -1;               ///< node whose state is written as tip_*; default: last node
   std::vector<int> record_nodes;   ///< further nodes written as n<i>_u1, n<i>_u2, n<i>_theta
 
@@ -94,7 +99,8 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
     throw InputError(source, os.str());
   }
   CaseSpec c;
-  const TableReader top(root, "", {"title", "description", "material", "section", "mesh", "supports", "loads", "analysis", "output"});
+  const TableReader top(root, "", {"title", "description", "material", "section", "mesh", "supports", "loads", "analysis", "output",
+                                   "mass", "damping", "gravity", "point_masses", "springs", "trusses", "initial"});
   c.title = top.string("title", std::string());
   c.description = top.string("description", std::string());
 
@@ -180,7 +186,7 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
   if (const toml::array* loads = detail::array_of_tables(root, "loads")) {
     for (std::size_t i = 0; i < loads->size(); ++i) {
       const std::string path = "loads[" + std::to_string(i) + "]";
-      const TableReader r(*loads->get(i)->as_table(), path, {"node", "force", "moment"});
+      const TableReader r(*loads->get(i)->as_table(), path, {"node", "force", "moment", "history", "t1", "t2", "times", "values"});
       LoadSpec l;
       l.node = detail::node_ref(r, "node", c);
       if (r.has("force")) {
@@ -191,30 +197,133 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
       l.moment = r.number("moment", 0.0);
       require_finite(r.field("moment"), l.moment);
       if (!r.has("force") && !r.has("moment")) throw InputError(path, "a load needs force = [fx, fy] and/or moment = m");
+      l.history = read_history(r, "constant");
       c.loads.push_back(l);
     }
   }
   {
     const toml::table* at = top.subtable("analysis", true);
-    const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
-                                          "residual_tolerance", "max_iterations", "max_cutbacks"});
-    a.choice("type", {"static"}, std::string("static"));
-    c.analysis.increments = a.integer("increments", 10);
-    c.analysis.final_load_factor = a.number("load_factor", 1.0);
-    c.analysis.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
-    c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
-    c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
-    require_non_negative("analysis.absolute_energy_tolerance", c.analysis.newton.absolute_energy_tolerance);
-    c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
-    const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;
-    c.analysis.newton.max_iterations = a.integer("max_iterations", default_iters);
-    c.analysis.max_cutbacks = a.integer("max_cutbacks", 0);
-    if (c.analysis.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
-    validate(c.analysis);
+    const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
+                                                           "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
+                                                           "max_cutbacks", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf"})
+                                 .choice("type", {"static", "dynamic"}, std::string("static"));
+    c.dynamic = type == "dynamic";
+    if (c.dynamic) {
+      const TableReader a(*at, "analysis", {"type", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
+                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks"});
+      read_dynamic_analysis(a, c.dyn.settings);
+    } else {
+      const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
+                                            "residual_tolerance", "max_iterations", "max_cutbacks"});
+      c.analysis.increments = a.integer("increments", 10);
+      c.analysis.final_load_factor = a.number("load_factor", 1.0);
+      c.analysis.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+      c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
+      c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
+      require_non_negative("analysis.absolute_energy_tolerance", c.analysis.newton.absolute_energy_tolerance);
+      c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
+      const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;
+      c.analysis.newton.max_iterations = a.integer("max_iterations", default_iters);
+      c.analysis.max_cutbacks = a.integer("max_cutbacks", 0);
+      if (c.analysis.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
+      validate(c.analysis);
+    }
+    if (!c.dynamic)
+      for (const char* k : {"mass", "damping", "initial"})
+        if (top.has(k)) throw InputError(k, std::string("[") + k + "] only applies to dynamic analyses (analysis.type = \"dynamic\")");
+    if (const toml::table* mt = top.subtable("mass", false)) {
+      const TableReader m(*mt, "mass", {"model", "rotary_inertia"});
+      const std::string model = m.choice("model", {"corotational", "conventional", "lumped"}, std::string("corotational"));
+      c.dyn.mass_model = model == "corotational" ? BeamMassModel::Corotational : model == "conventional" ? BeamMassModel::Conventional : BeamMassModel::Lumped;
+      if (const toml::node* ri = mt->get("rotary_inertia")) {
+        auto b = ri->value_exact<bool>();
+        if (!b) throw InputError("mass.rotary_inertia", "must be true or false");
+        c.dyn.rotary_inertia = *b;
+      }
+    }
+    if (const toml::table* dt = top.subtable("damping", false)) {
+      const TableReader d(*dt, "damping", {"alpha", "beta"});
+      c.dyn.rayleigh_alpha = d.number("alpha", 0.0);
+      c.dyn.rayleigh_beta = d.number("beta", 0.0);
+      require_non_negative("damping.alpha", c.dyn.rayleigh_alpha);
+      require_non_negative("damping.beta", c.dyn.rayleigh_beta);
+    }
+    if (const toml::table* gt = top.subtable("gravity", false)) {
+      const TableReader g(*gt, "gravity", {"acceleration", "history", "t1", "t2", "times", "values"});
+      c.dyn.gravity = g.point2("acceleration");
+      c.dyn.gravity_history = read_history(g, "constant");
+    }
+    if (const toml::array* pm = detail::array_of_tables(root, "point_masses"))
+      for (std::size_t i = 0; i < pm->size(); ++i) {
+        const TableReader r(*pm->get(i)->as_table(), "point_masses[" + std::to_string(i) + "]", {"node", "mass", "rotary_inertia"});
+        PointMassCase p;
+        p.node = detail::node_ref(r, "node", c);
+        p.mass = r.number("mass");
+        p.rotary_inertia = r.number("rotary_inertia", 0.0);
+        require_non_negative(r.field("mass"), p.mass);
+        require_non_negative(r.field("rotary_inertia"), p.rotary_inertia);
+        c.dyn.point_masses.push_back(p);
+      }
+    if (const toml::array* sp = detail::array_of_tables(root, "springs"))
+      for (std::size_t i = 0; i < sp->size(); ++i) {
+        const TableReader r(*sp->get(i)->as_table(), "springs[" + std::to_string(i) + "]", {"node", "dof", "stiffness", "damping"});
+        SpringCase p;
+        p.node = detail::node_ref(r, "node", c);
+        p.dof = detail::dof_from_name(r.field("dof"), r.string("dof"));
+        p.stiffness = r.number("stiffness", 0.0);
+        p.damping = r.number("damping", 0.0);
+        require_non_negative(r.field("stiffness"), p.stiffness);
+        require_non_negative(r.field("damping"), p.damping);
+        c.dyn.springs.push_back(p);
+      }
+    if (const toml::array* tr = detail::array_of_tables(root, "trusses"))
+      for (std::size_t i = 0; i < tr->size(); ++i) {
+        const TableReader r(*tr->get(i)->as_table(), "trusses[" + std::to_string(i) + "]", {"node1", "node2", "E", "A", "rho", "lumped_mass"});
+        TrussCase t;
+        t.node1 = detail::node_ref(r, "node1", c);
+        t.node2 = detail::node_ref(r, "node2", c);
+        t.E = r.number("E");
+        t.A = r.number("A");
+        t.rho = r.number("rho", 0.0);
+        require_positive(r.field("E"), t.E);
+        require_positive(r.field("A"), t.A);
+        require_non_negative(r.field("rho"), t.rho);
+        if (const toml::node* lm = r.node("lumped_mass")) {
+          auto b = lm->value_exact<bool>();
+          if (!b) throw InputError(r.field("lumped_mass"), "must be true or false");
+          t.lumped = *b;
+        }
+        c.dyn.trusses.push_back(t);
+      }
+    if (const toml::table* it = top.subtable("initial", false)) {
+      const TableReader ini(*it, "initial", {"displacement", "velocity"});
+      for (const char* key : {"displacement", "velocity"}) {
+        const toml::node* n = it->get(key);
+        if (!n) continue;
+        const toml::array* a = n->as_array();
+        if (!a || !a->is_array_of_tables()) throw InputError(std::string("initial.") + key, std::string("must be an array of tables [[initial.") + key + "]]");
+        for (std::size_t i = 0; i < a->size(); ++i) {
+          const std::string path = std::string("initial.") + key + "[" + std::to_string(i) + "]";
+          const TableReader r(*a->get(i)->as_table(), path, {"node", "u1", "u2", "theta"});
+          const int node = detail::node_ref(r, "node", c);
+          int d = 0;
+          for (const char* dof : {"u1", "u2", "theta"}) {
+            if (r.has(dof)) {
+              const double v = r.number(dof);
+              require_finite(r.field(dof), v);
+              (std::string(key) == "velocity" ? c.dyn.initial_velocity : c.dyn.initial_displacement).push_back({node, d, v});
+            }
+            ++d;
+          }
+        }
+      }
+    }
   }
   c.tip_node = c.num_nodes() - 1;
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"tip_node", "nodes"});
+    const TableReader o(*ot, "output", {"tip_node", "nodes", "every"});
+    c.record_every = o.integer("every", 1);
+    if (c.record_every < 1) throw InputError("output.every", "must be >= 1, got " + std::to_string(c.record_every));
     if (o.has("tip_node")) c.tip_node = detail::node_ref(o, "tip_node", c);
     if (const toml::node* n = o.node("nodes")) {
       const toml::array* a = n->as_array();
@@ -252,10 +361,21 @@ inline Model2D build_model(const CaseSpec& c) {
   for (const auto& s : c.supports)
     for (int d : s.dofs) m.fix(s.node, d);
   for (const auto& l : c.loads) {
-    if (l.fx != 0.0) m.add_load(l.node, U1, l.fx);
-    if (l.fy != 0.0) m.add_load(l.node, U2, l.fy);
-    if (l.moment != 0.0) m.add_load(l.node, THETA, l.moment);
+    const TimeFunction f = c.dynamic ? TimeFunction(l.history.function()) : TimeFunction();
+    if (l.fx != 0.0) m.add_load(l.node, U1, l.fx, f);
+    if (l.fy != 0.0) m.add_load(l.node, U2, l.fy, f);
+    if (l.moment != 0.0) m.add_load(l.node, THETA, l.moment, f);
   }
+  if (c.dynamic) {
+    m.set_mass_model(c.dyn.mass_model, c.dyn.rotary_inertia);
+    m.set_rayleigh_damping(c.dyn.rayleigh_alpha, c.dyn.rayleigh_beta);
+    if (c.dyn.gravity.squaredNorm() > 0.0) m.set_gravity(c.dyn.gravity, c.dyn.gravity_history.function());
+  } else if (c.dyn.gravity.squaredNorm() > 0.0) {
+    m.set_gravity(c.dyn.gravity);  // statics: gravity scaled with the load factor
+  }
+  for (const auto& p : c.dyn.point_masses) m.add_point_mass(p.node, p.mass, p.rotary_inertia);
+  for (const auto& s : c.dyn.springs) m.add_spring(s.node, s.dof, s.stiffness, s.damping);
+  for (const auto& t : c.dyn.trusses) m.add_truss(t.node1, t.node2, t.E, t.A, t.rho, t.lumped);
   return m;
 }
 

@@ -1,0 +1,415 @@
+#pragma once
+// Updated Lagrangian (UL) 3D prismatic Euler-Bernoulli beam (dissertation section 2.1.1,
+// after Bathe & Bolourchi 1979). Two nodes, six DOFs per node; global DOFs
+//   q = [d1 (3), r1 (3), d2 (3), r2 (3)]
+// d: total displacements from the initial configuration; r: the ACCUMULATED incremental
+// rotation vectors (global axes). r is only ever used as a difference r - r_t within an
+// increment (the increment's rotation vector, small and additive as in Bathe & Bolourchi);
+// the nodal orientation itself is tracked by a proper rotation update at every commit,
+// R_node <- exp([r - r_t]x) R_node (Rodrigues), never by adding angles.
+//
+// Reference configuration t = last committed state: straight chord x1 -> x2 (e1), section
+// axes e2 (local y) and e3 = e1 x e2 (local z) from the two nodal section vectors a1, a2
+// (the orientation vector carried by each node's rotation): e2 = normalize of the part of
+// (a1 + a2)/2 normal to e1. Incremental local DOFs (2.1.4), here ordered
+//   u_bar = [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2]  (local axes at t),
+// with the dissertation's slopes dv/dx = tz, dw/dx = -ty.
+//
+// Kinematics (2.1.2): U1 = u - y v' - z w', U2 = v - z theta, U3 = w + y theta;
+// interpolation (2.1.5)-(2.1.6): u, theta linear, v, w cubic Hermite.
+// Displacement gradient Theta (2.1.13) = [U1,1 U2,1 U3,1 U1,2 U3,2 U1,3 U2,3] = G(x,y,z) u_bar,
+//   U1,1 = u' - y v'' - z w'',  U2,1 = v' - z theta',  U3,1 = w' + y theta',
+//   U1,2 = -v',  U3,2 = theta,  U1,3 = -w',  U2,3 = -theta.
+// Green-Lagrange strains (2.1.7)-(2.1.11), eps = B_l u_bar + 1/2 A(Theta) Theta (engineering shears):
+//   eps11 = U1,1 + 1/2 (U1,1^2 + U2,1^2 + U3,1^2)
+//   gam12 = (U1,2 + U2,1) + U1,1 U1,2 + U3,1 U3,2        (linear part -z theta')
+//   gam13 = (U1,3 + U3,1) + U1,1 U1,3 + U2,1 U2,3        (linear part  y theta')
+// Constitutive (2.1.20)-(2.1.21): S = D eps + tau, D = diag(E, Gt, Gt) with Gt = G J/(Iy+Iz):
+// the Euler-Bernoulli field (2.1.2) has no warping, so its torsional stiffness would be
+// G (Iy + Iz); scaling the shear modulus by J/(Iy + Iz) gives the St Venant stiffness G J.
+// Internal force (2.1.23) f_bar = int (B_l + A B_nl)^T S dV, tangent (2.1.27)-(2.1.34)
+// K_e = int (B_l + A B_nl)^T D (B_l + A B_nl) dV, K_g = int B_nl^T <S> B_nl dV; K_e + K_g is the
+// exact derivative of f_bar (symmetric). Global f = T^T f_bar, K = T^T K_bar T,
+// T = blockdiag(L, L, L, L), L = [e1 e2 e3]^T at t.
+//
+// Integration: Gauss-Legendre 5 (axis) x 3 x 3 (equivalent rectangle of the section,
+// depth h = sqrt(12 Iz/A) along y and width b = sqrt(12 Iy/A) along z, exact for A, Iy,
+// Iz), exact for all integrands: strains have degree <= 4 in x and <= 2 in each of y, z,
+// the integrands degree <= 8 in x and <= 4 in y, z (Gauss 5: degree 9, Gauss 3: degree 5).
+// The committed stresses S = D eps + tau stay in that polynomial space, so storing them at
+// the 45 points represents them exactly (no stress fit). Sections are assumed doubly
+// symmetric, principal axes = local (y, z); the 4th section moments are the rectangle's.
+//
+// Commit: tau <- S at every point (2nd Piola-Kirchhoff of the increment = Cauchy stress of
+// the new configuration, small strains), nodal section vectors rotated by exp of the
+// increment's nodal rotation vectors, new chord and frame.
+//
+// Mass (section 2.2.1): the consistent 12 x 12 Euler-Bernoulli mass (translations, and
+// the torsional inertia rho (Iy + Iz)), rho A of the initial length, in the frame at t.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "slidebeam/core/error.hpp"
+#include "slidebeam/elements/element.hpp"
+#include "slidebeam/elements/ul_beam2d.hpp"
+
+namespace slidebeam {
+
+/// Section and material of a 3D beam (principal axes y, z; doubly symmetric).
+struct BeamSection3D {
+  double E = 0.0;    ///< Young's modulus
+  double G = 0.0;    ///< shear modulus
+  double A = 0.0;    ///< area
+  double Iy = 0.0;   ///< second moment about local y: int z^2 dA (bending in the x-z plane)
+  double Iz = 0.0;   ///< second moment about local z: int y^2 dA (bending in the x-y plane)
+  double J = 0.0;    ///< St Venant torsion constant
+  double rho = 0.0;  ///< mass density (0 for statics)
+
+  void validate(const std::string& prefix = "section") const {
+    require_positive(prefix + ".E", E);
+    require_positive(prefix + ".G", G);
+    require_positive(prefix + ".A", A);
+    require_positive(prefix + ".Iy", Iy);
+    require_positive(prefix + ".Iz", Iz);
+    require_positive(prefix + ".J", J);
+    require_non_negative(prefix + ".rho", rho);
+  }
+};
+
+/// Rotation matrix exp([w]x) of a rotation vector w (Rodrigues' formula, series near 0).
+inline Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& w) {
+  const double t2 = w.squaredNorm();
+  Eigen::Matrix3d W;
+  W << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  double a, b;  // sin t / t, (1 - cos t) / t^2
+  if (t2 < 1e-8) {
+    a = 1.0 - t2 / 6.0;
+    b = 0.5 - t2 / 24.0;
+  } else {
+    const double t = std::sqrt(t2);
+    a = std::sin(t) / t;
+    b = (1.0 - std::cos(t)) / t2;
+  }
+  return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+}
+
+class UpdatedLagrangianBeam3D {
+ public:
+  static constexpr int num_dofs = 12;
+  static constexpr int nx = 5, ns = 3, npts = nx * ns * ns;
+  template <class S>
+  using Vec = Eigen::Matrix<S, 12, 1>;
+  template <class S>
+  using Mat = Eigen::Matrix<S, 12, 12>;
+
+  /// `orientation`: a vector not parallel to the element, whose part normal to the axis is
+  /// the local y axis (the section axis of Iz).
+  UpdatedLagrangianBeam3D(const Eigen::Vector3d& X1, const Eigen::Vector3d& X2, const BeamSection3D& section,
+                          const Eigen::Vector3d& orientation, bool second_order_rotations = true)
+      : X1_(X1), X2_(X2), section_(section), second_order_(second_order_rotations) {
+    section_.validate("section");
+    if (!X1.allFinite() || !X2.allFinite()) throw InputError("beam.nodes", "node coordinates must be finite");
+    lo_ = (X2 - X1).norm();
+    require_positive("element length", lo_);
+    if (!orientation.allFinite()) throw InputError("beam.orientation", "must be a finite vector");
+    const Eigen::Vector3d e1 = (X2 - X1) / lo_;
+    const Eigen::Vector3d y = orientation - orientation.dot(e1) * e1;
+    if (!(y.norm() > 1e-8 * orientation.norm()) || orientation.norm() == 0.0)
+      throw InputError("beam.orientation", "must not be zero or parallel to the element axis");
+    a0_ = y.normalized();
+    h_ = std::sqrt(12.0 * section_.Iz / section_.A);
+    b_ = std::sqrt(12.0 * section_.Iy / section_.A);
+    Gt_ = section_.G * section_.J / (section_.Iy + section_.Iz);
+    reset();
+  }
+
+  void reset() {
+    uc_.setZero();
+    x1_ = X1_;
+    x2_ = X2_;
+    a1_ = a0_;
+    a2_ = a0_;
+    set_frame();
+    tau_.fill(0.0);
+    q12_ = q13_ = 0.0;
+  }
+
+  const BeamSection3D& section() const noexcept { return section_; }
+  double initial_length() const noexcept { return lo_; }
+  bool second_order_rotations() const noexcept { return second_order_; }
+  double reference_length() const noexcept { return l_; }
+  /// Rows e1, e2, e3 of the local frame at the last committed configuration.
+  const Eigen::Matrix3d& reference_frame() const noexcept { return L_; }
+  const Vec<double>& committed_dofs() const noexcept { return uc_; }
+
+  template <class S>
+  Vec<S> local_increment(const Vec<S>& q) const {
+    Vec<S> ub;
+    for (int blk = 0; blk < 4; ++blk)
+      for (int r = 0; r < 3; ++r) {
+        S s(0.0);
+        for (int c = 0; c < 3; ++c) s += L_(r, c) * (q[3 * blk + c] - uc_[3 * blk + c]);
+        ub[3 * blk + r] = s;
+      }
+    return ub;
+  }
+
+  /// Local force (2.1.23) and tangent (2.1.27)-(2.1.34); optional stresses (S11, S12, S13)
+  /// per point and stress energy.
+  template <class S>
+  void local_force(const Vec<S>& ub, Vec<S>& f, Mat<S>* K, std::array<S, 3 * npts>* stress = nullptr,
+                   S* energy = nullptr) const {
+    using V = Eigen::Matrix<double, 12, 1>;
+    const double E = section_.E, G = Gt_, l = l_;
+    f.setZero();
+    if (K) K->setZero();
+    if (energy) *energy = S(0.0);
+    for (int i = 0; i < nx; ++i) {
+      const ul_detail::Hermite H(ul_detail::gauss5_x[i], l);
+      const double xi = ul_detail::gauss5_x[i];
+      V Nu1 = V::Zero(), Nv1 = V::Zero(), Nv2 = V::Zero(), Nw1 = V::Zero(), Nw2 = V::Zero(), Nt = V::Zero(),
+        Nt1 = V::Zero();
+      Nu1[0] = -1.0 / l;
+      Nu1[6] = 1.0 / l;
+      // v: (v1, tz1, v2, tz2) = dofs (1, 5, 7, 11); w: (w1, -ty1, w2, -ty2) = dofs (2, 4, 8, 10).
+      const int iv[4] = {1, 5, 7, 11}, iw[4] = {2, 4, 8, 10};
+      const double sw[4] = {1.0, -1.0, 1.0, -1.0};
+      for (int k = 0; k < 4; ++k) {
+        Nv1[iv[k]] = H.d1[k];
+        Nv2[iv[k]] = H.d2[k];
+        Nw1[iw[k]] = sw[k] * H.d1[k];
+        Nw2[iw[k]] = sw[k] * H.d2[k];
+      }
+      Nt[3] = 1.0 - xi;
+      Nt[9] = xi;
+      Nt1[3] = -1.0 / l;
+      Nt1[9] = 1.0 / l;
+      const S au1 = Nu1.template cast<S>().dot(ub), av1 = Nv1.template cast<S>().dot(ub),
+              av2 = Nv2.template cast<S>().dot(ub), aw1 = Nw1.template cast<S>().dot(ub),
+              aw2 = Nw2.template cast<S>().dot(ub), at = Nt.template cast<S>().dot(ub),
+              at1 = Nt1.template cast<S>().dot(ub);
+      // Section rotation phi = (theta, -w', v') and its x-derivative: p1, p1', p2, p2', p3, p3'.
+      const V mNw1 = -Nw1, mNw2 = -Nw2;
+      const V* P[6] = {&Nt, &Nt1, &mNw1, &mNw2, &Nv1, &Nv2};
+      const S pv[6] = {at, at1, -aw1, -aw2, av1, av2};
+      for (int j = 0; j < ns; ++j)
+        for (int k = 0; k < ns; ++k) {
+          const double y = 0.5 * h_ * ul_detail::gauss3_x[j], z = 0.5 * b_ * ul_detail::gauss3_x[k];
+          const double W = ul_detail::gauss5_w[i] * l * 0.25 * section_.A * ul_detail::gauss3_w[j] * ul_detail::gauss3_w[k];
+          // Rows of Theta (2.1.13).
+          const V g1 = Nu1 - y * Nv2 - z * Nw2;
+          const V g2 = Nv1 - z * Nt1;
+          const V g3 = Nw1 + y * Nt1;
+          const V g4 = -Nv1;
+          const V& g5 = Nt;
+          const V g6 = -Nw1;
+          const V g7 = -Nt;
+          const S T1 = au1 - y * av2 - z * aw2, T2 = av1 - z * at1, T3 = aw1 + y * at1;
+          const S T4 = -av1, T5 = at, T6 = -aw1, T7 = -at;
+          S e11 = T1 + 0.5 * (T1 * T1 + T2 * T2 + T3 * T3);
+          S g12 = -z * at1 + T1 * T4 + T3 * T5;
+          S g13 = y * at1 + T1 * T6 + T2 * T7;
+          // Second-order rotation terms (Bathe & Bolourchi 1979): the section displacement
+          // phi x r + 1/2 phi x (phi x r), r = (0, y, z), phi = (theta, -w', v'); their
+          // contributions to the linear strain operator, quadratic in u_bar:
+          //   q11 = 1/2 y (p1' p2 + p1 p2') + 1/2 z (p1' p3 + p1 p3')
+          //   q12 = 1/2 p1 p2 + 1/2 z (p2' p3 + p2 p3') - y (p1 p1' + p3 p3')
+          //   q13 = 1/2 p1 p3 + 1/2 y (p2' p3 + p2 p3') - z (p1 p1' + p2 p2')
+          // Each term c a.u b.u adds c (a b^T + b a^T) to the strain's Hessian.
+          struct Term { int comp; double c; int a, b; };
+          const Term terms[14] = {{0, 0.5 * y, 1, 2}, {0, 0.5 * y, 0, 3}, {0, 0.5 * z, 1, 4}, {0, 0.5 * z, 0, 5},
+                                  {1, 0.5, 0, 2},     {1, 0.5 * z, 3, 4}, {1, 0.5 * z, 2, 5}, {1, -y, 0, 1},
+                                  {1, -y, 4, 5},      {2, 0.5, 0, 4},     {2, 0.5 * y, 3, 4}, {2, 0.5 * y, 2, 5},
+                                  {2, -z, 0, 1},      {2, -z, 2, 3}};
+          const int nterms = second_order_ ? 14 : 0;
+          for (int t = 0; t < nterms; ++t) {
+            const S v = terms[t].c * pv[terms[t].a] * pv[terms[t].b];
+            if (terms[t].comp == 0) e11 += v;
+            else if (terms[t].comp == 1) g12 += v;
+            else g13 += v;
+          }
+          const int p = (i * ns + j) * ns + k;
+          const S S11 = E * e11 + tau_[3 * p], S12 = G * g12 + tau_[3 * p + 1], S13 = G * g13 + tau_[3 * p + 2];
+          if (stress) {  // material stresses only: the equilibrium shear is re-derived at commit
+            (*stress)[3 * p] = S11;
+            (*stress)[3 * p + 1] = S12;
+            (*stress)[3 * p + 2] = S13;
+          }
+          if (energy) *energy += W * 0.5 * (S11 * S11 / E + (S12 * S12 + S13 * S13) / G);
+          // (B_l + A B_nl) rows (2.1.16).
+          Vec<S> de, d2, d3;
+          for (int m = 0; m < 12; ++m) {
+            de[m] = g1[m] * (1.0 + T1) + g2[m] * T2 + g3[m] * T3;
+            d2[m] = -z * Nt1[m] + g1[m] * T4 + g4[m] * T1 + g3[m] * T5 + g5[m] * T3;
+            d3[m] = y * Nt1[m] + g1[m] * T6 + g6[m] * T1 + g2[m] * T7 + g7[m] * T2;
+          }
+          for (int t = 0; t < nterms; ++t) {
+            Vec<S>& d = terms[t].comp == 0 ? de : (terms[t].comp == 1 ? d2 : d3);
+            const V& A = *P[terms[t].a];
+            const V& B = *P[terms[t].b];
+            const S ca = terms[t].c * pv[terms[t].b], cb = terms[t].c * pv[terms[t].a];
+            for (int m = 0; m < 12; ++m) d[m] += ca * A[m] + cb * B[m];
+          }
+          f += (W * S11) * de + (W * S12) * d2 + (W * S13) * d3;
+          // Equilibrium shear stresses Q/A (see commit): no linear virtual work (the linear
+          // shear strains are torsional, int z dA = int y dA = 0), only their nonlinear part.
+          f += (W * q12_) * (d2 - (-z * Nt1).template cast<S>()) + (W * q13_) * (d3 - (y * Nt1).template cast<S>());
+          if (K) {
+            const S wE = W * E, wG = W * G;
+            for (int b = 0; b < 12; ++b)
+              for (int a = 0; a < 12; ++a) (*K)(a, b) += wE * de[a] * de[b] + wG * (d2[a] * d2[b] + d3[a] * d3[b]);
+            // K_g (2.1.33)-(2.1.34)
+            const S s11 = W * S11, s12 = W * (S12 + q12_), s13 = W * (S13 + q13_);
+            ul_detail::add_outer(*K, g1, s11);
+            ul_detail::add_outer(*K, g2, s11);
+            ul_detail::add_outer(*K, g3, s11);
+            ul_detail::add_sym_outer(*K, g1, g4, s12);
+            ul_detail::add_sym_outer(*K, g3, g5, s12);
+            ul_detail::add_sym_outer(*K, g1, g6, s13);
+            ul_detail::add_sym_outer(*K, g2, g7, s13);
+            for (int t = 0; t < nterms; ++t) {
+              const S sk = terms[t].comp == 0 ? s11 : (terms[t].comp == 1 ? s12 : s13);
+              ul_detail::add_sym_outer(*K, *P[terms[t].a], *P[terms[t].b], terms[t].c * sk);
+            }
+          }
+        }
+    }
+  }
+
+  template <class S>
+  void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
+    const Vec<S> ub = local_increment(q);
+    Vec<S> fb;
+    if (K) {
+      Mat<S> Kb;
+      local_force<S>(ub, fb, &Kb);
+      // K = T^T Kb T, by 3x3 blocks.
+      const Eigen::Matrix<S, 3, 3> Ls = L_.template cast<S>();
+      for (int bj = 0; bj < 4; ++bj)
+        for (int bi = 0; bi < 4; ++bi)
+          K->template block<3, 3>(3 * bi, 3 * bj) = Ls.transpose() * Kb.template block<3, 3>(3 * bi, 3 * bj) * Ls;
+    } else {
+      local_force<S>(ub, fb, nullptr);
+    }
+    for (int blk = 0; blk < 4; ++blk)
+      for (int c = 0; c < 3; ++c) {
+        S s(0.0);
+        for (int r = 0; r < 3; ++r) s += L_(r, c) * fb[3 * blk + r];
+        f[3 * blk + c] = s;
+      }
+  }
+
+  /// Consistent mass (section 2.2.1) in global axes for the frame at t.
+  Mat<double> mass_matrix() const {
+    const double rA = section_.rho * section_.A, L = lo_, m = rA * L / 420.0;
+    Mat<double> Ml = Mat<double>::Zero();
+    const double ax = rA * L / 6.0, tor = section_.rho * (section_.Iy + section_.Iz) * L / 6.0;
+    Ml(0, 0) = Ml(6, 6) = 2 * ax;
+    Ml(0, 6) = Ml(6, 0) = ax;
+    Ml(3, 3) = Ml(9, 9) = 2 * tor;
+    Ml(3, 9) = Ml(9, 3) = tor;
+    Eigen::Matrix4d Mb;
+    Mb << 156, 22 * L, 54, -13 * L, 22 * L, 4 * L * L, 13 * L, -3 * L * L, 54, 13 * L, 156, -22 * L, -13 * L, -3 * L * L,
+        -22 * L, 4 * L * L;
+    Mb *= m;
+    const int iv[4] = {1, 5, 7, 11}, iw[4] = {2, 4, 8, 10};
+    const double sw[4] = {1.0, -1.0, 1.0, -1.0};
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        Ml(iv[a], iv[b]) = Mb(a, b);
+        Ml(iw[a], iw[b]) = sw[a] * sw[b] * Mb(a, b);
+      }
+    Mat<double> T = Mat<double>::Zero();
+    for (int blk = 0; blk < 4; ++blk) T.block<3, 3>(3 * blk, 3 * blk) = L_;
+    return T.transpose() * Ml * T;
+  }
+
+  template <class S>
+  void evaluate(const ElementInput<S, 12>& in, ElementOutput<S, 12>& out) const {
+    internal_force<S>(in.u, out.residual, in.request.K ? &out.K : nullptr);
+    const bool inertia = in.request.inertia && section_.rho > 0.0;
+    if (inertia || in.request.M) {
+      const Mat<S> M = mass_matrix().template cast<S>();
+      if (inertia) out.residual.noalias() += M * in.a;
+      if (in.request.M) {
+        if (inertia)
+          out.M = M;
+        else
+          out.M.setZero();
+      }
+    }
+    if (in.request.C) out.C.setZero();
+  }
+
+  void commit(const Vec<double>& q) {
+    if (!q.allFinite()) throw AnalysisError("UpdatedLagrangianBeam3D::commit: non-finite DOFs");
+    std::array<double, 3 * npts> st;
+    Vec<double> fb;
+    local_force<double>(local_increment<double>(q), fb, nullptr, &st);
+    tau_ = st;
+    a1_ = rotation_from_vector(q.segment<3>(3) - uc_.segment<3>(3)) * a1_;
+    a2_ = rotation_from_vector(q.segment<3>(9) - uc_.segment<3>(9)) * a2_;
+    uc_ = q;
+    x1_ = X1_ + q.segment<3>(0);
+    x2_ = X2_ + q.segment<3>(6);
+    set_frame();
+    update_equilibrium_shear();
+  }
+
+  /// Stress-based elastic energy int 1/2 S^T D^-1 S dV (see UpdatedLagrangianBeam2D).
+  double strain_energy(const Vec<double>& q) const {
+    Vec<double> fb;
+    double U = 0.0;
+    local_force<double>(local_increment<double>(q), fb, nullptr, nullptr, &U);
+    return U;
+  }
+  double kinetic_energy(const Vec<double>& /*q*/, const Vec<double>& v) const {
+    if (section_.rho <= 0.0) return 0.0;
+    return 0.5 * v.dot(mass_matrix() * v);
+  }
+
+ private:
+  /// The Euler-Bernoulli field has no shear strain from bending, so the transverse shear
+  /// forces Q (= dM/dx) are not in the material stresses. Like the dissertation (which
+  /// fits tau to the stresses from the element's end forces, section 2.1.1.7) the shear
+  /// part of tau is taken from the element end forces of the new configuration:
+  /// tau12 = Qy/A, tau13 = Qz/A (uniform; Q constant without distributed loads). They do
+  /// no linear virtual work; their nonlinear part (K_g) turns the shear forces with the
+  /// element, without which a rigid rotation would leave them behind.
+  void update_equilibrium_shear() {
+    q12_ = q13_ = 0.0;
+    Vec<double> f0;
+    local_force<double>(Vec<double>::Zero(), f0, nullptr);
+    q12_ = f0[7] / section_.A;
+    q13_ = f0[8] / section_.A;
+  }
+  void set_frame() {
+    const Eigen::Vector3d d = x2_ - x1_;
+    l_ = d.norm();
+    if (!(l_ > 0.0) || !std::isfinite(l_))
+      throw AnalysisError("UpdatedLagrangianBeam3D: committed element length is " + detail::format_value(l_));
+    const Eigen::Vector3d e1 = d / l_;
+    const Eigen::Vector3d a = 0.5 * (a1_ + a2_);
+    Eigen::Vector3d e2 = a - a.dot(e1) * e1;
+    if (!(e2.norm() > 1e-10)) throw AnalysisError("UpdatedLagrangianBeam3D: section axis became parallel to the element axis");
+    e2.normalize();
+    const Eigen::Vector3d e3 = e1.cross(e2);
+    L_.row(0) = e1.transpose();
+    L_.row(1) = e2.transpose();
+    L_.row(2) = e3.transpose();
+  }
+
+  Eigen::Vector3d X1_, X2_, x1_, x2_, a0_, a1_, a2_;
+  BeamSection3D section_;
+  bool second_order_ = true;
+  double q12_ = 0.0, q13_ = 0.0;  ///< equilibrium shear stresses Qy/A, Qz/A at t
+  double lo_ = 0.0, h_ = 0.0, b_ = 0.0, Gt_ = 0.0, l_ = 0.0;
+  Eigen::Matrix3d L_ = Eigen::Matrix3d::Identity();
+  Vec<double> uc_ = Vec<double>::Zero();
+  std::array<double, 3 * npts> tau_{};
+};
+
+}  // namespace slidebeam

@@ -1,0 +1,79 @@
+#pragma once
+// Case-file pieces for dynamic analyses: load histories, the time integrator settings,
+// mass model, damping, gravity, point masses, springs, trusses and initial conditions.
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/load_history.hpp"
+#include "slidebeam/core/model.hpp"
+#include "slidebeam/io/toml_reader.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
+
+namespace slidebeam::io {
+
+struct PointMassCase { int node = 0; double mass = 0, rotary_inertia = 0; };
+struct SpringCase { int node = 0, dof = 0; double stiffness = 0, damping = 0; };
+struct TrussCase { int node1 = 0, node2 = 0; double E = 0, A = 0, rho = 0; bool lumped = false; };
+struct InitialValue { int node = 0, dof = 0; double value = 0; };
+
+struct DynamicCase {
+  TimeIntegrationSettings settings;
+  BeamMassModel mass_model = BeamMassModel::Corotational;
+  bool rotary_inertia = false;
+  double rayleigh_alpha = 0, rayleigh_beta = 0;
+  Eigen::Vector2d gravity = Eigen::Vector2d::Zero();
+  LoadHistory gravity_history{};
+  std::vector<PointMassCase> point_masses;
+  std::vector<SpringCase> springs;
+  std::vector<TrussCase> trusses;
+  std::vector<InitialValue> initial_displacement, initial_velocity;
+};
+
+/// Reads `history = "..."` and its parameters from a load or gravity table.
+inline LoadHistory read_history(const TableReader& r, const std::string& default_kind) {
+  std::vector<std::string> names;
+  for (const auto& [n, k] : history_names()) names.push_back(n);
+  const std::string kind = r.choice("history", names, default_kind);
+  LoadHistory h;
+  for (const auto& [n, k] : history_names())
+    if (n == kind) h.kind = k;
+  h.t1 = r.number("t1", 0.0);
+  h.t2 = r.number("t2", 0.0);
+  if (h.kind == HistoryKind::Table) {
+    for (const char* key : {"times", "values"}) {
+      const toml::node* n = r.node(key);
+      const toml::array* a = n ? n->as_array() : nullptr;
+      if (!a) throw InputError(r.field(key), "is required for history = \"table\" (an array of numbers)");
+      for (const auto& e : *a) {
+        auto v = e.value<double>();
+        if (!v) throw InputError(r.field(key), "entries must be numbers");
+        (std::string(key) == "times" ? h.times : h.values).push_back(*v);
+      }
+    }
+  }
+  h.validate(r.field("history"));
+  return h;
+}
+
+inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s) {
+  const std::string integrator = a.choice("integrator", {"newmark", "generalized-alpha"}, std::string("newmark"));
+  s.scheme = integrator == "newmark" ? TimeScheme::Newmark : TimeScheme::GeneralizedAlpha;
+  s.dt = a.number("dt");
+  s.t_end = a.number("t_end");
+  s.beta = a.number("beta", 0.25);
+  s.gamma = a.number("gamma", 0.5);
+  s.rho_inf = a.number("rho_inf", 1.0);
+  s.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+  s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
+  s.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
+  require_non_negative("analysis.absolute_energy_tolerance", s.newton.absolute_energy_tolerance);
+  s.newton.residual_tolerance = a.number("residual_tolerance", s.newton.residual_tolerance);
+  require_positive("analysis.energy_tolerance", s.newton.energy_tolerance);
+  require_positive("analysis.residual_tolerance", s.newton.residual_tolerance);
+  s.newton.max_iterations = a.integer("max_iterations", s.newton.method == NewtonMethod::Full ? 30 : 1000);
+  if (s.newton.max_iterations < 1) throw InputError("analysis.max_iterations", "must be >= 1, got " + std::to_string(s.newton.max_iterations));
+  s.max_cutbacks = a.integer("max_cutbacks", 4);
+  validate(s);
+}
+
+}  // namespace slidebeam::io

@@ -1,0 +1,292 @@
+// No heap allocation inside a Newton iteration after the first (issue #8).
+//
+// Instrument: this file replaces the global operator new/delete AND interposes the C heap
+// (malloc, calloc, realloc, aligned allocations, free) of the test executable, because Eigen
+// allocates through std::malloc, not through operator new. Every replacement forwards to
+// glibc (__libc_malloc & co.) and counts only while the calling thread's `g_counting` flag
+// is on, so the other tests of the same executable are not disturbed. Sanitizer builds have
+// their own allocator interposition: there the instrument is compiled out and the
+// measuring test cases only say so.
+//
+// Window: a decorator ResidualSystem sees the call sequence of newton_solve
+//   start R | (J, factorize, solve, x += dx, R, checks) x k
+// and counts from the end of the first iteration's residual on; the stretch between the
+// end of a solve's last iteration and the start of the next solve (step bookkeeping,
+// state copies, the observer: outside Newton) is discarded. Counted per solve: every
+// iteration's J assembly, factorization, solve and update, its residual, its checks.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/solvers/static_analysis.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SLIDEBEAM_ALLOC_COUNTING 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define SLIDEBEAM_ALLOC_COUNTING 0
+#endif
+#endif
+#if !defined(SLIDEBEAM_ALLOC_COUNTING) && defined(__GLIBC__)
+#define SLIDEBEAM_ALLOC_COUNTING 1
+#endif
+#ifndef SLIDEBEAM_ALLOC_COUNTING
+#define SLIDEBEAM_ALLOC_COUNTING 0
+#endif
+
+namespace {
+thread_local bool g_counting = false;
+thread_local long g_allocations = 0;
+inline void note_allocation() noexcept {
+  if (g_counting) ++g_allocations;
+}
+}  // namespace
+
+#if SLIDEBEAM_ALLOC_COUNTING
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+void* malloc(std::size_t n) {
+  note_allocation();
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t m, std::size_t n) {
+  note_allocation();
+  return __libc_calloc(m, n);
+}
+void* realloc(void* p, std::size_t n) {
+  note_allocation();
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t a, std::size_t n) {
+  note_allocation();
+  return __libc_memalign(a, n);
+}
+void* aligned_alloc(std::size_t a, std::size_t n) {
+  note_allocation();
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** out, std::size_t a, std::size_t n) {
+  note_allocation();
+  void* p = __libc_memalign(a, n);
+  if (!p && n) return 12;  // ENOMEM
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}  // extern "C"
+
+// operator new/delete: through the (counting) C heap above, counted once per allocation.
+void* operator new(std::size_t n) {
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return ::operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return std::malloc(n ? n : 1); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return std::malloc(n ? n : 1); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#endif
+
+using namespace slidebeam;
+
+namespace {
+
+/// Forwards to a system and accounts the allocations inside Newton iterations.
+class CountingSystem : public ResidualSystem {
+ public:
+  explicit CountingSystem(ResidualSystem& inner) : inner_(inner) {}
+  int size() const override { return inner_.size(); }
+  bool symmetric() const override { return inner_.symmetric(); }
+  bool symmetric_dynamic() const override { return inner_.symmetric_dynamic(); }
+  Matrix make_jacobian() const override { return inner_.make_jacobian(); }
+
+  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& c,
+                Vector* R, Matrix* J) override {
+    if (R && J) {  // not newton_solve (it never asks for both): e.g. the initial acceleration
+      inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+      last_ = Call::None;
+      return;
+    }
+    const bool start_of_solve = !J && last_ != Call::Jacobian;  // R after R (or first call): a new newton_solve
+    if (start_of_solve) {
+      discard_tail();
+      ++solves_;
+      iteration_ = 0;
+    } else if (J) {
+      ++iteration_;
+      commit();  // the previous iteration's convergence checks were inside Newton
+    }
+    inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+    if (R && !J && !start_of_solve) {  // residual closing iteration `iteration_`
+      commit();
+      if (iteration_ > 1 || solves_ > 1) ++counted_iterations_;
+      if (!g_counting) {  // from the end of the first iteration on
+        g_counting = true;
+        mark_ = g_allocations;
+      }
+    }
+    last_ = J ? Call::Jacobian : Call::Residual;
+  }
+  void commit_state(double t, const Vector& u, const Vector& v, const Vector& a) override {
+    discard_tail();
+    inner_.commit_state(t, u, v, a);
+  }
+
+  /// Ends the measurement (call when the analysis has returned).
+  void stop() {
+    discard_tail();
+    g_counting = false;
+  }
+  long allocations() const noexcept { return in_newton_; }
+  long counted_iterations() const noexcept { return counted_iterations_; }
+  long solves() const noexcept { return solves_; }
+
+ private:
+  enum class Call { None, Residual, Jacobian };
+  void commit() {
+    if (g_counting) {
+      in_newton_ += g_allocations - mark_;
+      mark_ = g_allocations;
+    }
+  }
+  void discard_tail() { mark_ = g_allocations; }
+
+  ResidualSystem& inner_;
+  Call last_ = Call::None;
+  long solves_ = 0, iteration_ = 0, counted_iterations_ = 0;
+  long mark_ = 0, in_newton_ = 0;
+};
+
+Model2D cantilever(int n, BeamMassModel mass, bool dynamic_load) {
+  Model2D m;
+  BeamSection2D s;
+  s.E = 1.0;
+  s.I = 1.0;
+  s.A = 1e4;
+  s.rho = 1e-4;  // rho A = 1
+  const auto ids = m.add_straight_beam({0, 0}, {1, 0}, n, s, StrainMeasure::GreenLagrange);
+  m.clamp(ids.front());
+  if (dynamic_load)
+    m.add_load(ids.back(), U2, 3.0, [](double t) { return t > 0 ? 1.0 : 0.0; });
+  else
+    m.add_load(ids.back(), U2, 3.0);  // k = P L^2 / EI = 3, proportional to the load factor
+  m.set_mass_model(mass);
+  return m;
+}
+
+struct Counted {
+  long allocations = 0, iterations = 0, solves = 0;
+  bool completed = false;
+};
+
+Counted count_static(int n) {
+  BeamSystem2D inner(cantilever(n, BeamMassModel::Lumped, false));
+  CountingSystem sys(inner);
+  StaticSettings s;
+  s.increments = 5;
+  const StaticResult r = solve_static(sys, s);
+  sys.stop();
+  return {sys.allocations(), sys.counted_iterations(), sys.solves(), r.completed};
+}
+
+Counted count_newmark(int n, BeamMassModel mass, int steps) {
+  BeamSystem2D inner(cantilever(n, mass, true));
+  CountingSystem sys(inner);
+  TimeIntegrationSettings s;
+  s.dt = 0.005;
+  s.t_end = steps * s.dt;
+  s.record_every = steps;
+  TimeIntegrator ti(sys, s);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(inner.size());
+  const DynamicResult r = ti.run(z, z);
+  sys.stop();
+  return {sys.allocations(), sys.counted_iterations(), sys.solves(), r.completed};
+}
+
+}  // namespace
+
+TEST_CASE("no allocation: the counting instrument sees operator new and Eigen's malloc", "[core][allocation]") {
+  if (!SLIDEBEAM_ALLOC_COUNTING) {
+    WARN("allocation counting is compiled out (sanitizer or non-glibc build)");
+    return;
+  }
+  g_allocations = 0;
+  g_counting = true;
+  {
+    std::vector<int> v(100);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(1000);
+    (void)v;
+    (void)x;
+  }
+  g_counting = false;
+  CHECK(g_allocations == 2);
+  { std::vector<int> w(100); }  // not counted: the flag is off
+  CHECK(g_allocations == 2);
+}
+
+TEST_CASE("no allocation: assembling R and K, C, M of a beam system does not allocate", "[core][allocation]") {
+  if (!SLIDEBEAM_ALLOC_COUNTING) return;
+  for (auto mass : {BeamMassModel::Lumped, BeamMassModel::Conventional, BeamMassModel::Corotational}) {
+    BeamSystem2D sys(cantilever(50, mass, true));
+    const int n = sys.size();
+    Eigen::VectorXd u = Eigen::VectorXd::Constant(n, 0.01), v = Eigen::VectorXd::Constant(n, 0.1),
+                    a = Eigen::VectorXd::Constant(n, -0.2), R(n);
+    auto J = sys.make_jacobian();
+    // The first residual evaluation sizes BeamSystem2D::full_F_ (beam_system.hpp:175, a member
+    // left empty by the constructor): one allocation per system lifetime, before any iteration.
+    sys.evaluate(0.5, u, v, a, true, {1.0, 400.0, 160000.0}, &R, &J);
+    g_allocations = 0;
+    g_counting = true;
+    sys.evaluate(0.5, u, v, a, true, {1.0, 400.0, 160000.0}, &R, &J);
+    sys.evaluate(0.5, u, v, a, true, {1.0, 400.0, 160000.0}, nullptr, &J);
+    sys.evaluate(0.5, u, v, a, true, {1.0, 400.0, 160000.0}, &R, nullptr);
+    sys.evaluate(0.5, u, v, a, false, {1.0, 0.0, 0.0}, &R, &J);
+    g_counting = false;
+    INFO("mass model " << int(mass));
+    CHECK(g_allocations == 0);
+  }
+}
+
+// The whole Newton iteration: assembly + LinearSolver::factorize + solve + update + residual.
+// [!mayfail] until the linear solver stops allocating per factorization: Eigen's
+// SimplicialLDLT::factorize builds the AMD-permuted copy of the matrix in a fresh local
+// sparse matrix on every call (Eigen/src/SparseCholesky/SimplicialCholesky.h:218-229, reached
+// from include/slidebeam/core/linear_solver.hpp:29), and SparseLU (unsymmetric Jacobians:
+// the co-rotational and conventional mass models) allocates its supernodal workspace on every
+// factorize (linear_solver.hpp:37). Remove the tag when the counts below are 0.
+TEST_CASE("no allocation: Newton iterations after the first, static solve and Newmark steps", "[core][allocation][!mayfail]") {
+  if (!SLIDEBEAM_ALLOC_COUNTING) {
+    WARN("allocation counting is compiled out (sanitizer or non-glibc build)");
+    return;
+  }
+  const Counted st = count_static(40);
+  REQUIRE(st.completed);
+  REQUIRE(st.iterations > 5);  // the window saw real iterations
+  WARN("static (LDL^T): " << st.allocations << " allocations in " << st.iterations << " Newton iterations after the first ("
+                          << st.solves << " increments)");
+  const Counted lumped = count_newmark(40, BeamMassModel::Lumped, 20);
+  REQUIRE(lumped.completed);
+  REQUIRE(lumped.iterations > 20);
+  WARN("Newmark, lumped mass (LDL^T): " << lumped.allocations << " allocations in " << lumped.iterations << " iterations");
+  const Counted corot = count_newmark(40, BeamMassModel::Corotational, 20);
+  REQUIRE(corot.completed);
+  WARN("Newmark, co-rotational mass (LU): " << corot.allocations << " allocations in " << corot.iterations << " iterations");
+  CHECK(st.allocations == 0);
+  CHECK(lumped.allocations == 0);
+  CHECK(corot.allocations == 0);
+}
