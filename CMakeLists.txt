@@ -78,6 +78,11 @@ if(TARGET slidebeam_io)
 endif()
 install(TARGETS ${_export_targets} EXPORT slidebeamTargets)
 install(EXPORT slidebeamTargets NAMESPACE slidebeam:: DESTINATION ${SLIDEBEAM_CMAKE_DIR})
+# IDA in its own export set, so the main targets never refer to SUNDIALS:: targets.
+if(TARGET slidebeam_ida)
+  install(TARGETS slidebeam_ida EXPORT slidebeamIdaTargets)
+  install(EXPORT slidebeamIdaTargets NAMESPACE slidebeam:: DESTINATION ${SLIDEBEAM_CMAKE_DIR})
+endif()
 configure_package_config_file(cmake/slidebeamConfig.cmake.in
   ${PROJECT_BINARY_DIR}/slidebeamConfig.cmake INSTALL_DESTINATION ${SLIDEBEAM_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/slidebeamConfigVersion.cmake

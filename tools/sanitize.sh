@@ -9,8 +9,10 @@
 #   JOBS=1 tools/sanitize.sh          # build/ctest parallelism (default: nproc)
 #   tools/sanitize.sh -R io           # extra arguments go to ctest (here: only io tests)
 #
-# Environment: BUILD_DIR (default build-asan), CMAKE_BUILD_TYPE (default RelWithDebInfo),
-# CXX (compiler, default the system one), SLIDEBEAM_CMAKE_ARGS (extra cmake arguments).
+# Environment: BUILD_DIR (default build-asan), OPT_FLAGS (default "-O1 -g": assertions on,
+# and instrumented -O2 builds of the AutoDiff-heavy tests take several times longer to
+# compile), CXX (compiler, default the system one), SLIDEBEAM_CMAKE_ARGS (extra cmake args).
+# Expect a long first build (ASan+UBSan on Eigen templates: ~1-3 min per test file per core).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -20,7 +22,7 @@ GEN=()
 command -v ninja >/dev/null 2>&1 && GEN=(-G Ninja)
 if [ -f "$BUILD_DIR/CMakeCache.txt" ]; then GEN=(); fi  # keep the generator an existing tree was made with
 
-cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-RelWithDebInfo}" \
+cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${OPT_FLAGS:--O1 -g}" \
   -DSLIDEBEAM_SANITIZE=ON -DSLIDEBEAM_BUILD_TESTS=ON -DSLIDEBEAM_BUILD_APPS=ON -DSLIDEBEAM_BUILD_BENCHMARKS=OFF \
   ${SLIDEBEAM_CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j"$JOBS" --target slidebeam_tests slidebeam_cli_exe

@@ -18,8 +18,12 @@ def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
             if name == path:
                 return text, name
         raise _core.InputError(f"case: no such case file or built-in example '{path}'")
-    with open(path, "r", encoding="utf-8") as f:
-        return f.read(), path
+    with open(path, "rb") as f:
+        data = f.read()
+    try:
+        return data.decode("utf-8"), path
+    except UnicodeDecodeError as e:
+        raise _core.InputError(f"{path}: the case file is not valid UTF-8 (byte {e.start}: {data[e.start:e.start + 1]!r})") from None
 
 
 def run_case(case: Union[str, os.PathLike, dict]) -> Table:

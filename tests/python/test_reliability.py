@@ -249,12 +249,10 @@ def test_fuzz_seed_corpus_through_validate_case(tmp_path):
                 pass
 
 
-@pytest.mark.xfail(strict=True, reason="python/slidebeam/cases.py reads case files with open(encoding='utf-8'), so "
-                   "invalid UTF-8 raises UnicodeDecodeError instead of InputError (the CLI reports it as a TOML error)")
 def test_invalid_utf8_case_file_is_an_input_error(tmp_path):
     path = tmp_path / "bad-utf8.toml"
     path.write_bytes(b"[material]\nE = 1 # \xff\xfe\n")
-    with pytest.raises(sb.InputError, match="utf-8"):
+    with pytest.raises(sb.InputError, match="(?i)utf-8"):
         sb.validate_case(str(path))
 
 

@@ -7,6 +7,7 @@
 #include "slidebeam/core/beam_system.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
 
 namespace slidebeam::io {
 
@@ -18,14 +19,99 @@ struct RunOutcome {
 };
 
 inline std::vector<std::string> result_columns(const CaseSpec& c) {
+  if (c.dynamic) {
+    std::vector<std::string> cols = {"t",      "tip_u1", "tip_u2", "tip_theta", "tip_v1", "tip_v2", "tip_vtheta", "tip_a1", "tip_a2",
+                                     "tip_atheta", "kinetic_energy", "strain_energy", "external_work", "damping_work", "iterations"};
+    for (int n : c.record_nodes)
+      for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
+    return cols;
+  }
   std::vector<std::string> cols = {"load_factor", "tip_u1", "tip_u2", "tip_theta", "iterations"};
   for (int n : c.record_nodes)
     for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
   return cols;
 }
 
+/// Free-DOF vector from nodal values; a value on a support is an input error.
+inline Eigen::VectorXd initial_vector(const BeamSystem2D& system, const std::vector<InitialValue>& values, const char* what) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
+  for (const auto& iv : values) {
+    const int eq = system.dofs().equation(system.dofs().index(iv.node, iv.dof));
+    if (eq < 0)
+      throw InputError(std::string("initial.") + what, "node " + std::to_string(iv.node) + " " + dof2d_name(iv.dof) +
+                                                           " is prescribed (a support or an eliminated rotation): it cannot have an initial " + what);
+    x[eq] = iv.value;
+  }
+  return x;
+}
+
+/// Dynamic run: time history with energies and the work of external and damping forces,
+/// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
+inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header,
+                                   const std::function<void(const std::vector<double>&)>& on_row) {
+  RunOutcome out;
+  out.table.columns = result_columns(c);
+  if (on_header) on_header(out.table.columns);
+  BeamSystem2D system(build_model(c));
+  const DofMap& dofs = system.dofs();
+  const Eigen::VectorXd u0 = initial_vector(system, c.dyn.initial_displacement, "displacement");
+  const Eigen::VectorXd v0 = initial_vector(system, c.dyn.initial_velocity, "velocity");
+  TimeIntegrationSettings s = c.dyn.settings;
+  s.record_every = 1;
+  s.store_states = false;
+  double W_ext = 0.0, W_damp = 0.0, t_prev = 0.0, P_prev = 0.0;
+  Eigen::VectorXd F_prev, F, u_prev, full_u, full_v, full_a;
+  bool first = true;
+  auto observer = [&](const DynamicState& st) {
+    system.external_load(st.t, F);
+    const double P = system.damping_power(st.u, st.v);
+    if (!first) {
+      W_ext += 0.5 * (F + F_prev).dot(st.u - u_prev);
+      W_damp += 0.5 * (P + P_prev) * (st.t - t_prev);
+    }
+    F_prev = F;
+    u_prev = st.u;
+    P_prev = P;
+    t_prev = st.t;
+    const bool last = st.t >= s.t_end - 1e-12 * s.dt;
+    if (first || last || st.step % c.record_every == 0) {
+      full_u = system.expand(st.u);
+      full_v = system.expand(st.v);
+      full_a = system.expand(st.a);
+      const int tip = dofs.index(c.tip_node, 0);
+      std::vector<double> row = {st.t,
+                                 full_u[tip],
+                                 full_u[tip + 1],
+                                 full_u[tip + 2],
+                                 full_v[tip],
+                                 full_v[tip + 1],
+                                 full_v[tip + 2],
+                                 full_a[tip],
+                                 full_a[tip + 1],
+                                 full_a[tip + 2],
+                                 system.kinetic_energy(st.u, st.v),
+                                 system.strain_energy(st.u),
+                                 W_ext,
+                                 W_damp,
+                                 static_cast<double>(st.iterations)};
+      for (int n : c.record_nodes)
+        for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
+      out.table.rows.push_back(row);
+      if (on_row) on_row(row);
+    }
+    first = false;
+  };
+  TimeIntegrator integrator(system, s);
+  const DynamicResult r = integrator.run(u0, v0, observer);
+  out.completed = r.completed;
+  out.interrupted = r.interrupted;
+  out.message = r.message;
+  return out;
+}
+
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
                            const std::function<void(const std::vector<double>&)>& on_row = {}) {
+  if (c.dynamic) return run_dynamic_case(c, on_header, on_row);
   RunOutcome out;
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);

@@ -40,6 +40,7 @@ struct TimeIntegrationSettings {
   NewtonSettings newton{};  ///< full or modified (tangent kept from the start of the step)
   int max_cutbacks = 4;     ///< halvings of a failing step before the run stops
   int record_every = 1;     ///< report every k-th step to the observer (the last is always reported)
+  bool store_states = true; ///< keep the recorded states in DynamicResult (false: the observer takes them)
 };
 
 struct DynamicState {
@@ -181,8 +182,12 @@ class TimeIntegrator {
   double gamma() const { return gamma_; }
 
  private:
-  static void record(DynamicResult& res, const DynamicState& st, const std::function<void(const DynamicState&)>& obs) {
-    res.states.push_back(st);
+  void record(DynamicResult& res, const DynamicState& st, const std::function<void(const DynamicState&)>& obs) const {
+    if (s_.store_states || res.states.empty()) {
+      res.states.push_back(st);
+    } else {
+      res.states.back() = st;  // keep the latest state only
+    }
     if (obs) obs(st);
   }
 

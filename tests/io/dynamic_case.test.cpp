@@ -1,0 +1,70 @@
+// Dynamic case files end to end: the damped cantilever under an infinite-duration tip
+// load settles on the static solution of the same model (independent solver path: the
+// load-control static analysis), and the recorded energies balance the work of the
+// external and damping forces.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "slidebeam/io/case_runner.hpp"
+
+using namespace slidebeam;
+using namespace slidebeam::io;
+
+namespace {
+std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
+}  // namespace
+
+TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io][dynamics]") {
+  const CaseSpec dyn = load_case_file(example_path("damped-cantilever"));
+  REQUIRE(dyn.dynamic);
+  const RunOutcome r = run_case(dyn);
+  INFO(r.message);
+  REQUIRE(r.completed);
+  const auto& last = r.table.rows.back();
+  REQUIRE(last[0] == 12.0);
+
+  // The same model, statically: strip the dynamic sections and solve by load control.
+  CaseSpec stat = dyn;
+  stat.dynamic = false;
+  stat.analysis.increments = 10;
+  stat.analysis.max_cutbacks = 6;
+  const RunOutcome s = run_case(stat);
+  REQUIRE(s.completed);
+  const auto& st = s.table.rows.back();
+  // Damping zeta = 0.1 at omega_1 = 11.9 rad/s: after 12 s the transient has decayed by
+  // exp(-14) ~ 1e-6 of its ~50 in amplitude.
+  for (int k = 1; k <= 3; ++k) {
+    INFO("component " << k << " dynamic " << last[k] << " static " << st[k]);
+    CHECK(std::abs(last[k] - st[k]) < 1e-4 * (1 + std::abs(st[k])));
+  }
+  // The static answer itself is the elastica (REFERENCES.md, k = 10: v/L = 0.81060902) to the
+  // 8-element CGSM accuracy (5e-4 L from the convergence study).
+  CHECK(std::abs(st[2] / 100.0 - 0.81060902) < 5e-4);
+}
+
+TEST_CASE("dynamic case: energy balance T + U = W_ext - W_damp", "[io][dynamics]") {
+  // A smooth load (ramp over 1 s, then held) keeps the unresolved axial modes quiet, so the
+  // trapezoidal rule (Newmark average acceleration) is stable and nearly conservative.
+  CaseSpec c = load_case_file(example_path("damped-cantilever"));
+  c.dyn.settings.t_end = 2.0;
+  c.dyn.settings.scheme = TimeScheme::Newmark;
+  c.record_every = 1;
+  for (auto& l : c.loads) {
+    l.history.kind = HistoryKind::RampConstant;
+    l.history.t1 = 1.0;
+  }
+  const RunOutcome r = run_case(c);
+  REQUIRE(r.completed);
+  const int T = r.table.column("kinetic_energy"), U = r.table.column("strain_energy"), W = r.table.column("external_work"),
+            D = r.table.column("damping_work");
+  double worst = 0.0, scale = 0.0;
+  for (const auto& row : r.table.rows) {
+    worst = std::max(worst, std::abs(row[T] + row[U] - row[W] + row[D]));
+    scale = std::max(scale, std::abs(row[W]));
+  }
+  WARN("energy balance: worst |T + U - W_ext + W_damp| = " << worst << " of W_ext up to " << scale);
+  // Measured 5.5e-5 of the work done (the nonlinear energy error of the trapezoidal rule is
+  // second order in dt); generalized-alpha with rho_inf = 0.8 gives 2.7e-4 (numerical
+  // dissipation), and under the suddenly applied load it loses 8 % to the axial modes.
+  CHECK(worst < 2e-4 * scale);
+}
