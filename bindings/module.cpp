@@ -1,5 +1,8 @@
 // pybind11 module slidebeam._core: type conversion only, no physics. Long runs release
 // the GIL. C++ InputError -> slidebeam.InputError (a ValueError).
+#include <chrono>
+#include <memory>
+
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -10,7 +13,10 @@
 #include "cli.hpp"
 #include "slidebeam/core/beam_system.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "slidebeam/core/cancellation.hpp"
+#include "slidebeam/core/load_history.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
 
 namespace py = pybind11;
 using namespace slidebeam;
@@ -33,6 +39,64 @@ int dof_from(const py::object& d) {
   }
   return d.cast<int>();
 }
+
+// A load history from Python: None (statics: the load factor; dynamics: constant 1), a
+// dict {"kind": "ramp-constant", "t1": ...} evaluated natively, or any callable f(t)
+// (called with the GIL held; the run itself releases it).
+TimeFunction history_from(const py::object& h) {
+  if (h.is_none()) return {};
+  if (py::isinstance<py::dict>(h)) {
+    const py::dict d = h.cast<py::dict>();
+    LoadHistory lh;
+    const std::string kind = d.contains("kind") ? d["kind"].cast<std::string>() : "constant";
+    bool found = false;
+    std::vector<std::string> names;
+    for (const auto& [n, k] : history_names()) {
+      names.push_back(n);
+      if (n == kind) {
+        lh.kind = k;
+        found = true;
+      }
+    }
+    if (!found) throw InputError("history.kind", "'" + kind + "' is not allowed" + did_you_mean(kind, names) + "; choose one of " + join(names));
+    for (auto item : d) {
+      const std::string key = item.first.cast<std::string>();
+      if (key == "t1") lh.t1 = item.second.cast<double>();
+      else if (key == "t2") lh.t2 = item.second.cast<double>();
+      else if (key == "times") lh.times = item.second.cast<std::vector<double>>();
+      else if (key == "values") lh.values = item.second.cast<std::vector<double>>();
+      else if (key != "kind") throw InputError("history." + key, "unknown key; allowed: kind, t1, t2, times, values");
+    }
+    lh.validate("history");
+    return lh.function();
+  }
+  if (!PyCallable_Check(h.ptr())) throw InputError("history", "must be None, a dict {\"kind\": ...} or a callable f(t)");
+  auto fn = std::make_shared<py::object>(h);
+  return [fn](double t) {
+    py::gil_scoped_acquire gil;
+    const double v = (*fn)(t).cast<double>();
+    if (!std::isfinite(v)) throw AnalysisError("the load history callable returned a non-finite value at t = " + detail::format_value(t));
+    return v;
+  };
+}
+
+// Polls Python's signal handlers (Ctrl-C) from a run that released the GIL, at most every
+// 50 ms; a pending KeyboardInterrupt requests cancellation and is re-raised afterwards.
+struct InterruptPoller {
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  bool interrupted = false;
+  void poll() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::milliseconds(50)) return;
+    last = now;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      PyErr_Clear();
+      interrupted = true;
+      request_cancel();
+    }
+  }
+};
 
 py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, std::size_t ncols) {
   py::array_t<double> a({rows.size(), ncols});
@@ -79,12 +143,29 @@ PYBIND11_MODULE(_core, m) {
       .def("fix", [](Model2D& self, int node, const py::object& dof) { self.fix(node, dof_from(dof)); }, py::arg("node"), py::arg("dof"))
       .def("clamp", &Model2D::clamp, py::arg("node"))
       .def("add_load",
-           [](Model2D& self, int node, double fx, double fy, double moment) {
-             if (fx != 0.0 || !std::isfinite(fx)) self.add_load(node, U1, fx);
-             if (fy != 0.0 || !std::isfinite(fy)) self.add_load(node, U2, fy);
-             if (moment != 0.0 || !std::isfinite(moment)) self.add_load(node, THETA, moment);
+           [](Model2D& self, int node, double fx, double fy, double moment, const py::object& history) {
+             const TimeFunction f = history_from(history);
+             if (fx != 0.0 || !std::isfinite(fx)) self.add_load(node, U1, fx, f);
+             if (fy != 0.0 || !std::isfinite(fy)) self.add_load(node, U2, fy, f);
+             if (moment != 0.0 || !std::isfinite(moment)) self.add_load(node, THETA, moment, f);
            },
-           py::arg("node"), py::arg("fx") = 0.0, py::arg("fy") = 0.0, py::arg("moment") = 0.0)
+           py::arg("node"), py::arg("fx") = 0.0, py::arg("fy") = 0.0, py::arg("moment") = 0.0, py::arg("history") = py::none())
+      .def("add_point_mass", &Model2D::add_point_mass, py::arg("node"), py::arg("mass"), py::arg("rotary_inertia") = 0.0)
+      .def("add_spring", [](Model2D& self, int node, const py::object& dof, double k, double c) { self.add_spring(node, dof_from(dof), k, c); },
+           py::arg("node"), py::arg("dof"), py::arg("stiffness"), py::arg("damping") = 0.0)
+      .def("add_truss", &Model2D::add_truss, py::arg("node1"), py::arg("node2"), py::arg("E"), py::arg("A"), py::arg("rho") = 0.0,
+           py::arg("lumped_mass") = false)
+      .def("set_mass_model",
+           [](Model2D& self, const std::string& m, bool rotary) {
+             if (m == "corotational") self.set_mass_model(BeamMassModel::Corotational, rotary);
+             else if (m == "conventional") self.set_mass_model(BeamMassModel::Conventional, rotary);
+             else if (m == "lumped") self.set_mass_model(BeamMassModel::Lumped, rotary);
+             else throw InputError("mass.model", "'" + m + "' is not allowed; choose corotational, conventional or lumped");
+           },
+           py::arg("model"), py::arg("rotary_inertia") = false)
+      .def("set_rayleigh_damping", &Model2D::set_rayleigh_damping, py::arg("alpha"), py::arg("beta"))
+      .def("set_gravity", [](Model2D& self, const Eigen::Vector2d& g, const py::object& h) { self.set_gravity(g, history_from(h)); },
+           py::arg("acceleration"), py::arg("history") = py::none())
       .def_property_readonly("num_nodes", &Model2D::num_nodes)
       .def_property_readonly("num_elements", [](const Model2D& self) { return self.beams().size(); })
       .def_property_readonly("nodes", [](const Model2D& self) {
@@ -113,10 +194,13 @@ PYBIND11_MODULE(_core, m) {
         for (const auto& l : model.loads()) load_norm += l.value * l.value;
         load_norm = std::sqrt(load_norm);
         StaticResult r;
+        InterruptPoller poller;
+        clear_cancel();
         {
           py::gil_scoped_release release;
-          r = solve_static(system, s, {}, [&](double l) { return std::abs(l) * load_norm; });
+          r = solve_static(system, s, [&](const StaticStep&) { poller.poll(); }, [&](double l) { return std::abs(l) * load_norm; });
         }
+        clear_cancel();
         const std::size_t n = r.steps.size();
         py::array_t<double> lambda(n);
         py::array_t<int> iterations(n);
@@ -134,12 +218,105 @@ PYBIND11_MODULE(_core, m) {
         out["displacements"] = u;
         out["iterations"] = iterations;
         out["completed"] = r.completed;
+        out["interrupted"] = r.interrupted || poller.interrupted;
         out["message"] = r.message;
         return out;
       },
       py::arg("model"), py::arg("increments") = 10, py::arg("load_factor") = 1.0, py::arg("newton") = "full",
       py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
       py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 0);
+
+  m.def(
+      "solve_dynamic",
+      [](const Model2D& model, double dt, double t_end, const std::string& integrator, double rho_inf, double beta, double gamma,
+         const std::string& newton, double energy_tolerance, double residual_tolerance, int max_iterations, int max_cutbacks,
+         int record_every, const py::object& u0_obj, const py::object& v0_obj) {
+        TimeIntegrationSettings s;
+        if (integrator != "newmark" && integrator != "generalized-alpha")
+          throw InputError("integrator", "'" + integrator + "' is not allowed; choose 'newmark' or 'generalized-alpha'");
+        s.scheme = integrator == "newmark" ? TimeScheme::Newmark : TimeScheme::GeneralizedAlpha;
+        s.dt = dt;
+        s.t_end = t_end;
+        s.rho_inf = rho_inf;
+        s.beta = beta;
+        s.gamma = gamma;
+        if (newton != "full" && newton != "modified") throw InputError("newton", "'" + newton + "' is not allowed; choose 'full' or 'modified'");
+        s.newton.method = newton == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+        s.newton.energy_tolerance = energy_tolerance;
+        s.newton.residual_tolerance = residual_tolerance;
+        s.newton.max_iterations = max_iterations > 0 ? max_iterations : (newton == "full" ? 30 : 1000);
+        s.max_cutbacks = max_cutbacks;
+        s.record_every = record_every;
+        s.store_states = false;
+        validate(s);
+        BeamSystem2D system(model);
+        const int nn = model.num_nodes();
+        auto initial = [&](const py::object& o, const char* what) {
+          Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
+          if (o.is_none()) return x;
+          const Eigen::MatrixXd full = o.cast<Eigen::MatrixXd>();
+          if (full.rows() != nn || full.cols() != 3)
+            throw InputError(what, "must have shape (" + std::to_string(nn) + ", 3) (nodes x [u1, u2, theta]), got (" +
+                                       std::to_string(full.rows()) + ", " + std::to_string(full.cols()) + ")");
+          for (int k = 0; k < nn; ++k)
+            for (int d = 0; d < 3; ++d) {
+              const int eq = system.dofs().equation(system.dofs().index(k, d));
+              if (eq >= 0) x[eq] = full(k, d);
+              else if (full(k, d) != 0.0)
+                throw InputError(what, "node " + std::to_string(k) + " " + dof2d_name(d) + " is prescribed and must be 0, got " +
+                                           detail::format_value(full(k, d)));
+            }
+          return x;
+        };
+        const Eigen::VectorXd u0 = initial(u0_obj, "u0"), v0 = initial(v0_obj, "v0");
+        std::vector<double> t, kin, strain;
+        std::vector<int> iters;
+        std::vector<Eigen::VectorXd> U, V, A;
+        InterruptPoller poller;
+        DynamicResult r;
+        clear_cancel();
+        {
+          py::gil_scoped_release release;
+          TimeIntegrator ti(system, s);
+          r = ti.run(u0, v0, [&](const DynamicState& st) {
+            t.push_back(st.t);
+            iters.push_back(st.iterations);
+            U.push_back(system.expand(st.u));
+            V.push_back(system.expand(st.v));
+            A.push_back(system.expand(st.a));
+            kin.push_back(system.kinetic_energy(st.u, st.v));
+            strain.push_back(system.strain_energy(st.u));
+            poller.poll();
+          });
+        }
+        clear_cancel();
+        const std::size_t n = t.size();
+        auto stack = [&](const std::vector<Eigen::VectorXd>& X) {
+          py::array_t<double> a({n, static_cast<std::size_t>(nn), std::size_t(3)});
+          auto m = a.mutable_unchecked<3>();
+          for (std::size_t i = 0; i < n; ++i)
+            for (int k = 0; k < nn; ++k)
+              for (int d = 0; d < 3; ++d) m(i, k, d) = X[i][3 * k + d];
+          return a;
+        };
+        py::dict out;
+        out["t"] = py::array_t<double>(n, t.data());
+        out["displacements"] = stack(U);
+        out["velocities"] = stack(V);
+        out["accelerations"] = stack(A);
+        out["kinetic_energy"] = py::array_t<double>(n, kin.data());
+        out["strain_energy"] = py::array_t<double>(n, strain.data());
+        out["iterations"] = py::array_t<int>(n, iters.data());
+        out["completed"] = r.completed;
+        out["interrupted"] = r.interrupted || poller.interrupted;
+        out["message"] = r.message;
+        return out;
+      },
+      py::arg("model"), py::arg("dt"), py::arg("t_end"), py::arg("integrator") = "newmark", py::arg("rho_inf") = 1.0,
+      py::arg("beta") = 0.25, py::arg("gamma") = 0.5, py::arg("newton") = "full",
+      py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
+      py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 4, py::arg("record_every") = 1, py::arg("u0") = py::none(),
+      py::arg("v0") = py::none());
 
   m.def(
       "run_case_text",

@@ -15,11 +15,12 @@ from Python. Quick start::
 from __future__ import annotations
 
 from ._core import InputError, Model, Section
-from .results import AnalysisError, StaticResult, Table
-from .cases import examples, example_text, run_case, solve_static, validate_case
+from .results import AnalysisError, DynamicResult, StaticResult, Table
+from .cases import examples, example_text, run_case, solve_dynamic, solve_static, validate_case
 
 __all__ = [
     "AnalysisError",
+    "DynamicResult",
     "InputError",
     "Model",
     "Section",
@@ -28,6 +29,7 @@ __all__ = [
     "example_text",
     "examples",
     "run_case",
+    "solve_dynamic",
     "solve_static",
     "validate_case",
 ]

@@ -6,7 +6,7 @@ from typing import List, Tuple, Union
 
 from . import _core
 from ._toml import dumps
-from .results import AnalysisError, StaticResult, Table
+from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted
 
 
 def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
@@ -80,6 +80,32 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
     r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
                            max_cutbacks)
     result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"])
+    if r["interrupted"]:
+        raise interrupted(result.message, result)
+    if not result.completed:
+        raise AnalysisError(result.message, result)
+    return result
+
+
+def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str = "newmark", rho_inf: float = 1.0,
+                  beta: float = 0.25, gamma: float = 0.5, newton: str = "full", energy_tolerance: float = 1e-14,
+                  residual_tolerance: float = 1e-6, max_iterations: int = 0, max_cutbacks: int = 4, record_every: int = 1,
+                  u0=None, v0=None) -> DynamicResult:
+    """Implicit time integration of the model from rest (or from `u0`, `v0`, arrays of
+    shape (nodes, 3)) to `t_end` [s] with step `dt` [s].
+
+    integrator: "newmark" (beta, gamma; default average acceleration, the trapezoidal rule)
+    or "generalized-alpha" (Chung & Hulbert, spectral radius `rho_inf` in [0, 1]). Newton:
+    "full" or "modified" (tangent kept from the start of the step), residual-energy
+    convergence. A failing step is halved up to `max_cutbacks` times; then AnalysisError
+    (with `.partial`). Ctrl-C raises KeyboardInterrupt with `.partial`. Loads follow the
+    `history` given to Model.add_load (None: constant)."""
+    r = _core.solve_dynamic(model, dt, t_end, integrator, rho_inf, beta, gamma, newton, energy_tolerance, residual_tolerance,
+                            max_iterations, max_cutbacks, record_every, u0, v0)
+    result = DynamicResult(r["t"], r["displacements"], r["velocities"], r["accelerations"], r["kinetic_energy"],
+                           r["strain_energy"], r["iterations"], r["completed"], r["message"])
+    if r["interrupted"]:
+        raise interrupted(result.message, result)
     if not result.completed:
         raise AnalysisError(result.message, result)
     return result

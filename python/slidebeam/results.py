@@ -74,3 +74,33 @@ class AnalysisError(RuntimeError):
     def __init__(self, message: str, partial):
         super().__init__(message)
         self.partial = partial
+
+
+@dataclass
+class DynamicResult:
+    """Recorded states of a dynamic analysis.
+
+    t: (n,) times; displacements, velocities, accelerations: (n, nodes, 3) with u1, u2,
+    theta per node; kinetic_energy, strain_energy: (n,); iterations: Newton iterations of
+    the step that reached each state."""
+
+    t: np.ndarray
+    displacements: np.ndarray
+    velocities: np.ndarray
+    accelerations: np.ndarray
+    kinetic_energy: np.ndarray
+    strain_energy: np.ndarray
+    iterations: np.ndarray
+    completed: bool = True
+    message: str = ""
+
+    def tip(self, node: int = -1) -> np.ndarray:
+        """(n, 3) displacement history of node `node` (default: the last node)."""
+        return self.displacements[:, node, :]
+
+
+def interrupted(message: str, partial) -> KeyboardInterrupt:
+    """The KeyboardInterrupt raised when Ctrl-C stops a run; `.partial` holds the states."""
+    exc = KeyboardInterrupt(message or "interrupted")
+    exc.partial = partial
+    return exc
