@@ -24,9 +24,12 @@ using namespace slidebeam;
 namespace {
 
 StrainMeasure measure_from(const std::string& name) {
-  if (name == "cgsm" || name == "CGSM") return StrainMeasure::GreenLagrange;
+  if (name == "cgsm" || name == "CGSM" || name == "ul" || name == "UL") return StrainMeasure::GreenLagrange;
   if (name == "cesm" || name == "CESM") return StrainMeasure::Engineering;
-  throw InputError("formulation", "'" + name + "' is not allowed; choose 'cgsm' or 'cesm'");
+  throw InputError("formulation", "'" + name + "' is not allowed; choose 'cgsm', 'cesm' (co-rotational) or 'ul' (updated Lagrangian)");
+}
+BeamFormulation formulation_from(const std::string& name) {
+  return (name == "ul" || name == "UL") ? BeamFormulation::UpdatedLagrangian : BeamFormulation::Corotational;
 }
 
 int dof_from(const py::object& d) {
@@ -133,11 +136,13 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init<>())
       .def("add_node", &Model2D::add_node, py::arg("x"), py::arg("y"))
       .def("add_beam",
-           [](Model2D& self, int n1, int n2, const BeamSection2D& s, const std::string& f) { return self.add_beam(n1, n2, s, measure_from(f)); },
+           [](Model2D& self, int n1, int n2, const BeamSection2D& s, const std::string& f) {
+             return self.add_beam(n1, n2, s, measure_from(f), formulation_from(f));
+           },
            py::arg("node1"), py::arg("node2"), py::arg("section"), py::arg("formulation") = "cgsm")
       .def("add_straight_beam",
            [](Model2D& self, const Eigen::Vector2d& a, const Eigen::Vector2d& b, int n, const BeamSection2D& s, const std::string& f) {
-             return self.add_straight_beam(a, b, n, s, measure_from(f));
+             return self.add_straight_beam(a, b, n, s, measure_from(f), formulation_from(f));
            },
            py::arg("start"), py::arg("end"), py::arg("elements"), py::arg("section"), py::arg("formulation") = "cgsm")
       .def("fix", [](Model2D& self, int node, const py::object& dof) { self.fix(node, dof_from(dof)); }, py::arg("node"), py::arg("dof"))

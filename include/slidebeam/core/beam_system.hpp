@@ -14,6 +14,7 @@
 #include "slidebeam/elements/corotational_beam2d.hpp"
 #include "slidebeam/elements/point_mass.hpp"
 #include "slidebeam/elements/truss2d.hpp"
+#include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {
 
@@ -42,6 +43,10 @@ class BeamSystem2D : public ResidualSystem {
         g[d] = dofs_.index(b.node1, d);
         g[3 + d] = dofs_.index(b.node2, d);
       }
+      if (b.formulation == BeamFormulation::UpdatedLagrangian) {
+        ul_beams_.add(UpdatedLagrangianBeam2D(X[b.node1], X[b.node2], b.section), g);
+        continue;
+      }
       CorotationalBeam2D beam(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia());
       beam.set_rayleigh(model_.rayleigh_alpha(), model_.rayleigh_beta());
       beams_.add(beam, g);
@@ -57,6 +62,8 @@ class BeamSystem2D : public ResidualSystem {
     auto eq = [&](int g) { return dofs_.equation(g); };
     beams_.set_first_index(0);
     beams_.append_equations(eqs, eq);
+    ul_beams_.set_first_index(static_cast<int>(eqs.size()));
+    ul_beams_.append_equations(eqs, eq);
     trusses_.set_first_index(static_cast<int>(eqs.size()));
     trusses_.append_equations(eqs, eq);
     masses_.set_first_index(static_cast<int>(eqs.size()));
@@ -90,7 +97,7 @@ class BeamSystem2D : public ResidualSystem {
 
   int size() const override { return dofs_.num_free(); }
   bool symmetric() const override { return true; }  // conservative: dead loads, hyperelastic beams
-  bool symmetric_dynamic() const override { return model_.mass_model() == BeamMassModel::Lumped; }
+  bool symmetric_dynamic() const override { return model_.mass_model() == BeamMassModel::Lumped || beams_.size() == 0; }
   Matrix make_jacobian() const override { return assembler_.make_matrix(); }
 
   const DofMap& dofs() const noexcept { return dofs_; }
@@ -120,6 +127,8 @@ class BeamSystem2D : public ResidualSystem {
     for (std::size_t e = 0; e < beams_.size(); ++e) U += beams_.elements()[e].strain_energy(gather6(g[e], full_u_));
     for (std::size_t e = 0; e < springs_.size(); ++e) U += springs_.elements()[e].strain_energy(full_u_[springs_.dofs()[e][0]]);
     for (std::size_t e = 0; e < trusses_.size(); ++e) U += trusses_.elements()[e].strain_energy(gather4(trusses_.dofs()[e], full_u_));
+    // Updated Lagrangian: the energy stored in the current stresses (path dependent).
+    for (std::size_t e = 0; e < ul_beams_.size(); ++e) U += ul_beams_.elements()[e].strain_energy(gather6(ul_beams_.dofs()[e], full_u_));
     return U;
   }
 
@@ -132,6 +141,8 @@ class BeamSystem2D : public ResidualSystem {
     for (std::size_t e = 0; e < beams_.size(); ++e)
       T += beams_.elements()[e].kinetic_energy(gather6(g[e], full_u_), gather6(g[e], full_v_));
     for (std::size_t e = 0; e < trusses_.size(); ++e) T += trusses_.elements()[e].kinetic_energy(gather4(trusses_.dofs()[e], full_v_));
+    for (std::size_t e = 0; e < ul_beams_.size(); ++e)
+      T += ul_beams_.elements()[e].kinetic_energy(gather6(ul_beams_.dofs()[e], full_u_), gather6(ul_beams_.dofs()[e], full_v_));
     for (std::size_t e = 0; e < masses_.size(); ++e) {
       const auto& d = masses_.dofs()[e];
       T += masses_.elements()[e].kinetic_energy(Eigen::Vector3d(full_v_[d[0]], full_v_[d[1]], full_v_[d[2]]));
@@ -154,6 +165,21 @@ class BeamSystem2D : public ResidualSystem {
     return P;
   }
 
+  /// Updated Lagrangian elements take the converged state as their new reference
+  /// configuration (with its stresses), section 2.1.1; co-rotational elements keep none.
+  void commit_state(double, const Vector& u, const Vector&, const Vector&) override {
+    if (ul_beams_.size() == 0) return;
+    scatter_free(u, full_u_);
+    const auto& g = ul_beams_.dofs();
+    for (std::size_t e = 0; e < ul_beams_.size(); ++e) ul_beams_.elements()[e].commit(gather6(g[e], full_u_));
+  }
+  /// True when the system carries path state (updated Lagrangian elements): use a new
+  /// system (or reset()) for a new analysis.
+  bool path_dependent() const noexcept { return ul_beams_.size() > 0; }
+  void reset() {
+    for (auto& e : ul_beams_.elements()) e.reset();
+  }
+
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& coeffs,
                 Vector* R, Matrix* J) override {
     scatter_free(u, full_u_);
@@ -168,6 +194,7 @@ class BeamSystem2D : public ResidualSystem {
       fullR = &full_R_;
     }
     beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
     springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
@@ -206,6 +233,7 @@ class BeamSystem2D : public ResidualSystem {
   Model2D model_;
   DofMap dofs_;
   ElementGroup<CorotationalBeam2D> beams_;
+  ElementGroup<UpdatedLagrangianBeam2D> ul_beams_;
   ElementGroup<Truss2D> trusses_;
   ElementGroup<PointMass2D> masses_;
   ElementGroup<GroundSpring> springs_;

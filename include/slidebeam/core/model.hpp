@@ -25,10 +25,15 @@ inline const char* dof2d_name(int d) {
 /// An empty function means "proportional": scale(t) = t.
 using TimeFunction = std::function<double(double)>;
 
+/// Beam formulations of the dissertation: consistent co-rotational (sections 2.1.2-2.1.3,
+/// 2.2.2) or updated Lagrangian (sections 2.1.1, 2.2.1; Bathe & Bolourchi 1979).
+enum class BeamFormulation { Corotational, UpdatedLagrangian };
+
 struct BeamElementSpec {
   int node1 = 0, node2 = 0;
   BeamSection2D section{};
   StrainMeasure measure = StrainMeasure::GreenLagrange;
+  BeamFormulation formulation = BeamFormulation::Corotational;
 };
 
 struct PointMassSpec {
@@ -64,7 +69,8 @@ class Model2D {
   }
 
   int add_beam(int node1, int node2, const BeamSection2D& section,
-               StrainMeasure measure = StrainMeasure::GreenLagrange) {
+               StrainMeasure measure = StrainMeasure::GreenLagrange,
+               BeamFormulation formulation = BeamFormulation::Corotational) {
     check_node("beam.node1", node1);
     check_node("beam.node2", node2);
     if (node1 == node2) throw InputError("beam", "an element needs two distinct nodes, got " + std::to_string(node1) + " twice");
@@ -72,14 +78,15 @@ class Model2D {
     if ((nodes_[node2] - nodes_[node1]).norm() == 0.0)
       throw InputError("beam", "nodes " + std::to_string(node1) + " and " + std::to_string(node2) +
                                    " coincide: element length must be > 0");
-    beams_.push_back({node1, node2, section, measure});
+    beams_.push_back({node1, node2, section, measure, formulation});
     return static_cast<int>(beams_.size()) - 1;
   }
 
   /// A straight beam from A to B meshed with n equal elements; returns its node ids.
   std::vector<int> add_straight_beam(const Eigen::Vector2d& A, const Eigen::Vector2d& B, int elements,
                                      const BeamSection2D& section,
-                                     StrainMeasure measure = StrainMeasure::GreenLagrange) {
+                                     StrainMeasure measure = StrainMeasure::GreenLagrange,
+                                     BeamFormulation formulation = BeamFormulation::Corotational) {
     if (elements < 1) throw InputError("mesh.elements", "must be >= 1, got " + std::to_string(elements));
     if ((B - A).norm() == 0.0 || !(B - A).allFinite())
       throw InputError("mesh", "start and end must be distinct finite points (beam length must be > 0)");
@@ -90,7 +97,7 @@ class Model2D {
       const Eigen::Vector2d p = A + (B - A) * (static_cast<double>(i) / elements);
       ids.push_back(add_node(p.x(), p.y()));
     }
-    for (int i = 0; i < elements; ++i) add_beam(ids[i], ids[i + 1], section, measure);
+    for (int i = 0; i < elements; ++i) add_beam(ids[i], ids[i + 1], section, measure, formulation);
     return ids;
   }
 

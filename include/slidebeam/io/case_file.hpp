@@ -31,6 +31,7 @@ struct CaseSpec {
   std::string description;
   BeamSection2D section;
   StrainMeasure formulation = StrainMeasure::GreenLagrange;
+  BeamFormulation beam_formulation = BeamFormulation::Corotational;
   // Mesh: a straight beam (start, end, elements) or explicit nodes and elements.
   bool straight = true;
   Eigen::Vector2d start{0, 0}, end{1, 0};
@@ -118,8 +119,9 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
   }
   {
     const TableReader m(*top.subtable("mesh", true), "mesh", {"start", "end", "elements", "nodes", "connectivity", "formulation"});
-    const std::string f = m.choice("formulation", {"cgsm", "cesm"}, std::string("cgsm"));
+    const std::string f = m.choice("formulation", {"cgsm", "cesm", "ul"}, std::string("cgsm"));
     c.formulation = f == "cesm" ? StrainMeasure::Engineering : StrainMeasure::GreenLagrange;
+    c.beam_formulation = f == "ul" ? BeamFormulation::UpdatedLagrangian : BeamFormulation::Corotational;
     if (m.has("nodes")) {
       c.straight = false;
       if (m.has("start") || m.has("end") || m.has("elements"))
@@ -353,10 +355,10 @@ inline CaseSpec load_case_file(const std::string& path) { return parse_case(read
 inline Model2D build_model(const CaseSpec& c) {
   Model2D m;
   if (c.straight) {
-    m.add_straight_beam(c.start, c.end, c.elements, c.section, c.formulation);
+    m.add_straight_beam(c.start, c.end, c.elements, c.section, c.formulation, c.beam_formulation);
   } else {
     for (const auto& x : c.nodes) m.add_node(x.x(), x.y());
-    for (const auto& e : c.connectivity) m.add_beam(e[0], e[1], c.section, c.formulation);
+    for (const auto& e : c.connectivity) m.add_beam(e[0], e[1], c.section, c.formulation, c.beam_formulation);
   }
   for (const auto& s : c.supports)
     for (int d : s.dofs) m.fix(s.node, d);
