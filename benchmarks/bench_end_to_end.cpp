@@ -4,7 +4,7 @@
 // stdout. Usage:
 //   bench_end_to_end --n 1000 [--steps 1000] [--dt 0.005] [--reps 5] [--k 3]
 //                    [--mass lumped|conventional|corotational] [--measure cesm|cgsm]
-//                    [--abs-energy 1e-12] [--rel-energy 0] [--tip tip.csv]
+//                    [--abs-energy 1e-12] [--rel-energy 0] [--cutbacks 0] [--tip tip.csv]
 // --tip writes the tip history (t, u1, u2, theta, iterations) of the last repetition.
 // Peak memory (ru_maxrss) is per process: run one n per process to read it (run_end_to_end.py does).
 #include <cmath>
@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   const double abs_energy = arg_double(argc, argv, "--abs-energy", 1e-12);
   const double rel_energy = arg_double(argc, argv, "--rel-energy", 0.0);
   const std::string tip_file = arg_string(argc, argv, "--tip", "");
+  const int cutbacks = static_cast<int>(arg_long(argc, argv, "--cutbacks", 0));
 
   std::vector<double> walls, cpus, per_iter;
   long iterations = 0;
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     // The relative test is switched off unless asked for (0 would mean "E_k <= 0").
     s.newton.energy_tolerance = rel_energy > 0.0 ? rel_energy : 1e-300;
     s.newton.absolute_energy_tolerance = abs_energy;
-    s.max_cutbacks = 0;
+    s.max_cutbacks = cutbacks;  // 0: a failed step ends the run (fixed dt, as OpenSees)
     const bool want_tip = !tip_file.empty() && r == reps - 1;
     s.record_every = want_tip ? 1 : static_cast<int>(steps);  // DynamicResult keeps every recorded state
     const int tip_eq[3] = {sys.dofs().equation(sys.dofs().index(spec.n, 0)), sys.dofs().equation(sys.dofs().index(spec.n, 1)),

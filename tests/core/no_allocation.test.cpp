@@ -9,11 +9,13 @@
 // measuring test cases only say so.
 //
 // Window: a decorator ResidualSystem sees the call sequence of newton_solve
-//   start R | (J, factorize, solve, x += dx, R, checks) x k
-// and counts from the end of the first iteration's residual on; the stretch between the
-// end of a solve's last iteration and the start of the next solve (step bookkeeping,
-// state copies, the observer: outside Newton) is discarded. Counted per solve: every
-// iteration's J assembly, factorization, solve and update, its residual, its checks.
+//   start R+J | (factorize, solve, x += dx, R (+J for the next iteration), checks) x k
+// (one call per iteration: R and J are evaluated in one pass) and counts from the end of
+// the first iteration's residual on. A solve starts at the first call after commit_state
+// or at a new time / load factor; the stretch between the end of a solve's last iteration
+// and the start of the next solve (step bookkeeping, state copies, the observer: outside
+// Newton) is discarded. Counted per solve: every iteration's factorization, solve and
+// update, its residual and Jacobian, its checks.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -117,33 +119,34 @@ class CountingSystem : public ResidualSystem {
 
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& c,
                 Vector* R, Matrix* J) override {
-    if (R && J) {  // not newton_solve (it never asks for both): e.g. the initial acceleration
+    if (!R) {  // not newton_solve (it always asks for R)
       inner_.evaluate(t, u, v, a, dynamic, c, R, J);
-      last_ = Call::None;
       return;
     }
-    const bool start_of_solve = !J && last_ != Call::Jacobian;  // R after R (or first call): a new newton_solve
+    const bool start_of_solve = fresh_ || t != last_t_;
+    fresh_ = false;
+    last_t_ = t;
     if (start_of_solve) {
       discard_tail();
       ++solves_;
       iteration_ = 0;
-    } else if (J) {
-      ++iteration_;
-      commit();  // the previous iteration's convergence checks were inside Newton
+      inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+      return;
     }
+    ++iteration_;  // this residual closes iteration `iteration_`
+    const bool counted = g_counting;
+    commit();      // its factorization, solve and update (and the previous checks)
     inner_.evaluate(t, u, v, a, dynamic, c, R, J);
-    if (R && !J && !start_of_solve) {  // residual closing iteration `iteration_`
-      commit();
-      if (iteration_ > 1 || solves_ > 1) ++counted_iterations_;
-      if (!g_counting) {  // from the end of the first iteration on
-        g_counting = true;
-        mark_ = g_allocations;
-      }
+    commit();
+    if (counted) ++counted_iterations_;
+    if (!g_counting) {  // from the end of the first iteration on
+      g_counting = true;
+      mark_ = g_allocations;
     }
-    last_ = J ? Call::Jacobian : Call::Residual;
   }
   void commit_state(double t, const Vector& u, const Vector& v, const Vector& a) override {
     discard_tail();
+    fresh_ = true;
     inner_.commit_state(t, u, v, a);
   }
 
@@ -157,7 +160,6 @@ class CountingSystem : public ResidualSystem {
   long solves() const noexcept { return solves_; }
 
  private:
-  enum class Call { None, Residual, Jacobian };
   void commit() {
     if (g_counting) {
       in_newton_ += g_allocations - mark_;
@@ -167,7 +169,8 @@ class CountingSystem : public ResidualSystem {
   void discard_tail() { mark_ = g_allocations; }
 
   ResidualSystem& inner_;
-  Call last_ = Call::None;
+  bool fresh_ = true;
+  double last_t_ = 0.0;
   long solves_ = 0, iteration_ = 0, counted_iterations_ = 0;
   long mark_ = 0, in_newton_ = 0;
 };
@@ -263,13 +266,9 @@ TEST_CASE("no allocation: assembling R and K, C, M of a beam system does not all
 }
 
 // The whole Newton iteration: assembly + LinearSolver::factorize + solve + update + residual.
-// [!mayfail] until the linear solver stops allocating per factorization: Eigen's
-// SimplicialLDLT::factorize builds the AMD-permuted copy of the matrix in a fresh local
-// sparse matrix on every call (Eigen/src/SparseCholesky/SimplicialCholesky.h:218-229, reached
-// from include/slidebeam/core/linear_solver.hpp:29), and SparseLU (unsymmetric Jacobians:
-// the co-rotational and conventional mass models) allocates its supernodal workspace on every
-// factorize (linear_solver.hpp:37). Remove the tag when the counts below are 0.
-TEST_CASE("no allocation: Newton iterations after the first, static solve and Newmark steps", "[core][allocation][!mayfail]") {
+// Symmetric tangents (LDL^T): LinearSolver keeps the AMD-permuted pattern and factorizes it
+// in place (include/slidebeam/core/linear_solver.hpp), so nothing allocates.
+TEST_CASE("no allocation: Newton iterations after the first, static solve and Newmark steps (LDL^T)", "[core][allocation]") {
   if (!SLIDEBEAM_ALLOC_COUNTING) {
     WARN("allocation counting is compiled out (sanitizer or non-glibc build)");
     return;
@@ -277,16 +276,28 @@ TEST_CASE("no allocation: Newton iterations after the first, static solve and Ne
   const Counted st = count_static(40);
   REQUIRE(st.completed);
   REQUIRE(st.iterations > 5);  // the window saw real iterations
-  WARN("static (LDL^T): " << st.allocations << " allocations in " << st.iterations << " Newton iterations after the first ("
+  INFO("static (LDL^T): " << st.allocations << " allocations in " << st.iterations << " Newton iterations after the first ("
                           << st.solves << " increments)");
+  CHECK(st.allocations == 0);
   const Counted lumped = count_newmark(40, BeamMassModel::Lumped, 20);
   REQUIRE(lumped.completed);
   REQUIRE(lumped.iterations > 20);
-  WARN("Newmark, lumped mass (LDL^T): " << lumped.allocations << " allocations in " << lumped.iterations << " iterations");
+  INFO("Newmark, lumped mass (LDL^T): " << lumped.allocations << " allocations in " << lumped.iterations << " iterations");
+  CHECK(lumped.allocations == 0);
+}
+
+// Unsymmetric tangents (SparseLU: the co-rotational and conventional mass models).
+// [!mayfail] until the LU path stops allocating: Eigen's SparseLU::factorize copies the
+// column-permuted matrix and sizes its supernodal workspace on every call (about 16
+// allocations per iteration at n = 40) and has no preordered, in-place entry point.
+TEST_CASE("no allocation: Newton iterations after the first, Newmark steps (LU)", "[core][allocation][!mayfail]") {
+  if (!SLIDEBEAM_ALLOC_COUNTING) {
+    WARN("allocation counting is compiled out (sanitizer or non-glibc build)");
+    return;
+  }
   const Counted corot = count_newmark(40, BeamMassModel::Corotational, 20);
   REQUIRE(corot.completed);
+  REQUIRE(corot.iterations > 20);
   WARN("Newmark, co-rotational mass (LU): " << corot.allocations << " allocations in " << corot.iterations << " iterations");
-  CHECK(st.allocations == 0);
-  CHECK(lumped.allocations == 0);
   CHECK(corot.allocations == 0);
 }

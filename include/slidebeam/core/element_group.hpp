@@ -63,8 +63,10 @@ class ElementGroup {
       if (full_R)
         for (int i = 0; i < N; ++i) (*full_R)[g[i]] += out.residual[i];
       if (J) {
-        Je.setZero();
-        if (in.request.K) Je.noalias() += c.K * out.K;
+        if (in.request.K)
+          Je.noalias() = c.K * out.K;
+        else
+          Je.setZero();
         if (in.request.C) Je.noalias() += c.C * out.C;
         if (in.request.M) Je.noalias() += c.M * out.M;
         assembler.scatter(first_ + static_cast<int>(e), Je, *J);

@@ -2,16 +2,47 @@
 // Sparse linear solver wrapper: symbolic analysis once per pattern, numeric
 // factorization per Newton iteration. LDL^T for symmetric tangents (conservative
 // static problems), LU otherwise (sliding beams, updated Lagrangian, gyroscopic terms).
+//
+// Symmetric path, allocation free after the first factorization: the AMD fill-reducing
+// permutation P is computed once, together with the pattern of P A P^T (upper triangle,
+// exactly the matrix Eigen's SimplicialLDLT<Lower, AMD> builds internally) and a map from
+// each of its entries to the entry of A it comes from. Every factorization copies the
+// values through that map and runs Eigen's numeric LDL^T on the pre-permuted matrix in
+// place (no per-call permuted copy). The factors are bitwise those of
+// SimplicialLDLT<Lower, AMD>. Remaining allocation: Eigen's factorize_preordered takes
+// three work vectors of n entries on the stack up to EIGEN_STACK_ALLOCATION_LIMIT
+// (128 KiB: n <= 16384 equations), on the heap beyond.
+//
+// Singularity: each pivot d_i is tested against the diagonal entry a_ii of P A P^T it
+// was reduced from, |d_i| > 1e-13 |a_ii| (a zero pivot, from cancellation to round-off
+// of its own column, or NaN/Inf). A ratio against max |D| is meaningless for long stiff
+// chains, whose healthy pivots span many orders of magnitude.
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "slidebeam/core/error.hpp"
 
 namespace slidebeam {
 
 enum class LinearSolverKind { SymmetricLDLT, GeneralLU };
+
+namespace detail {
+/// SimplicialLDLT on a matrix that is already permuted and stored as its upper triangle:
+/// exposes Eigen's in-place symbolic and numeric steps (no ordering, no copy).
+class PreorderedLDLT
+    : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double, Eigen::ColMajor, int>, Eigen::Upper,
+                                   Eigen::NaturalOrdering<int>> {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  void analyze_preordered(const Matrix& ap) { this->analyzePattern_preordered(ap, true); }
+  void factorize_in_place(const Matrix& ap) { this->template factorize_preordered<true>(ap); }
+  /// D by reference (SimplicialLDLT::vectorD() returns a copy: an allocation).
+  const Eigen::VectorXd& diagonal() const noexcept { return this->m_diag; }
+};
+}  // namespace detail
 
 class LinearSolver {
  public:
@@ -22,16 +53,22 @@ class LinearSolver {
   LinearSolverKind kind() const noexcept { return kind_; }
 
   /// Numeric factorization; the symbolic analysis is done on the first call only
-  /// (the pattern never changes). Returns false when the matrix is singular.
+  /// (the pattern never changes; a changed size or nonzero count redoes it). Returns
+  /// false when the matrix is singular.
   bool factorize(const Matrix& A) {
     if (kind_ == LinearSolverKind::SymmetricLDLT) {
-      if (!analysed_) ldlt_.analyzePattern(A);
-      ldlt_.factorize(A);
+      if (!analysed_ || A.rows() != n_ || A.nonZeros() != nnz_) analyse_symmetric(A);
+      const double* a = A.valuePtr();
+      double* ap = ap_.valuePtr();
+      for (std::size_t k = 0; k < map_.size(); ++k) ap[k] = a[map_[k]];
+      ldlt_.factorize_in_place(ap_);
       ok_ = ldlt_.info() == Eigen::Success;
-      if (ok_) {  // a zero pivot makes D singular without Eigen noticing
-        const auto& d = ldlt_.vectorD();
-        const double dmax = d.cwiseAbs().maxCoeff();
-        ok_ = d.size() == 0 || (std::isfinite(dmax) && d.cwiseAbs().minCoeff() > 1e-14 * dmax);
+      if (ok_) {
+        const Eigen::VectorXd& d = ldlt_.diagonal();
+        for (Eigen::Index i = 0; i < d.size() && ok_; ++i) {
+          const double aii = diag_[i] >= 0 ? std::abs(ap[diag_[i]]) : 0.0;
+          ok_ = std::isfinite(d[i]) && std::abs(d[i]) > 1e-13 * aii && d[i] != 0.0;
+        }
       }
     } else {
       if (!analysed_) lu_.analyzePattern(A);
@@ -46,17 +83,79 @@ class LinearSolver {
 
   template <class Rhs, class Sol>
   void solve(const Rhs& b, Sol& x) const {
-    if (kind_ == LinearSolverKind::SymmetricLDLT)
-      x = ldlt_.solve(b);
-    else
+    if (kind_ == LinearSolverKind::SymmetricLDLT) {
+      // x = P^T L^-T D^-1 L^-1 P b, through member work vectors (no temporaries).
+      bp_ = b;
+      for (Eigen::Index i = 0; i < n_; ++i) xp_[perm_[i]] = bp_[i];  // xp = P b
+      ldlt_.matrixL().solveInPlace(xp_);
+      xp_ = ldlt_.diagonal().asDiagonal().inverse() * xp_;  // as Eigen: times 1/d (bitwise the same)
+      ldlt_.matrixU().solveInPlace(xp_);
+      x.resize(n_);
+      for (Eigen::Index i = 0; i < n_; ++i) x[i] = xp_[perm_[i]];  // x = P^T xp
+    } else {
       x = lu_.solve(b);
+    }
   }
 
  private:
+  void analyse_symmetric(const Matrix& A) {
+    n_ = A.rows();
+    nnz_ = A.nonZeros();
+    // The ordering exactly as SimplicialLDLT<Lower, AMD> computes it (inverse permutation
+    // from AMD on the full symmetric pattern).
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P;
+    {
+      Matrix C;
+      C = A.selfadjointView<Eigen::Lower>();
+      Eigen::AMDOrdering<int> amd;
+      amd(C, Pinv);
+    }
+    if (Pinv.size() > 0)
+      P = Pinv.inverse();
+    else
+      P.setIdentity(n_);
+    // Pattern of P A P^T (upper) with, as values, 1 + the position of the source entry in A.
+    Matrix idx = A;
+    idx.makeCompressed();
+    for (Eigen::Index k = 0; k < idx.nonZeros(); ++k) idx.valuePtr()[k] = double(k + 1);
+    ap_.resize(n_, n_);
+    ap_.selfadjointView<Eigen::Upper>() = idx.selfadjointView<Eigen::Lower>().twistedBy(P);
+    ap_.makeCompressed();
+    // Map to positions in A's own value array (A may be uncompressed).
+    std::vector<int> compressed_to_A(static_cast<std::size_t>(idx.nonZeros()));
+    {
+      std::size_t c = 0;
+      for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+        const int begin = A.outerIndexPtr()[j];
+        const int end = A.isCompressed() ? A.outerIndexPtr()[j + 1] : begin + A.innerNonZeroPtr()[j];
+        for (int p = begin; p < end; ++p) compressed_to_A[c++] = p;
+      }
+    }
+    map_.resize(static_cast<std::size_t>(ap_.nonZeros()));
+    for (Eigen::Index k = 0; k < ap_.nonZeros(); ++k)
+      map_[static_cast<std::size_t>(k)] = compressed_to_A[static_cast<std::size_t>(ap_.valuePtr()[k]) - 1];
+    diag_.assign(static_cast<std::size_t>(n_), -1);
+    for (Eigen::Index j = 0; j < n_; ++j)
+      for (int p = ap_.outerIndexPtr()[j]; p < ap_.outerIndexPtr()[j + 1]; ++p)
+        if (ap_.innerIndexPtr()[p] == j) diag_[static_cast<std::size_t>(j)] = p;
+    perm_.resize(n_);
+    for (Eigen::Index i = 0; i < n_; ++i) perm_[i] = P.indices()[i];
+    bp_.resize(n_);
+    xp_.resize(n_);
+    ldlt_.analyze_preordered(ap_);
+  }
+
   LinearSolverKind kind_;
   bool analysed_ = false;
   bool ok_ = false;
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
+  // Symmetric path.
+  Eigen::Index n_ = 0, nnz_ = -1;
+  Matrix ap_;                  ///< P A P^T, upper triangle
+  std::vector<int> map_;       ///< ap_ value k = A value map_[k]
+  std::vector<int> diag_;      ///< position of ap_(j, j) in ap_'s values (-1: structural zero)
+  Eigen::VectorXi perm_;       ///< (P b)[perm_[i]] = b[i]
+  mutable Eigen::VectorXd bp_, xp_;
+  detail::PreorderedLDLT ldlt_;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu_;
 };
 

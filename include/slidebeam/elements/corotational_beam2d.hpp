@@ -71,8 +71,6 @@ class CorotationalBeam2D {
   template <class S>
   CorotationalLocalState<S> local_state(const Vec<S>& q) const {
     using std::atan2;
-    using std::cos;
-    using std::sin;
     using std::sqrt;
     CorotationalLocalState<S> st;
     const S ux = q[3] - q[0], uy = q[4] - q[1];  // u21 (2.1.42)
@@ -82,12 +80,24 @@ class CorotationalBeam2D {
     st.s = dy / st.lc;
     // Belytschko-Hsieh round-off-safe extension (2.1.44).
     st.u_bar = ((2.0 * x21_.x() + ux) * ux + (2.0 * x21_.y() + uy) * uy) / (st.lc + lo_);
-    // Local rotation = angle from the chord e1 to the section normal a1 (2.1.53)-(2.1.55),
-    // wrapped to (-pi, pi] only in this small relative angle.
-    const S ca = cos(q[2] + phi0_), sa = sin(q[2] + phi0_);
-    const S cb = cos(q[5] + phi0_), sb = sin(q[5] + phi0_);
-    st.theta1 = atan2(st.c * sa - st.s * ca, st.c * ca + st.s * sa);
-    st.theta2 = atan2(st.c * sb - st.s * cb, st.c * cb + st.s * sb);
+    // Local rotation = angle from the chord e1 to the section normal a1 (2.1.53)-(2.1.55):
+    // theta_i = rotation_i + phi0 - phi, wrapped to [-pi, pi] only in this small relative
+    // angle. One atan2 for the chord angle phi; std::remainder(x, 2 pi) wraps exactly for
+    // any |x| (rigid rotations of many turns). The wrap subtracts a constant multiple of
+    // 2 pi, so derivative parts (AutoDiff scalars) pass through unchanged.
+    constexpr double two_pi = 6.283185307179586476925286766559;
+    const S phi = atan2(dy, dx);
+    auto wrap = [](const S& x) -> S {
+      if constexpr (std::is_arithmetic<S>::value) {
+        return std::remainder(x, two_pi);
+      } else {
+        S r = x;
+        r.value() = std::remainder(x.value(), two_pi);
+        return r;
+      }
+    };
+    st.theta1 = wrap(q[2] + phi0_ - phi);
+    st.theta2 = wrap(q[5] + phi0_ - phi);
     return st;
   }
 
@@ -228,7 +238,26 @@ class CorotationalBeam2D {
   template <class S>
   void evaluate(const ElementInput<S, 6>& in, ElementOutput<S, 6>& out) const {
     internal_force(in.u, out.residual, in.request.K ? &out.K : nullptr);
-    if (in.request.inertia && section_.rho > 0.0) {
+    if (in.request.inertia && section_.rho > 0.0 && mass_model_ == BeamMassModel::Lumped) {
+      // Lumped mass: constant diagonal M, no C or K contribution (the masses of
+      // corotational_beam2d_inertia's lumped branch, without building three 6x6 matrices).
+      const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
+      const double lo = lo_;
+      const double m = 0.5 * rhoA * lo;
+      const double J = rhoA * lo * lo * lo / 78.0 + 0.5 * rhoI * lo;
+      const double diag[6] = {m, m, J, m, m, J};
+      for (int i = 0; i < 6; ++i) out.residual[i] += diag[i] * in.a[i];
+      if (in.request.C) out.C.setZero();
+      if (in.request.M) {
+        out.M.setZero();
+        for (int i = 0; i < 6; ++i) out.M(i, i) = S(diag[i]);
+      }
+      if (alpha_ > 0.0) {
+        for (int i = 0; i < 6; ++i) out.residual[i] += alpha_ * (diag[i] * in.v[i]);
+        if (in.request.C)
+          for (int i = 0; i < 6; ++i) out.C(i, i) += alpha_ * diag[i];
+      }
+    } else if (in.request.inertia && section_.rho > 0.0) {
       BeamInertiaResult<S> inertia;
       const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
       corotational_beam2d_inertia<S>(x21_, rhoA, rhoI, mass_model_, in.u, in.v, in.a, inertia);

@@ -49,7 +49,8 @@ struct NewtonWorkspace {
 };
 
 /// Solves R(x) = 0 starting from x. `evaluate(x, R*, J*)` fills the residual and, when J
-/// is non-null, the Jacobian (values in place). `scale` is the force scale of the
+/// is non-null, the Jacobian (values in place); R is always requested, together with J
+/// whenever the next iteration needs the tangent at that state (one element pass). `scale` is the force scale of the
 /// residual guard (e.g. ||external load||). On failure x holds the last iterate; callers
 /// restore their converged state.
 /// `state_norm(x)` measures the state the round-off test is relative to (default ||x||;
@@ -61,7 +62,9 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   const Eigen::Index n = x.size();
   ws.R.resize(n);
   ws.dx.resize(n);
-  evaluate(x, &ws.R, nullptr);
+  // R and J in one element pass: the first iteration always needs J at the start state
+  // (wasted only when that state is already in equilibrium).
+  evaluate(x, &ws.R, &J);
   rep.residual_norm = ws.R.norm();
   if (!std::isfinite(rep.residual_norm)) {
     rep.reason = "the residual is not finite (NaN or Inf) at the start state";
@@ -76,14 +79,21 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     rep.converged = true;  // already in equilibrium
     return rep;
   }
+  const double start_residual = rep.residual_norm;
   scale = std::max(scale, rep.residual_norm);
   const double guard = settings.residual_tolerance * scale;
   for (int k = 1; k <= settings.max_iterations; ++k) {
     if (settings.method == NewtonMethod::Full || k == 1) {
-      evaluate(x, nullptr, &J);
+      // J was evaluated together with R at the current x (start state or previous update).
       if (!solver.factorize(J)) {
         std::ostringstream os;
-        os << "the tangent matrix is singular (iteration " << k << "; a limit or bifurcation point, or a mechanism)";
+        os << "the tangent matrix is singular (iteration " << k;
+        if (k > 1 && rep.residual_norm > start_residual)
+          os << ", after Newton diverged: residual norm " << rep.residual_norm << " against " << start_residual
+             << " at the start; the increment is too large for Newton from this start, reduce it";
+        else
+          os << "; a limit or bifurcation point, or a mechanism";
+        os << ")";
         rep.reason = os.str();
         rep.iterations = k;
         return rep;
@@ -94,7 +104,9 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     if (k == 1) rep.first_energy = E;
     rep.energy = E;
     x += ws.dx;
-    evaluate(x, &ws.R, nullptr);
+    // The next iteration of full Newton re-forms J at this x: evaluate both in one pass.
+    const bool next_needs_J = settings.method == NewtonMethod::Full && k < settings.max_iterations;
+    evaluate(x, &ws.R, next_needs_J ? &J : nullptr);
     rep.residual_norm = ws.R.norm();
 
     rep.iterations = k;
