@@ -105,11 +105,7 @@ class BeamSystem2D : public ResidualSystem {
   const std::vector<CorotationalBeam2D>& beams() const noexcept { return beams_.elements(); }
 
   /// Full-length vector (all nodes x 3) from a free-DOF vector; prescribed DOFs are zero.
-  Vector expand(const Vector& free) const {
-    Vector full = Vector::Zero(dofs_.num_total());
-    scatter_free(free, full);
-    return full;
-  }
+  Vector expand(const Vector& free) const { return dofs_.expand(free); }
 
   /// External load vector on the free equations at time / load factor t.
   void external_load(double t, Vector& F) const {
@@ -225,10 +221,7 @@ class BeamSystem2D : public ResidualSystem {
     for (int i = 0; i < 6; ++i) x[i] = full[g[i]];
     return x;
   }
-  void scatter_free(const Vector& free, Vector& full) const {
-    const auto& f = dofs_.free_dofs();
-    for (std::size_t eq = 0; eq < f.size(); ++eq) full[f[eq]] = free[static_cast<Eigen::Index>(eq)];
-  }
+  void scatter_free(const Vector& free, Vector& full) const { dofs_.scatter_free(free, full); }
 
   Model2D model_;
   DofMap dofs_;

@@ -72,11 +72,7 @@ class BeamSystem3D : public ResidualSystem {
     committed_u_ = Vector::Zero(dofs_.num_total());
   }
 
-  Vector expand(const Vector& free) const {
-    Vector full = Vector::Zero(dofs_.num_total());
-    scatter_free(free, full);
-    return full;
-  }
+  Vector expand(const Vector& free) const { return dofs_.expand(free); }
   /// Current position of a node for the free-DOF state u.
   Eigen::Vector3d position(int node, const Vector& u) const {
     const Vector f = expand(u);
@@ -162,10 +158,7 @@ class BeamSystem3D : public ResidualSystem {
     for (int i = 0; i < 12; ++i) x[i] = full[g[i]];
     return x;
   }
-  void scatter_free(const Vector& free, Vector& full) const {
-    const auto& f = dofs_.free_dofs();
-    for (std::size_t eq = 0; eq < f.size(); ++eq) full[f[eq]] = free[static_cast<Eigen::Index>(eq)];
-  }
+  void scatter_free(const Vector& free, Vector& full) const { dofs_.scatter_free(free, full); }
 
   Model3D model_;
   DofMap dofs_;

@@ -2,6 +2,7 @@
 // DOF map: node-major global indices, supports, and the equation numbering that
 // eliminates prescribed DOFs (DESIGN.md: "prescribed DOFs are eliminated through the
 // DOF map, not by big numbers").
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,18 @@ class DofMap {
   /// Global index of equation `eq`.
   int global_of_equation(int eq) const noexcept { return free_[eq]; }
   const std::vector<int>& free_dofs() const noexcept { return free_; }
+
+  /// Writes a free-DOF vector into the free entries of a full-length vector (prescribed
+  /// entries untouched). No allocation.
+  void scatter_free(const Eigen::VectorXd& free, Eigen::VectorXd& full) const {
+    for (std::size_t eq = 0; eq < free_.size(); ++eq) full[free_[eq]] = free[static_cast<Eigen::Index>(eq)];
+  }
+  /// Full-length vector (prescribed DOFs zero) from a free-DOF vector.
+  Eigen::VectorXd expand(const Eigen::VectorXd& free) const {
+    Eigen::VectorXd full = Eigen::VectorXd::Zero(num_total());
+    scatter_free(free, full);
+    return full;
+  }
 
  private:
   void check(int node, int dof) const {
