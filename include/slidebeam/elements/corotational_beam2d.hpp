@@ -101,6 +101,20 @@ class CorotationalBeam2D {
     return st;
   }
 
+  /// Strain energy of the local state for an element of undeformed length lo, with any
+  /// scalar type (also for lo: the sliding element differentiates it with respect to the
+  /// free length). CESM: EA u^2 / (2 lo) (2.1.49); CGSM: EA lo eps^2 / 2 with eps of
+  /// (2.1.111); bending theta^T EI/lo [2 1; 1 2] theta (2.1.75). local_energy below uses it.
+  template <class S, class Len>
+  static S energy_of(const S& u_bar, const S& theta1, const S& theta2, const Len& lo, double EA, double EI,
+                     StrainMeasure measure) {
+    const S Ub = EI / lo * (2.0 * theta1 * theta1 + 2.0 * theta1 * theta2 + 2.0 * theta2 * theta2);
+    if (measure == StrainMeasure::Engineering) return 0.5 * EA * u_bar * u_bar / lo + Ub;
+    const S e = u_bar / lo;
+    const S eps = e + 0.5 * e * e + (theta1 * (4.0 * theta1 - theta2) + theta2 * (4.0 * theta2 - theta1)) / 60.0;
+    return 0.5 * EA * lo * eps * eps + Ub;
+  }
+
   /// Strain energy U and its first and second derivatives with respect to the local
   /// quantities x = (u_bar, theta1, theta2).
   template <class S>
@@ -110,11 +124,10 @@ class CorotationalBeam2D {
     // Bending: M = EI/lo [4 2; 2 4] theta (2.1.75)
     const S m1 = EI / lo * (4.0 * st.theta1 + 2.0 * st.theta2);
     const S m2 = EI / lo * (2.0 * st.theta1 + 4.0 * st.theta2);
-    const S Ub = 0.5 * (st.theta1 * m1 + st.theta2 * m2);
+    U = energy_of(st.u_bar, st.theta1, st.theta2, lo, EA, EI, measure_);
     D.setZero();
     if (measure_ == StrainMeasure::Engineering) {
       const S P = EA * st.u_bar / lo;  // (2.1.49)
-      U = 0.5 * P * st.u_bar + Ub;
       g << P, m1, m2;
       D(0, 0) = EA / lo;
     } else {
@@ -125,7 +138,6 @@ class CorotationalBeam2D {
       const S eps = e + 0.5 * e * e + (st.theta1 * h1 + st.theta2 * h2) * 0.5;
       const S P = EA * eps;
       const S de = 1.0 + e;  // d eps / d u_bar * lo
-      U = 0.5 * EA * lo * eps * eps + Ub;
       // g = lo P d(eps)/dx  (2.1.113)-(2.1.114)
       g << P * de, P * lo * h1 + m1, P * lo * h2 + m2;
       D(0, 0) = EA / lo * de * de + P / lo;

@@ -1,0 +1,435 @@
+#pragma once
+// Consistent co-rotational variable-domain sliding beam element (dissertation section 5.2).
+//
+// Frame, DOFs and the flow rate g = a + b xi: sliding/sliding_element.hpp.
+//
+// Kinematics ((5.2.8)-(5.2.15), (5.2.22)-(5.2.24)). With x1 = node a's position, d = chord,
+// phi = chord angle, e2 = (-sin phi, cos phi) and the local rotations thbar_k = th_k - phi
+// (2.1.53), the co-rotational interpolation places the material at xi in [0, 1] at
+//     r(xi) = x1 + xi d + lo (N3(xi) thbar_a + N4(xi) thbar_b) e2 = sum_k N_k(xi) P_k,
+//     N = [1, xi, xi (1-xi)^2, -xi^2 (1-xi)],   P = [x1, d, lo thbar_a e2, lo thbar_b e2]
+// (the axial part of (5.2.14) is exactly xi d because lo + u_bar = |d|; the transverse part
+// is (5.2.15) with zeta = 2 xi - 1). P are "primitives": nonlinear in q, explicitly time
+// dependent through lo(t) and the mesh points s_k(t).
+//
+// Kinetic co-energy (5.2.46) with the material derivative D/Dt = d/dt|_xi + g d/dxi
+// ((5.2.45) and Appendix G (86)-(91)):
+//     T = 1/2 mu int_0^1 |sum N_k dP_k/dt + g sum N_k' P_k|^2 dxi,   mu = rhoA lo
+//       = 1/2 mu (Pdot^T G Pdot + 2 Pdot^T B P + P^T S P),
+//     G = int N N^T,  B = int g N N'^T = a B0 + b B1,  S = int g^2 N' N'^T = a^2 S0 + 2ab S1 + b^2 S2.
+// Lagrange's equations are covariant under the time-dependent point map q -> P(q, t), so the
+// element's inertia force is f_q = A^T f_P, A = dP/dq ((5.2.22)-(5.2.29) are this map written
+// out through Q and dQ/dt), with the primitive-space form of (5.2.36)-(5.2.38):
+//     f_P = m Pddot + c_eq Pdot + k_eq P,
+//     m = mu G,  c_eq = dm/dt + c2 - c2^T = mu_dot G + mu (B - B^T)             (5.2.37)
+//     k_eq = k_m + dc2/dt = -mu S + d(mu B)/dt                                  (5.2.38)
+// (each acting on both components of the 2-vectors P_k). The sliding inertia force f_eq of
+// (5.2.40) is the part of this that does not vanish with q: the mesh points s_k(t) J1 and
+// lo(t) inside P. All integrals are exact (4-point Gauss on polynomials of degree <= 6).
+//
+// Strain energy: the co-rotational energy of corotational_beam2d.hpp (CESM or CGSM) with the
+// current undeformed length lo(t) = L(t)/n. Rotary inertia is neglected, as in (5.2.6).
+//
+// Jacobians: K and C of the inertia part by forward-mode automatic differentiation of the
+// residual above (12 directions: q, qdot); M = A^T m A exactly; the elastic tangent is the
+// exact consistent tangent of CorotationalBeam2D. The drive force (the generalized force on
+// the prescribed coordinate L) is d/dt(dLag/dV) - dLag/dL of the element Lagrangian, by one
+// hyper-dual evaluation each (core/hyper_dual.hpp).
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <type_traits>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "slidebeam/core/hyper_dual.hpp"
+#include "slidebeam/elements/beam_section.hpp"
+#include "slidebeam/elements/corotational_beam2d.hpp"
+#include "slidebeam/sliding/sliding_element.hpp"
+
+namespace slidebeam {
+
+namespace detail {
+
+/// Exact element integrals of the co-rotational interpolation N(xi) (constants).
+struct SlidingCorotationalIntegrals {
+  Eigen::Matrix4d G, B0, B1, S0, S1, S2;
+  Eigen::Vector4d W;  ///< int N dxi (gravity)
+
+  static void shape(double x, Eigen::Vector4d& N, Eigen::Vector4d& dN) {
+    N << 1.0, x, x * (1.0 - x) * (1.0 - x), -x * x * (1.0 - x);
+    dN << 0.0, 1.0, 1.0 - 4.0 * x + 3.0 * x * x, -2.0 * x + 3.0 * x * x;
+  }
+
+  SlidingCorotationalIntegrals() {
+    // 4-point Gauss-Legendre on [0, 1]: exact for degree 7.
+    const double r1 = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+    const double r2 = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+    const double w1 = (18.0 + std::sqrt(30.0)) / 36.0, w2 = (18.0 - std::sqrt(30.0)) / 36.0;
+    const double xs[4] = {-r2, -r1, r1, r2}, ws[4] = {w2, w1, w1, w2};
+    G.setZero();
+    B0.setZero();
+    B1.setZero();
+    S0.setZero();
+    S1.setZero();
+    S2.setZero();
+    W.setZero();
+    for (int p = 0; p < 4; ++p) {
+      const double x = 0.5 * (1.0 + xs[p]), w = 0.5 * ws[p];
+      Eigen::Vector4d N, dN;
+      shape(x, N, dN);
+      G += w * N * N.transpose();
+      B0 += w * N * dN.transpose();
+      B1 += (w * x) * N * dN.transpose();
+      S0 += w * dN * dN.transpose();
+      S1 += (w * x) * dN * dN.transpose();
+      S2 += (w * x * x) * dN * dN.transpose();
+      W += w * N;
+    }
+  }
+
+  static const SlidingCorotationalIntegrals& get() {
+    static const SlidingCorotationalIntegrals I;
+    return I;
+  }
+};
+
+template <class S>
+inline double scalar_value(const S& x) {
+  if constexpr (std::is_arithmetic<S>::value)
+    return x;
+  else
+    return x.value();
+}
+
+/// x - 2 pi k with k chosen on the value, so derivative parts pass unchanged.
+template <class S>
+inline S wrap_angle(const S& x) {
+  constexpr double two_pi = 6.283185307179586476925286766559;
+  const double v = scalar_value(x);
+  return x - (v - std::remainder(v, two_pi));
+}
+
+}  // namespace detail
+
+class SlidingCorotationalBeam2D {
+ public:
+  static constexpr int num_dofs = 6;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+  explicit SlidingCorotationalBeam2D(const BeamSection2D& section, StrainMeasure measure = StrainMeasure::GreenLagrange,
+                                     const Eigen::Vector2d& gravity_channel = Eigen::Vector2d::Zero())
+      : section_(section), measure_(measure), gravity_(gravity_channel) {
+    section.validate("section");
+    require_finite("gravity", gravity_channel.x());
+    require_finite("gravity", gravity_channel.y());
+  }
+
+  const BeamSection2D& section() const noexcept { return section_; }
+  StrainMeasure strain_measure() const noexcept { return measure_; }
+
+  /// Residual R = inertia (when dynamic) + dPi/dq - gravity force and K = dR/dq,
+  /// C = dR/dqdot, M = dR/dqddot (C, M zero when !dynamic).
+  void evaluate(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd, bool dynamic, Vec6& R,
+                Mat6* K, Mat6* C, Mat6* M) const {
+    // Elastic part: the fixed-length co-rotational element at the current lo.
+    const CorotationalBeam2D elastic(Eigen::Vector2d(m.s_start, 0.0), Eigen::Vector2d(m.s_start + m.lo, 0.0),
+                                     section_, measure_);
+    elastic.internal_force<double>(q, R, K);
+    const bool gravity = gravity_.squaredNorm() > 0.0;
+    if (!dynamic && !gravity) {
+      if (C) C->setZero();
+      if (M) M->setZero();
+      return;
+    }
+    if (!dynamic) {
+      // Gravity only (statics): -grad of the potential, with its tangent.
+      using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+      Eigen::Matrix<AD, 6, 1> qa;
+      for (int i = 0; i < 6; ++i) qa[i] = AD(q[i], 6, i);
+      Eigen::Matrix<AD, 6, 1> fg;
+      gravity_force<AD>(m, qa, fg);
+      for (int i = 0; i < 6; ++i) {
+        R[i] += fg[i].value();
+        if (K) K->row(i) += fg[i].derivatives().transpose();
+      }
+      if (C) C->setZero();
+      if (M) M->setZero();
+      return;
+    }
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 12, 1>>;
+    Eigen::Matrix<AD, 6, 1> qa, qda;
+    for (int i = 0; i < 6; ++i) {
+      qa[i] = AD(q[i], 12, i);
+      qda[i] = AD(qd[i], 12, 6 + i);
+    }
+    Eigen::Matrix<AD, 6, 1> f;
+    inertia_force<AD>(m, qa, qda, qdd.cast<AD>(), f);
+    if (gravity) {
+      Eigen::Matrix<AD, 6, 1> fg;
+      gravity_force<AD>(m, qa, fg);
+      f += fg;
+    }
+    for (int i = 0; i < 6; ++i) {
+      R[i] += f[i].value();
+      if (K) K->row(i) += f[i].derivatives().head<6>().transpose();
+      if (C) C->row(i) = f[i].derivatives().tail<6>().transpose();
+    }
+    if (M) *M = mass_matrix(m, q);
+  }
+
+  /// Inertia force f_q = A^T f_P (see the header comment), any scalar type.
+  template <class S>
+  void inertia_force(const SlidingElementMotion& m, const Eigen::Matrix<S, 6, 1>& q, const Eigen::Matrix<S, 6, 1>& qd,
+                     const Eigen::Matrix<S, 6, 1>& qdd, Eigen::Matrix<S, 6, 1>& f) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    Primitives<S> p;
+    primitives(m, q, qd, &qdd, p);
+    const double rhoA = section_.rho * section_.A;
+    const double mu = rhoA * m.lo, mu_dot = rhoA * m.lo_dot;
+    const Eigen::Matrix4d Bm = m.a * I.B0 + m.b * I.B1;
+    const Eigen::Matrix4d Bd = m.a_dot * I.B0 + m.b_dot * I.B1;
+    const Eigen::Matrix4d Sm = m.a * m.a * I.S0 + 2.0 * m.a * m.b * I.S1 + m.b * m.b * I.S2;
+    const Eigen::Matrix4d mass = mu * I.G;                                  // (5.2.26)
+    const Eigen::Matrix4d c_eq = mu_dot * I.G + mu * (Bm - Bm.transpose());  // (5.2.37)
+    const Eigen::Matrix4d k_eq = -mu * Sm + mu_dot * Bm + mu * Bd;           // (5.2.38)
+    Eigen::Matrix<S, 4, 2> fP;
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 2; ++c) {
+        S acc = S(0.0);
+        for (int l = 0; l < 4; ++l)
+          acc += mass(k, l) * p.Pdd(l, c) + c_eq(k, l) * p.Pd(l, c) + k_eq(k, l) * p.P(l, c);
+        fP(k, c) = acc;
+      }
+    project(p, m.lo, fP, f);
+  }
+
+  /// Gravity force -d(potential)/dq, potential = -mu sum_k W_k g.P_k.
+  template <class S>
+  void gravity_force(const SlidingElementMotion& m, const Eigen::Matrix<S, 6, 1>& q, Eigen::Matrix<S, 6, 1>& f) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    Primitives<S> p;
+    const Eigen::Matrix<S, 6, 1> zero = Eigen::Matrix<S, 6, 1>::Zero();
+    primitives<S>(m, q, zero, nullptr, p);
+    const double mu = section_.rho * section_.A * m.lo;
+    Eigen::Matrix<S, 4, 2> fP;
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 2; ++c) fP(k, c) = S(-mu * I.W[k] * gravity_[c]);
+    project(p, m.lo, fP, f);
+  }
+
+  /// M = A^T (mu G) A, exact (the residual is linear in qddot).
+  Mat6 mass_matrix(const SlidingElementMotion& m, const Vec6& q) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    Primitives<double> p;
+    primitives<double>(m, q, Vec6::Zero(), nullptr, p);
+    Eigen::Matrix<double, 8, 6> A = jacobian(p, m.lo);
+    Eigen::Matrix<double, 8, 8> Gb = Eigen::Matrix<double, 8, 8>::Zero();
+    const double mu = section_.rho * section_.A * m.lo;
+    for (int k = 0; k < 4; ++k)
+      for (int l = 0; l < 4; ++l) Gb(2 * k, 2 * l) = Gb(2 * k + 1, 2 * l + 1) = mu * I.G(k, l);
+    return A.transpose() * Gb * A;
+  }
+
+  /// Small-displacement elastic stiffness at length lo in the undeformed configuration
+  /// (Euler-Bernoulli, for Rayleigh / Yuh-Young damping).
+  Mat6 linear_stiffness(const SlidingElementMotion& m) const {
+    const CorotationalBeam2D elastic(Eigen::Vector2d(m.s_start, 0.0), Eigen::Vector2d(m.s_start + m.lo, 0.0),
+                                     section_, StrainMeasure::Engineering);
+    Vec6 f;
+    Mat6 K;
+    elastic.internal_force<double>(Vec6::Zero(), f, &K);
+    return K;
+  }
+
+  double strain_energy(const SlidingElementMotion& m, const Vec6& q) const {
+    return lagrangian_parts<double, double>(m, q, Vec6(Vec6::Zero()), m.lo * m.count, m.V)[1];
+  }
+  double gravity_energy(const SlidingElementMotion& m, const Vec6& q) const {
+    return lagrangian_parts<double, double>(m, q, Vec6(Vec6::Zero()), m.lo * m.count, m.V)[2];
+  }
+  /// Kinetic energy of the element's material (including its transport along J1).
+  double kinetic_energy(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd) const {
+    return lagrangian_parts<double, double>(m, q, qd, m.lo * m.count, m.V)[0];
+  }
+
+  /// The element's share of the force the drive must apply along J1 to keep the prescribed
+  /// motion: F = d/dt(dLag/dV) - dLag/dL, Lag = T - Pi - gravity potential, as a function
+  /// of (q, qdot, L, V); d/dt along the motion (qdot, qddot, V, dV).
+  double drive_force(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd) const {
+    const double L = m.lo * m.count;
+    // d/dt (dLag/dV): direction 1 = time (first-order Taylor of the trajectory), 2 = V.
+    Eigen::Matrix<HyperDual, 6, 1> qh, qdh;
+    for (int i = 0; i < 6; ++i) {
+      qh[i] = HyperDual(q[i], qd[i], 0.0);
+      qdh[i] = HyperDual(qd[i], qdd[i], 0.0);
+    }
+    const HyperDual Lh(L, m.V, 0.0), Vh(m.V, m.dV, 1.0);
+    const auto a = lagrangian_parts<HyperDual>(m, qh, qdh, Lh, Vh);
+    const double ddt_dLdV = (a[0] - a[1] - a[2]).d12;
+    // dLag/dL at fixed q, qdot, V.
+    Eigen::Matrix<HyperDual, 6, 1> q0, qd0;
+    for (int i = 0; i < 6; ++i) {
+      q0[i] = HyperDual(q[i]);
+      qd0[i] = HyperDual(qd[i]);
+    }
+    const auto b = lagrangian_parts<HyperDual>(m, q0, qd0, HyperDual(L, 1.0, 0.0), HyperDual(m.V));
+    const double dLdL = (b[0] - b[1] - b[2]).d1;
+    return ddt_dLdV - dLdL;
+  }
+
+  /// [T, Pi, gravity potential] of the element as functions of (q, qdot, L, V): the mesh
+  /// (s_k = k L/n, lo = L/n), its rates and the flow rate g are rebuilt from L and V.
+  template <class S, class Q>
+  std::array<S, 3> lagrangian_parts(const SlidingElementMotion& m, const Eigen::Matrix<Q, 6, 1>& q,
+                                    const Eigen::Matrix<Q, 6, 1>& qd, const S& L, const S& V) const {
+    using std::atan2;
+    using std::sqrt;
+    const double n = static_cast<double>(m.count);
+    const double j = static_cast<double>(m.index - 1), k = static_cast<double>(m.count - m.index + 1);
+    const S lo = L / n, lo_dot = V / n, s0 = j * lo, s0_dot = j * lo_dot;
+    const S a = k * V / L, b = -V / L;
+    Eigen::Matrix<S, 6, 1> qs, qds;
+    for (int i = 0; i < 6; ++i) {
+      qs[i] = S(q[i]);
+      qds[i] = S(qd[i]);
+    }
+    // Primitives and their rates (as in primitives(), with lo and s0 as scalars here).
+    const S dx = lo + qs[3] - qs[0], dy = qs[4] - qs[1];
+    const S ddx = lo_dot + qds[3] - qds[0], ddy = qds[4] - qds[1];
+    const S l2 = dx * dx + dy * dy, l = sqrt(l2);
+    const S c = dx / l, s = dy / l;
+    const S phi = atan2(dy, dx);
+    const S phid = (dx * ddy - dy * ddx) / l2;
+    const S tha = detail::wrap_angle(S(qs[2] - phi)), thb = detail::wrap_angle(S(qs[5] - phi));
+    const S thad = qds[2] - phid, thbd = qds[5] - phid;
+    const S e2x = -s, e2y = c, e2dx = -phid * c, e2dy = -phid * s;
+    S P[4][2] = {{s0 + qs[0], qs[1]}, {dx, dy}, {lo * tha * e2x, lo * tha * e2y}, {lo * thb * e2x, lo * thb * e2y}};
+    S Pd[4][2] = {{s0_dot + qds[0], qds[1]},
+                  {ddx, ddy},
+                  {(lo_dot * tha + lo * thad) * e2x + lo * tha * e2dx, (lo_dot * tha + lo * thad) * e2y + lo * tha * e2dy},
+                  {(lo_dot * thb + lo * thbd) * e2x + lo * thb * e2dx, (lo_dot * thb + lo * thbd) * e2y + lo * thb * e2dy}};
+    // T = 1/2 mu int |sum N Pd + g sum N' P|^2 (exact by 4-point Gauss: degree 6).
+    const double r1 = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+    const double r2 = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
+    const double w1 = (18.0 + std::sqrt(30.0)) / 36.0, w2 = (18.0 - std::sqrt(30.0)) / 36.0;
+    const double xs[4] = {-r2, -r1, r1, r2}, ws[4] = {w2, w1, w1, w2};
+    S T2 = S(0.0);
+    for (int p = 0; p < 4; ++p) {
+      const double x = 0.5 * (1.0 + xs[p]), w = 0.5 * ws[p];
+      Eigen::Vector4d N, dN;
+      detail::SlidingCorotationalIntegrals::shape(x, N, dN);
+      const S g = a + b * x;
+      for (int cc = 0; cc < 2; ++cc) {
+        S v = S(0.0);
+        for (int kk = 0; kk < 4; ++kk) v += N[kk] * Pd[kk][cc] + g * (dN[kk] * P[kk][cc]);
+        T2 += w * v * v;
+      }
+    }
+    const double rhoA = section_.rho * section_.A;
+    const S T = 0.5 * rhoA * lo * T2;
+    // Strain energy at length lo; Belytschko-Hsieh extension (2.1.44).
+    const S ux = qs[3] - qs[0], uy = qs[4] - qs[1];
+    const S u_bar = ((2.0 * lo + ux) * ux + uy * uy) / (l + lo);
+    const S Pi = CorotationalBeam2D::energy_of(u_bar, tha, thb, lo, section_.EA(), section_.EI(), measure_);
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    S Vg = S(0.0);
+    for (int kk = 0; kk < 4; ++kk) Vg -= I.W[kk] * (gravity_[0] * P[kk][0] + gravity_[1] * P[kk][1]);
+    Vg = Vg * (rhoA * lo);
+    return {T, Pi, Vg};
+  }
+
+ private:
+  template <class S>
+  struct Primitives {
+    Eigen::Matrix<S, 4, 2> P, Pd, Pdd;
+    S c, s, l, tha, thb;  ///< chord direction, chord length, local rotations
+  };
+
+  /// P, dP/dt and (when qdd) d2P/dt2 from the element state and the motion.
+  template <class S>
+  void primitives(const SlidingElementMotion& m, const Eigen::Matrix<S, 6, 1>& q, const Eigen::Matrix<S, 6, 1>& qd,
+                  const Eigen::Matrix<S, 6, 1>* qdd, Primitives<S>& p) const {
+    using std::atan2;
+    using std::sqrt;
+    const S dx = m.lo + q[3] - q[0], dy = q[4] - q[1];
+    const S ddx = m.lo_dot + qd[3] - qd[0], ddy = qd[4] - qd[1];
+    const S l2 = dx * dx + dy * dy;
+    p.l = sqrt(l2);
+    p.c = dx / p.l;
+    p.s = dy / p.l;
+    const S phi = atan2(dy, dx);
+    const S cr = dx * ddy - dy * ddx;  // d x d_dot
+    const S phid = cr / l2;
+    p.tha = detail::wrap_angle(S(q[2] - phi));  // (2.1.53)
+    p.thb = detail::wrap_angle(S(q[5] - phi));
+    const S thad = qd[2] - phid, thbd = qd[5] - phid;
+    const S e1x = p.c, e1y = p.s, e2x = -p.s, e2y = p.c;
+    const S e2dx = -phid * e1x, e2dy = -phid * e1y;  // d e2/dt = -phi_dot e1
+    const double lo = m.lo, lod = m.lo_dot, lodd = m.lo_ddot;
+    p.P << m.s_start + q[0], q[1], dx, dy, lo * p.tha * e2x, lo * p.tha * e2y, lo * p.thb * e2x, lo * p.thb * e2y;
+    const S fa = lod * p.tha + lo * thad, fb = lod * p.thb + lo * thbd;
+    p.Pd << m.s_start_dot + qd[0], qd[1], ddx, ddy, fa * e2x + lo * p.tha * e2dx, fa * e2y + lo * p.tha * e2dy,
+        fb * e2x + lo * p.thb * e2dx, fb * e2y + lo * p.thb * e2dy;
+    if (!qdd) {
+      p.Pdd.setZero();
+      return;
+    }
+    const Eigen::Matrix<S, 6, 1>& a = *qdd;
+    const S dddx = m.lo_ddot + a[3] - a[0], dddy = a[4] - a[1];
+    const S phidd = (dx * dddy - dy * dddx) / l2 - 2.0 * (dx * ddx + dy * ddy) * cr / (l2 * l2);
+    const S thadd = a[2] - phidd, thbdd = a[5] - phidd;
+    // d2 e2/dt2 = -phi_ddot e1 - phi_dot^2 e2
+    const S e2ddx = -phidd * e1x - phid * phid * e2x, e2ddy = -phidd * e1y - phid * phid * e2y;
+    const S ga = lodd * p.tha + 2.0 * lod * thad + lo * thadd, gb = lodd * p.thb + 2.0 * lod * thbd + lo * thbdd;
+    p.Pdd << m.s_start_ddot + a[0], a[1], dddx, dddy, ga * e2x + 2.0 * fa * e2dx + lo * p.tha * e2ddx,
+        ga * e2y + 2.0 * fa * e2dy + lo * p.tha * e2ddy, gb * e2x + 2.0 * fb * e2dx + lo * p.thb * e2ddx,
+        gb * e2y + 2.0 * fb * e2dy + lo * p.thb * e2ddy;
+  }
+
+  /// f_q = A^T f_P with A = dP/dq (2.1.86: d phi = e2 . d(d) / l; d thbar = d th - d phi).
+  template <class S>
+  static void project(const Primitives<S>& p, double lo, const Eigen::Matrix<S, 4, 2>& fP, Eigen::Matrix<S, 6, 1>& f) {
+    const S zx = -p.s / p.l, zy = p.c / p.l;  // d phi / d(d)
+    f.setZero();
+    f[0] = fP(0, 0) - fP(1, 0);
+    f[1] = fP(0, 1) - fP(1, 1);
+    f[3] = fP(1, 0);
+    f[4] = fP(1, 1);
+    // P3 = lo tha e2: dP3 = lo (e2 dtha - tha e1 dphi), dtha = dth_a - dphi.
+    const S g3 = lo * (-p.s * fP(2, 0) + p.c * fP(2, 1)), h3 = lo * p.tha * (p.c * fP(2, 0) + p.s * fP(2, 1));
+    const S g4 = lo * (-p.s * fP(3, 0) + p.c * fP(3, 1)), h4 = lo * p.thb * (p.c * fP(3, 0) + p.s * fP(3, 1));
+    f[2] += g3;
+    f[5] += g4;
+    const S w = g3 + h3 + g4 + h4;  // coefficient of d phi
+    f[0] += w * zx;
+    f[1] += w * zy;
+    f[3] -= w * zx;
+    f[4] -= w * zy;
+  }
+
+  static Eigen::Matrix<double, 8, 6> jacobian(const Primitives<double>& p, double lo) {
+    Eigen::Matrix<double, 8, 6> A = Eigen::Matrix<double, 8, 6>::Zero();
+    A(0, 0) = A(1, 1) = 1.0;
+    A(2, 0) = A(3, 1) = -1.0;
+    A(2, 3) = A(3, 4) = 1.0;
+    Eigen::Matrix<double, 1, 6> dphi = Eigen::Matrix<double, 1, 6>::Zero();
+    const double zx = -p.s / p.l, zy = p.c / p.l;
+    dphi << -zx, -zy, 0.0, zx, zy, 0.0;
+    const double e1[2] = {p.c, p.s}, e2[2] = {-p.s, p.c};
+    for (int c = 0; c < 2; ++c) {
+      Eigen::Matrix<double, 1, 6> dtha = -dphi, dthb = -dphi;
+      dtha(2) += 1.0;
+      dthb(5) += 1.0;
+      A.row(4 + c) = lo * (e2[c] * dtha - p.tha * e1[c] * dphi);
+      A.row(6 + c) = lo * (e2[c] * dthb - p.thb * e1[c] * dphi);
+    }
+    return A;
+  }
+
+  BeamSection2D section_;
+  StrainMeasure measure_;
+  Eigen::Vector2d gravity_;
+};
+
+}  // namespace slidebeam
