@@ -4,6 +4,7 @@
 // DOF map, not by big numbers").
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slidebeam/core/error.hpp"
@@ -30,6 +31,14 @@ class DofMap {
   void fix(int node, int dof) {
     check(node, dof);
     fixed_[index(node, dof)] = true;
+    renumber();
+  }
+  /// Fixes several (node, dof) pairs with one renumbering (fix() renumbers every time).
+  void fix_all(const std::vector<std::pair<int, int>>& node_dofs) {
+    for (const auto& nd : node_dofs) {
+      check(nd.first, nd.second);
+      fixed_[index(nd.first, nd.second)] = true;
+    }
     renumber();
   }
   bool is_fixed(int global_index) const { return fixed_[global_index]; }

@@ -127,6 +127,7 @@ class SlidingCorotationalBeam2D {
 
   const BeamSection2D& section() const noexcept { return section_; }
   StrainMeasure strain_measure() const noexcept { return measure_; }
+  const Eigen::Vector2d& gravity() const noexcept { return gravity_; }
 
   /// Residual R = inertia (when dynamic) + dPi/dq - gravity force and K = dR/dq,
   /// C = dR/dqdot, M = dR/dqddot (C, M zero when !dynamic).

@@ -1,0 +1,302 @@
+#pragma once
+// A sliding beam (dissertation chapters 5 and 6): a flexible beam deployed from, or
+// retracted into, a rigid channel with a prescribed axial motion L(t), meshed on its free
+// part with a fixed number n of variable-domain elements (section 5.1.1, (5.1.3)-(5.1.4)),
+// as one system in the residual form shared by all integrators (DESIGN.md).
+//
+//  * Frame and DOFs: sliding/sliding_element.hpp (channel frame, displacements of the
+//    material at the mesh points s_k = k L(t)/n). Node 0 sits at the channel exit and is
+//    clamped there (the beam inside the channel is rigid). Optionally the far end is held
+//    by a second channel moving with the same motion: its transverse displacement and
+//    rotation are zero, its axial sliding free (the clamped-clamped case of 4.2.3.2).
+//  * Element kind E (a template parameter): co-rotational (section 5.2), updated
+//    Lagrangian (5.1.1), stretched (5.1.2) or the linear inextensible element (6.1), all
+//    with the interface of SlidingCorotationalBeam2D. The linear element's axial DOFs are
+//    fixed (axially inextensible, (3.1.54)).
+//  * Assembled equation ((5.2.42), (5.1.27)): R = sum_e R_e(q, qdot, qddot; motion)
+//    + damping - tip loads = 0, with K, C, M assembled on one cached pattern.
+//  * Damping: Rayleigh C_d = alpha M_0 + beta K_0 of each element (undeformed mass and
+//    linear stiffness at the current element length), with constant (alpha, beta) or the
+//    Yuh & Young law (6.1.1): 2 zeta_i omega_i = k_i / (2 L^2), fitted to the first two
+//    instantaneous cantilever frequencies omega_i = beta_i^2 sqrt(EI/rhoA) / L(t)^2.
+//  * Energy bookkeeping: kinetic energy (free part + the rigid part in the channel,
+//    1/2 rhoA (L_B - L) V^2), strain and gravity energy, and the drive force F that the
+//    axial drive applies along J1 to keep L(t) prescribed (Lagrange's equation of the
+//    prescribed coordinate L). Without damping and loads d(T + Pi + Vg)/dt = F V exactly.
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "slidebeam/core/dof_map.hpp"
+#include "slidebeam/core/error.hpp"
+#include "slidebeam/core/load_history.hpp"
+#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/sliding/axial_motion.hpp"
+#include "slidebeam/sliding/sliding_element.hpp"
+
+namespace slidebeam {
+
+/// A load at the tip in the channel frame: force (f1 along J1, f2 across) and moment,
+/// scaled by a load history.
+struct SlidingTipLoad {
+  double f1 = 0.0, f2 = 0.0, moment = 0.0;
+  LoadHistory history{};
+};
+
+enum class SlidingDamping { None, Rayleigh, YuhYoung };
+
+struct SlidingBeamOptions {
+  int elements = 4;                 ///< n variable-domain elements on the free part
+  double total_length = 0.0;        ///< L_B [m] (energy of the rigid part, bounds check); 0: max L over the run
+  bool far_end_clamped = false;     ///< second channel at the far end (clamped-clamped)
+  bool axially_rigid = false;       ///< fix the axial DOFs (the linear inextensible element)
+  SlidingDamping damping = SlidingDamping::None;
+  double alpha = 0.0, beta = 0.0;   ///< Rayleigh coefficients [1/s], [s]
+  double yuh_young_k1 = 0.4874, yuh_young_k2 = 3.124;  ///< (6.1.1) [m^2/s]
+};
+
+/// Per-step quantities written to the output (channel frame unless named otherwise).
+struct SlidingOutputs {
+  double L = 0.0, V = 0.0, dV = 0.0;
+  double tip_u1 = 0.0, tip_u2 = 0.0, tip_theta = 0.0;
+  double tip_deflection = 0.0;  ///< transverse deflection from the channel axis (mid-span if clamped-clamped)
+  double kinetic = 0.0, strain = 0.0, gravity = 0.0;
+  double drive_force = 0.0, drive_power = 0.0;
+  double load_power = 0.0, damping_power = 0.0;
+};
+
+template <class E>
+class SlidingBeamSystem : public ResidualSystem {
+ public:
+  static constexpr int kDofsPerNode = 3;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+  SlidingBeamSystem(const E& element, AxialMotion motion, const SlidingBeamOptions& options,
+                    std::vector<SlidingTipLoad> loads = {})
+      : element_(element), motion_(std::move(motion)), opt_(options), loads_(std::move(loads)),
+        dofs_(options.elements + 1, kDofsPerNode) {
+    if (options.elements < 1 || options.elements > 100000)
+      throw InputError("mesh.elements", "must be in 1..100000, got " + std::to_string(options.elements));
+    require_non_negative("beam.total_length", options.total_length);
+    require_non_negative("damping.alpha", options.alpha);
+    require_non_negative("damping.beta", options.beta);
+    require_non_negative("damping.k1", options.yuh_young_k1);
+    require_non_negative("damping.k2", options.yuh_young_k2);
+    for (const auto& l : loads_) {
+      require_finite("loads.f1", l.f1);
+      require_finite("loads.f2", l.f2);
+      require_finite("loads.moment", l.moment);
+    }
+    n_ = options.elements;
+    std::vector<std::pair<int, int>> fixed = {{0, 0}, {0, 1}, {0, 2}};  // clamped at the exit
+    if (options.axially_rigid)
+      for (int k = 1; k <= n_; ++k) fixed.emplace_back(k, 0);
+    if (options.far_end_clamped) {
+      fixed.emplace_back(n_, 1);
+      fixed.emplace_back(n_, 2);
+    }
+    dofs_.fix_all(fixed);
+    if (dofs_.num_free() == 0) throw InputError("mesh.elements", "the model has no free degree of freedom");
+    std::vector<std::vector<int>> eqs;
+    for (int e = 1; e <= n_; ++e) {
+      std::vector<int> q(6);
+      for (int i = 0; i < 6; ++i) q[i] = dofs_.equation(global(e, i));
+      eqs.push_back(q);
+    }
+    assembler_ = SparseAssembler(dofs_.num_free(), eqs);
+    full_u_.setZero(dofs_.num_total());
+    full_v_.setZero(dofs_.num_total());
+    full_a_.setZero(dofs_.num_total());
+    full_R_.setZero(dofs_.num_total());
+  }
+
+  const E& element() const noexcept { return element_; }
+  const AxialMotion& motion() const noexcept { return motion_; }
+  const SlidingBeamOptions& options() const noexcept { return opt_; }
+  const DofMap& dofs() const noexcept { return dofs_; }
+  int elements() const noexcept { return n_; }
+  /// L_B: the given total length, or the largest L(t) on [t0, t1] (checked with check_motion).
+  double total_length() const noexcept { return LB_ > 0.0 ? LB_ : opt_.total_length; }
+
+  /// Rejects a motion that leaves (L_min, L_B] on [t0, t1], naming the time; sets L_B when
+  /// it was not given (the longest free length reached).
+  void check_motion(double t0, double t1) {
+    const double L0 = motion_.at(t0).L;
+    require_positive("motion.L(t_start)", L0);
+    const double Lmax = opt_.total_length > 0.0 ? opt_.total_length : 1e300;
+    motion_.check_bounds(t0, t1, 1e-3 * L0, Lmax);
+    if (opt_.total_length <= 0.0) {
+      double m = 0.0;
+      const int ns = 2000;
+      for (int k = 0; k <= ns; ++k) m = std::max(m, motion_.at(t0 + (t1 - t0) * k / ns).L);
+      LB_ = m;
+    }
+  }
+
+  // --- ResidualSystem ---
+  int size() const override { return dofs_.num_free(); }
+  bool symmetric() const override { return true; }            // elastic + gravity Hessian
+  bool symmetric_dynamic() const override { return false; }   // gyroscopic c2 - c2^T (5.2.37)
+  Matrix make_jacobian() const override { return assembler_.make_matrix(); }
+
+  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
+                const JacobianCoefficients& c, Vector* R, Matrix* J) override {
+    dofs_.scatter_free(u, full_u_);
+    if (dynamic) {
+      dofs_.scatter_free(v, full_v_);
+      dofs_.scatter_free(a, full_a_);
+    } else {
+      full_v_.setZero();
+      full_a_.setZero();
+    }
+    const AxialState st = motion_.at(t);
+    check_state(st, t);
+    double alpha = 0.0, beta = 0.0;
+    if (dynamic) damping_coefficients(st, alpha, beta);
+    if (R) full_R_.setZero();
+    if (J) SparseAssembler::set_zero(*J);
+    Vec6 q, qd, qdd, Re;
+    Mat6 Ke, Ce, Me, Je;
+    const bool needK = J && c.K != 0.0, needC = J && dynamic && c.C != 0.0, needM = J && dynamic && c.M != 0.0;
+    for (int e = 1; e <= n_; ++e) {
+      gather(e, full_u_, q);
+      gather(e, full_v_, qd);
+      gather(e, full_a_, qdd);
+      const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
+      element_.evaluate(m, q, qd, qdd, dynamic, Re, needK ? &Ke : nullptr, needC ? &Ce : nullptr, needM ? &Me : nullptr);
+      if (dynamic && (alpha > 0.0 || beta > 0.0)) {
+        const Mat6 Cd = damping_matrix(m, alpha, beta);
+        Re.noalias() += Cd * qd;
+        if (needC) Ce += Cd;
+      }
+      if (R)
+        for (int i = 0; i < 6; ++i) full_R_[global(e, i)] += Re[i];
+      if (J) {
+        Je.setZero();
+        if (needK) Je.noalias() += c.K * Ke;
+        if (needC) Je.noalias() += c.C * Ce;
+        if (needM) Je.noalias() += c.M * Me;
+        assembler_.scatter(e - 1, Je, *J);
+      }
+    }
+    if (R) {
+      const Eigen::Vector3d P = tip_load(t);
+      for (int d = 0; d < 3; ++d) full_R_[dofs_.index(n_, d)] -= P[d];
+      R->resize(dofs_.num_free());
+      for (int i = 0; i < dofs_.num_free(); ++i) (*R)[i] = full_R_[dofs_.global_of_equation(i)];
+    }
+  }
+
+  /// Tip load vector (f1, f2, M) at time t.
+  Eigen::Vector3d tip_load(double t) const {
+    Eigen::Vector3d P = Eigen::Vector3d::Zero();
+    for (const auto& l : loads_) P += l.history(t) * Eigen::Vector3d(l.f1, l.f2, l.moment);
+    return P;
+  }
+
+  /// Rayleigh coefficients at this instant (constant or Yuh & Young (6.1.1)).
+  void damping_coefficients(const AxialState& st, double& alpha, double& beta) const {
+    alpha = beta = 0.0;
+    if (opt_.damping == SlidingDamping::Rayleigh) {
+      alpha = opt_.alpha;
+      beta = opt_.beta;
+    } else if (opt_.damping == SlidingDamping::YuhYoung) {
+      // omega_i = beta_i^2 c / L^2, c = sqrt(EI / rhoA); 2 zeta_i omega_i = k_i / (2 L^2) = alpha + beta omega_i^2
+      const auto& s = element_.section();
+      const double cc = std::sqrt(s.EI() / (s.rho * s.A));
+      const double b1 = 1.8751040687119611, b2 = 4.6940911329741746;  // cantilever roots of cos b cosh b = -1
+      const double L2 = st.L * st.L;
+      const double w1 = b1 * b1 * cc / L2, w2 = b2 * b2 * cc / L2;
+      const double r1 = opt_.yuh_young_k1 / (2.0 * L2), r2 = opt_.yuh_young_k2 / (2.0 * L2);
+      beta = (r2 - r1) / (w2 * w2 - w1 * w1);
+      alpha = r1 - beta * w1 * w1;
+      if (alpha < 0.0) {  // keep the damping dissipative: fall back to stiffness-proportional
+        alpha = 0.0;
+        beta = r1 / (w1 * w1);
+      }
+    }
+  }
+
+  /// Outputs at a converged state (free-DOF vectors).
+  SlidingOutputs outputs(double t, const Vector& u, const Vector& v, const Vector& a) {
+    dofs_.scatter_free(u, full_u_);
+    dofs_.scatter_free(v, full_v_);
+    dofs_.scatter_free(a, full_a_);
+    const AxialState st = motion_.at(t);
+    SlidingOutputs o;
+    o.L = st.L;
+    o.V = st.V;
+    o.dV = st.dV;
+    o.tip_u1 = full_u_[dofs_.index(n_, 0)];
+    o.tip_u2 = full_u_[dofs_.index(n_, 1)];
+    o.tip_theta = full_u_[dofs_.index(n_, 2)];
+    if (opt_.far_end_clamped) {
+      o.tip_deflection = (n_ % 2 == 0) ? full_u_[dofs_.index(n_ / 2, 1)]
+                                       : 0.5 * (full_u_[dofs_.index(n_ / 2, 1)] + full_u_[dofs_.index(n_ / 2 + 1, 1)]);
+    } else {
+      o.tip_deflection = o.tip_u2;
+    }
+    const auto& s = element_.section();
+    const double rhoA = s.rho * s.A;
+    const double LB = std::max(total_length(), st.L);
+    const Eigen::Vector2d g = element_.gravity();
+    // Rigid part inside the channel: T = 1/2 rhoA (LB - L) V^2, potential rhoA g1 (LB - L)^2 / 2,
+    // its Lagrange equation gives rhoA [(LB - L)(dV - g1) - V^2 / 2].
+    o.kinetic = 0.5 * rhoA * (LB - st.L) * st.V * st.V;
+    o.gravity = 0.5 * rhoA * g.x() * (LB - st.L) * (LB - st.L);
+    o.drive_force = rhoA * ((LB - st.L) * (st.dV - g.x()) - 0.5 * st.V * st.V);
+    double alpha = 0.0, beta = 0.0;
+    damping_coefficients(st, alpha, beta);
+    Vec6 q, qd, qdd;
+    for (int e = 1; e <= n_; ++e) {
+      gather(e, full_u_, q);
+      gather(e, full_v_, qd);
+      gather(e, full_a_, qdd);
+      const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
+      o.kinetic += element_.kinetic_energy(m, q, qd);
+      o.strain += element_.strain_energy(m, q);
+      o.gravity += element_.gravity_energy(m, q);
+      o.drive_force += element_.drive_force(m, q, qd, qdd);
+      if (alpha > 0.0 || beta > 0.0) o.damping_power += qd.dot(damping_matrix(m, alpha, beta) * qd);
+    }
+    o.drive_power = o.drive_force * st.V;
+    const Eigen::Vector3d P = tip_load(t);
+    for (int d = 0; d < 3; ++d) o.load_power += P[d] * full_v_[dofs_.index(n_, d)];
+    return o;
+  }
+
+  /// Full nodal displacement vector (channel frame) from the free vector.
+  Eigen::VectorXd full(const Vector& u) const { return dofs_.expand(u); }
+
+ private:
+  int global(int e, int i) const noexcept { return dofs_.index(e - 1 + i / 3, i % 3); }
+  void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
+    for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
+  }
+  Mat6 damping_matrix(const SlidingElementMotion& m, double alpha, double beta) const {
+    Mat6 Cd = Mat6::Zero();
+    if (alpha > 0.0) Cd += alpha * element_.mass_matrix(m, Vec6::Zero());
+    if (beta > 0.0) Cd += beta * element_.linear_stiffness(m);
+    return Cd;
+  }
+  static void check_state(const AxialState& st, double t) {
+    if (!(st.L > 0.0) || !std::isfinite(st.L) || !std::isfinite(st.V) || !std::isfinite(st.dV))
+      throw AnalysisError("axial motion at t = " + detail::format_value(t) + " gives L = " + detail::format_value(st.L) +
+                          ", V = " + detail::format_value(st.V) + ": outside the allowed range");
+  }
+
+  E element_;
+  AxialMotion motion_;
+  SlidingBeamOptions opt_;
+  std::vector<SlidingTipLoad> loads_;
+  DofMap dofs_;
+  SparseAssembler assembler_;
+  int n_ = 0;
+  double LB_ = 0.0;
+  Eigen::VectorXd full_u_, full_v_, full_a_, full_R_;
+};
+
+}  // namespace slidebeam

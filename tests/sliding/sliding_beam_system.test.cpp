@@ -1,0 +1,108 @@
+// The assembled sliding-beam system (co-rotational variable-domain elements).
+//  * V = 0: the run is the fixed-length co-rotational cantilever of BeamSystem2D (section
+//    2.2.2, Corotational mass model) step by step (the dissertation's check of section 6.2).
+//  * Energy balance in a deploying run without damping: E(t) - E(0) = int F V dt + load work,
+//    with the error falling like dt^2 (average-acceleration Newmark is second order).
+#include <catch2/catch.hpp>
+
+#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/elements/sliding_corotational_beam2d.hpp"
+#include "slidebeam/sliding/sliding_beam_system.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
+
+using namespace slidebeam;
+
+namespace {
+
+BeamSection2D spaghetti_section() {  // section 6.1.1
+  BeamSection2D s;
+  s.E = 68.96e9;
+  s.A = 4.3434e-5;
+  s.I = 1.059e-11;
+  s.rho = 3144.3858;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("sliding system: V = 0 reproduces the fixed-length co-rotational cantilever", "[sliding][system]") {
+  const BeamSection2D sec = spaghetti_section();
+  const double L = 0.525, P = 1.0;
+  const int n = 4;
+  SlidingTipLoad load;
+  load.f2 = P;  // suddenly applied, infinite duration
+  SlidingBeamSystem<SlidingCorotationalBeam2D> sliding(SlidingCorotationalBeam2D(sec), AxialMotion::constant(L),
+                                                       SlidingBeamOptions{n}, {load});
+  Model2D model;
+  const auto ids = model.add_straight_beam({0, 0}, {L, 0}, n, sec, StrainMeasure::GreenLagrange);
+  model.clamp(ids.front());
+  model.add_load(ids.back(), U2, P, [](double) { return 1.0; });
+  model.set_mass_model(BeamMassModel::Corotational);
+  BeamSystem2D fixed(model);
+  TimeIntegrationSettings ts;
+  ts.dt = 1e-3;
+  ts.t_end = 0.2;
+  TimeIntegrator a(sliding, ts), b(fixed, ts);
+  const auto ra = a.run(Eigen::VectorXd::Zero(sliding.size()), Eigen::VectorXd::Zero(sliding.size()));
+  const auto rb = b.run(Eigen::VectorXd::Zero(fixed.size()), Eigen::VectorXd::Zero(fixed.size()));
+  REQUIRE(ra.completed);
+  REQUIRE(rb.completed);
+  REQUIRE(ra.states.size() == rb.states.size());
+  double max_tip = 0.0, max_diff = 0.0;
+  for (std::size_t k = 0; k < ra.states.size(); ++k) {
+    const double ya = sliding.full(ra.states[k].u)[sliding.dofs().index(n, 1)];
+    const double yb = fixed.expand(rb.states[k].u)[fixed.dofs().index(ids.back(), 1)];
+    max_tip = std::max(max_tip, std::abs(yb));
+    max_diff = std::max(max_diff, std::abs(ya - yb));
+  }
+  INFO("max tip " << max_tip << " max difference " << max_diff);
+  CHECK(max_tip > 0.05);                   // a large deflection (~20 % of L)
+  CHECK(max_diff <= 1e-10 * max_tip);      // same equations: round-off and Newton tolerance only
+}
+
+TEST_CASE("sliding system: energy balance with the drive force", "[sliding][system]") {
+  // Reverse spaghetti (extrusion with acceleration, section 6.1.1) from a large initial tip
+  // velocity field, no damping, no loads: T + Pi changes only by the drive's work.
+  const BeamSection2D sec = spaghetti_section();
+  auto run = [&](double dt) {
+    SlidingBeamOptions opt;
+    opt.elements = 4;
+    opt.total_length = 1.0;
+    SlidingBeamSystem<SlidingCorotationalBeam2D> sys(SlidingCorotationalBeam2D(sec), AxialMotion::quadratic(0.44, 0.2, 0.5), opt);
+    sys.check_motion(0.0, 0.4);
+    TimeIntegrationSettings ts;
+    ts.dt = dt;
+    ts.t_end = 0.4;
+    TimeIntegrator ti(sys, ts);
+    Eigen::VectorXd v0 = Eigen::VectorXd::Zero(sys.size());
+    for (int k = 1; k <= 4; ++k) v0[sys.dofs().equation(sys.dofs().index(k, 1))] = 1.5 * k / 4.0;  // transverse velocity
+    double work = 0.0, E0 = 0.0, last_t = 0.0, last_p = 0.0, err = 0.0, Emax = 0.0;
+    bool first = true;
+    const auto res = ti.run(Eigen::VectorXd::Zero(sys.size()), v0, [&](const DynamicState& s) {
+      const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
+      const double E = o.kinetic + o.strain + o.gravity;
+      if (first) {
+        E0 = E;
+        first = false;
+      } else {
+        work += 0.5 * (s.t - last_t) * (o.drive_power + last_p);
+      }
+      last_t = s.t;
+      last_p = o.drive_power;
+      Emax = std::max(Emax, std::abs(E - E0));
+      err = std::max(err, std::abs(E - E0 - work));
+    });
+    REQUIRE(res.completed);
+    return std::make_pair(err, Emax);
+  };
+  // The axial modes (period ~ 2 lo / sqrt(E/rho) ~ 50 us) make the drive force oscillate; the
+  // trapezoidal work integral converges at second order once dt resolves them (measured:
+  // dt = 1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5 -> error 9.9e-5, 4.9e-5, 2.0e-5, 5.9e-6, 1.6e-6 J
+  // for an energy change of 1.3e-3 J), so the check uses the two finest steps.
+  const auto [e1, m1] = run(1.25e-4);
+  const auto [e2, m2] = run(6.25e-5);
+  INFO("energy change " << m1 << " J; balance error dt=1.25e-4: " << e1 << ", dt=6.25e-5: " << e2);
+  CHECK(m1 > 1e-3);            // the drive does substantial work
+  CHECK(e1 < 1e-2 * m1);       // balance holds
+  CHECK(e2 < 0.35 * e1);       // and converges (second order: ratio 1/4)
+}
