@@ -25,6 +25,9 @@
 
 #include "slidebeam/core/cancellation.hpp"
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
+#include "slidebeam/elements/sliding_linear_beam2d.hpp"
+#include "slidebeam/elements/sliding_stretched_beam2d.hpp"
+#include "slidebeam/elements/sliding_ul_beam2d.hpp"
 #include "slidebeam/io/case_dynamic.hpp"
 #include "slidebeam/io/motion_spec.hpp"
 #include "slidebeam/io/result_table.hpp"
@@ -244,9 +247,15 @@ inline SlidingRunStatus run_sliding_case(const SlidingCase& c, ResultTable& tabl
   switch (c.formulation) {
     case SlidingFormulation::Corotational:
       return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row);
-    default:
-      throw InputError("sliding.formulation", "this build has only formulation = \"cc\"");
+    case SlidingFormulation::UpdatedLagrangian:
+      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity), table, on_row);
+    case SlidingFormulation::Stretched:
+      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity), table, on_row);
+    case SlidingFormulation::Linear:
+      // with the axial force of the inextensible beam: Tabarrok's (3.1.54)
+      return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row);
   }
+  return {};
 }
 
 }  // namespace slidebeam::io

@@ -232,7 +232,7 @@ class SlidingBeamSystem : public ResidualSystem {
     o.dV = st.dV;
     o.tip_u1 = full_u_[dofs_.index(n_, 0)];
     o.tip_u2 = full_u_[dofs_.index(n_, 1)];
-    o.tip_theta = full_u_[dofs_.index(n_, 2)];
+    o.tip_theta = E::rotation(SlidingElementMotion::at(st, n_, n_), full_u_[dofs_.index(n_, 2)]);
     if (opt_.far_end_clamped) {
       o.tip_deflection = (n_ % 2 == 0) ? full_u_[dofs_.index(n_ / 2, 1)]
                                        : 0.5 * (full_u_[dofs_.index(n_ / 2, 1)] + full_u_[dofs_.index(n_ / 2 + 1, 1)]);
@@ -278,7 +278,7 @@ class SlidingBeamSystem : public ResidualSystem {
   }
   Mat6 damping_matrix(const SlidingElementMotion& m, double alpha, double beta) const {
     Mat6 Cd = Mat6::Zero();
-    if (alpha > 0.0) Cd += alpha * element_.mass_matrix(m, Vec6::Zero());
+    if (alpha > 0.0) Cd += alpha * element_.mass_matrix(m, Vec6(Vec6::Zero()));
     if (beta > 0.0) Cd += beta * element_.linear_stiffness(m);
     return Cd;
   }
