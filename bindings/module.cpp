@@ -113,6 +113,7 @@ py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, 
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "slidebeam native core (use the 'slidebeam' package)";
+  void bind_modal(py::module_&); bind_modal(m);  // bindings/modal_bindings.cpp (Floquet analysis)
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<AnalysisError>(m, "NativeAnalysisError", PyExc_RuntimeError);
 

@@ -34,3 +34,9 @@ __all__ = [
     "validate_case",
 ]
 __version__ = "0.1.0"
+
+# Parametric-resonance (Floquet) analysis, plots and parameter sweeps (issue #7).
+from . import plot, stability, sweep  # noqa: E402  (plot imports matplotlib only when a plot is made)
+from .stability import floquet, stability_chart  # noqa: E402
+
+__all__ += ["floquet", "plot", "stability", "stability_chart", "sweep"]
