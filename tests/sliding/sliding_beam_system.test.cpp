@@ -106,3 +106,67 @@ TEST_CASE("sliding system: energy balance with the drive force", "[sliding][syst
   CHECK(e1 < 1e-2 * m1);       // balance holds
   CHECK(e2 < 0.35 * e1);       // and converges (second order: ratio 1/4)
 }
+
+#include "slidebeam/elements/sliding_linear_beam2d.hpp"
+#include "slidebeam/modal/beam_modes.hpp"
+
+namespace {
+
+// Tip history of a sliding beam released from the first cantilever mode shape of tip
+// amplitude `amp` (nodal rates as in the Galerkin state: deflections at rest in the mesh).
+template <class E>
+std::vector<double> first_mode_release(const E& e, bool axially_rigid, bool rotation_dof, double amp, const AxialMotion& mo,
+                                       double t_end) {
+  SlidingBeamOptions opt;
+  opt.elements = 8;
+  opt.axially_rigid = axially_rigid;
+  SlidingBeamSystem<E> sys(e, mo, opt);
+  sys.check_motion(0.0, t_end);
+  const BeamModes modes(BeamSupport::Cantilever, 1);
+  const AxialState st = mo.at(0.0);
+  const double q1 = amp / (st.L * 2.0);
+  Eigen::VectorXd u0 = Eigen::VectorXd::Zero(sys.size()), v0 = u0;
+  const auto& d = sys.dofs();
+  for (int k = 1; k <= 8; ++k) {
+    const double S = k / 8.0, slope = q1 * modes.value(0, 1, S);
+    u0[d.equation(d.index(k, 1))] = st.L * q1 * modes.value(0, 0, S);
+    u0[d.equation(d.index(k, 2))] = rotation_dof ? std::atan(slope) : slope;
+    v0[d.equation(d.index(k, 2))] = -st.V / st.L * slope;
+  }
+  TimeIntegrationSettings ts;
+  ts.dt = 5e-5;
+  ts.t_end = t_end;
+  ts.record_every = 20;
+  ts.store_states = false;
+  TimeIntegrator ti(sys, ts);
+  std::vector<double> tip;
+  const auto r = ti.run(u0, v0, [&](const DynamicState& x) { tip.push_back(sys.outputs(x.t, x.u, x.v, x.a).tip_deflection); });
+  REQUIRE(r.completed);
+  return tip;
+}
+
+}  // namespace
+
+TEST_CASE("sliding system: co-rotational element tends to the linear inextensible one at small amplitude",
+          "[sliding][system]") {
+  // Same mesh (8 elements) and time step; the co-rotational beam is extensible and
+  // geometrically nonlinear, so the difference must vanish like amp^2 (measured over 1 s:
+  // amp = 1e-3, 1e-4, 1e-5 m -> 3.9e-5, 2.0e-7, 2.0e-9 of amp for the extrusion; 5.5e-5,
+  // 4.7e-7, 7.4e-8 for the accelerated retraction, whose axial acceleration excites axial waves).
+  const BeamSection2D s = spaghetti_section();
+  const AxialMotion motions[] = {AxialMotion::quadratic(0.4255, 0.041), AxialMotion::quadratic(0.525, -0.03, -0.054)};
+  for (const auto& mo : motions) {
+    double rel[2];
+    int k = 0;
+    for (double amp : {1e-3, 1e-4}) {
+      const auto a = first_mode_release(SlidingCorotationalBeam2D(s), false, true, amp, mo, 0.5);
+      const auto b = first_mode_release(SlidingLinearBeam2D(s, {0.0, 0.0}, true), true, false, amp, mo, 0.5);
+      double m = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+      rel[k++] = m / amp;
+    }
+    INFO("max |cc - linear| / amp: " << rel[0] << " (1 mm), " << rel[1] << " (0.1 mm)");
+    CHECK(rel[1] < 2e-6);
+    CHECK(rel[1] < 0.05 * rel[0]);  // quadratic in the amplitude: ratio ~ 1/100
+  }
+}
