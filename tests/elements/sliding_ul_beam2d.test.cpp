@@ -8,6 +8,8 @@
 #include "slidebeam/elements/sliding_linear_beam2d.hpp"
 #include "slidebeam/elements/sliding_stretched_beam2d.hpp"
 #include "slidebeam/elements/sliding_ul_beam2d.hpp"
+#include "slidebeam/sliding/sliding_run.hpp"
+#include "reference/elastica.hpp"
 
 using namespace slidebeam;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -141,8 +143,10 @@ TEST_CASE("sliding elements: exact Jacobians vs central finite differences", "[s
   const Eigen::Vector2d grav(-1.5, -9.81);
   for (int i : {1, 2, 3}) {
     const auto m = motion(1.3, 0.4, -0.7, i, 3);
-    check_jacobians(SlidingULBeam2D(sec, grav), m);
-    check_jacobians(SlidingStretchedBeam2D(sec, grav), m);
+    for (auto ms : {MembraneStrain::Averaged, MembraneStrain::Pointwise}) {
+      check_jacobians(SlidingULBeam2D(sec, grav, ms), m);
+      check_jacobians(SlidingStretchedBeam2D(sec, grav, ms), m);
+    }
     check_jacobians(SlidingLinearBeam2D(sec, grav), m);
     check_jacobians(SlidingLinearBeam2D(sec, grav, true), m);
   }
@@ -154,10 +158,11 @@ TEST_CASE("sliding UL element: V = 0 is the fixed-length beam (textbook matrices
   const auto m = motion(L, 0.0, 0.0, 2, 4);
   const double l = L / 4;
   const Mat6 Mt = textbook_mass(rhoA, l), Kt = textbook_stiffness(EA, EI, l);
-  const SlidingULBeam2D ul(sec);
+  const SlidingULBeam2D ul(sec), ul_pw(sec, {0, 0}, MembraneStrain::Pointwise);
   const SlidingLinearBeam2D lin(sec);
   CHECK(max_abs(ul.mass_matrix(m) - Mt) <= 1e-14 * max_abs(Mt));
   CHECK(max_abs(ul.linear_stiffness(m) - Kt) <= 1e-13 * max_abs(Kt));
+  CHECK(max_abs(ul_pw.linear_stiffness(m) - Kt) <= 1e-13 * max_abs(Kt));
   CHECK(max_abs(lin.mass_matrix(m) - Mt) <= 1e-14 * max_abs(Mt));
   CHECK(max_abs(lin.linear_stiffness(m) - Kt) <= 1e-13 * max_abs(Kt));
   // no sliding: no gyroscopic / convective matrices, no sliding forces; the linear element
@@ -198,18 +203,32 @@ TEST_CASE("sliding elements: exact sympy reference values", "[sliding]") {
     CHECK(el.gravity_energy(m, q) == Approx(G).epsilon(1e-12));
     CHECK(el.drive_force(m, q, qd, qdd) == Approx(F).epsilon(1e-12));
   };
-  SECTION("variable-domain UL") {
+  SECTION("variable-domain UL, pointwise membrane strain (as printed)") {
     Vec6 R;
     R << 2841673.0 / 138240, -565439081.0 / 12902400, -546031021.0 / 64512000, -2812441.0 / 138240,
         572979817.0 / 12902400, -3606849259.0 / 322560000;
-    check(SlidingULBeam2D(sec, grav), R, 949033.0 / 9450000, 1160400839.0 / 307200000, 449.0 / 1500,
+    check(SlidingULBeam2D(sec, grav, MembraneStrain::Pointwise), R, 949033.0 / 9450000, 1160400839.0 / 307200000, 449.0 / 1500,
           -1122917147603.0 / 139345920000);
   }
-  SECTION("constant-domain stretched") {
+  SECTION("variable-domain UL, averaged membrane strain") {
+    Vec6 R;
+    R << 2841673.0 / 138240, -14519509559.0 / 322560000, -13621390939.0 / 1612800000, -2812441.0 / 138240,
+        14708027959.0 / 322560000, -18371388779.0 / 1612800000;
+    check(SlidingULBeam2D(sec, grav), R, 949033.0 / 9450000, 2938003217.0 / 768000000, 449.0 / 1500,
+          -5782327352923.0 / 696729600000);
+  }
+  SECTION("constant-domain stretched, averaged membrane strain") {
+    Vec6 R;
+    R << 13718519.0 / 691200, -6876900679.0 / 154828800, -9879333839.0 / 1393459200, -13572359.0 / 691200,
+        6964318919.0 / 154828800, -1272704131.0 / 139345920;
+    check(SlidingStretchedBeam2D(sec, grav), R, 24023831.0 / 241920000, 722806789.0 / 199065600, 1429.0 / 4800,
+          -41082329641.0 / 4644864000);
+  }
+  SECTION("constant-domain stretched, pointwise membrane strain (as printed)") {
     Vec6 R;
     R << 13718519.0 / 691200, -3341501957.0 / 77414400, -4982515777.0 / 696729600, -13572359.0 / 691200,
         3385211077.0 / 77414400, -63358073.0 / 6967296;
-    check(SlidingStretchedBeam2D(sec, grav), R, 24023831.0 / 241920000, 799946347.0 / 222953472, 1429.0 / 4800,
+    check(SlidingStretchedBeam2D(sec, grav, MembraneStrain::Pointwise), R, 24023831.0 / 241920000, 799946347.0 / 222953472, 1429.0 / 4800,
           -1436753289551.0 / 167215104000);
   }
   SECTION("linear") {
@@ -255,8 +274,10 @@ TEST_CASE("sliding elements: energy identity d(T+Pi+G)/dt = qd.R + F V on a smoo
     }
   };
   for (int i : {1, 2, 3}) {
-    run(SlidingULBeam2D(sec, grav), i);
-    run(SlidingStretchedBeam2D(sec, grav), i);
+    for (auto ms : {MembraneStrain::Averaged, MembraneStrain::Pointwise}) {
+      run(SlidingULBeam2D(sec, grav, ms), i);
+      run(SlidingStretchedBeam2D(sec, grav, ms), i);
+    }
     run(SlidingLinearBeam2D(sec, grav), i);
   }
 }
@@ -266,8 +287,9 @@ TEST_CASE("sliding elements: stretched == variable-domain after the DOF map th^ 
   // T = diag(1,1,L,1,1,L): R_ul = T R^(T q, T qd + T' q, T qdd + 2 T' qd + T'' q).
   const auto sec = section(100.0, 1.0, 0.02, 3.0);
   const Eigen::Vector2d grav(-1.5, -9.81);
-  const SlidingULBeam2D ul(sec, grav);
-  const SlidingStretchedBeam2D st(sec, grav);
+  const auto ms = GENERATE(MembraneStrain::Averaged, MembraneStrain::Pointwise);
+  const SlidingULBeam2D ul(sec, grav, ms);
+  const SlidingStretchedBeam2D st(sec, grav, ms);
   const double L = 1.3, V = 0.4, dV = -0.7;
   Vec6 q, qd, qdd;
   state(q, qd, qdd);
@@ -360,4 +382,73 @@ TEST_CASE("sliding elements: bad section or gravity throws InputError", "[slidin
   CHECK_THROWS_AS(SlidingULBeam2D(section(0.0, 1.0, 1.0, 1.0)), InputError);
   CHECK_THROWS_AS(SlidingStretchedBeam2D(section(1.0, 1.0, -1.0, 1.0)), InputError);
   CHECK_THROWS_AS(SlidingLinearBeam2D(section(1.0, 1.0, 1.0, 1.0), Eigen::Vector2d(NAN, 0.0)), InputError);
+  CHECK(parse_membrane_strain("mesh.membrane_strain", "pointwise") == MembraneStrain::Pointwise);
+  CHECK_THROWS_AS(parse_membrane_strain("mesh.membrane_strain", "reduced"), InputError);
+}
+
+namespace {
+
+// Clamped cantilever of n sliding elements at V = 0 (a fixed-length beam), transverse dead
+// tip load P; static Newton solve (static_preload_state: 10 load increments, full Newton).
+// Returns the tip (u2, u1).
+template <class E>
+Eigen::Vector2d cantilever_tip(const E& el, double L, int n, double P) {
+  SlidingBeamOptions o;
+  o.elements = n;
+  SlidingBeamSystem<E> sys(el, AxialMotion::constant(L), o);
+  SlidingTipLoad load;
+  load.f2 = P;
+  const Eigen::VectorXd u = sys.full(static_preload_state(sys, 0.0, load, 10, NewtonSettings{}));
+  return {u[sys.dofs().index(n, 1)], u[sys.dofs().index(n, 0)]};
+}
+
+}  // namespace
+
+TEST_CASE("sliding UL element: averaged membrane strain is locking-free (cantilever, tip load)", "[sliding]") {
+  // Cantilever L = 0.4255 m, E = 68.96 GPa, A = 4.3434e-5 m^2, I = 1.059e-11 m^4 (EA L^2/EI = 7e5).
+  // References (independent): linear Euler-Bernoulli P L^3 / (3 EI) and the inextensible
+  // elastica (tests/reference/elastica.hpp; k = P L^2 / EI = 1: v/L = 0.30172077, Mattiasson
+  // 1981, /work/shared/REFERENCES.md). Tolerances from the mesh-convergence study of
+  // docs/derivations/sliding-ul.md (n = 4 ... 64): the discretization error of the averaged
+  // element is < 5e-6 at n = 4, so what remains is the model error of the 4th-order strain
+  // energy (3.1.64), obtained independently by a Ritz solution of its inextensible limit
+  // int EI/2 w''^2 (1 + w'^2) ds - P w(L) (14 polynomial terms, converged to 1e-9):
+  // v/L = 0.023489184 (k = 0.0705, elastica 0.023489172) and 0.305205083 (k = 1, elastica
+  // 0.30172077, +1.155 %).
+  const auto sec = section(68.96e9, 4.3434e-5, 1.059e-11, 2766.67);
+  const double L = 0.4255, EI = sec.EI();
+  const SlidingULBeam2D avg(sec, {0, 0}, MembraneStrain::Averaged), pw(sec, {0, 0}, MembraneStrain::Pointwise);
+  const SlidingStretchedBeam2D st_avg(sec, {0, 0}, MembraneStrain::Averaged);
+  CHECK(SlidingULBeam2D(sec).membrane_strain() == MembraneStrain::Averaged);  // the default
+  SECTION("small load P = 0.2844 N (k = 0.0705, tip deflection 2.4 % of L)") {
+    const double P = 0.2844, k = P * L * L / EI;
+    const double v_lin = P * L * L * L / (3 * EI);
+    const reference::ElasticaTip ref = reference::cantilever_dead_tip_load(0.0, k);
+    const double v_ref = ref.y * L, u_ref = (ref.x - 1.0) * L;
+    CHECK(v_ref == Approx(v_lin).epsilon(2e-3));  // geometric nonlinearity still < 0.2 %
+    for (int n : {8, 16}) {
+      const Eigen::Vector2d a = cantilever_tip(avg, L, n, P);
+      CHECK(a[0] == Approx(v_ref).epsilon(2e-6));  // model error 5e-7
+      // foreshortening: the model's -int u2'^2/2 ds vs the exact int (cos th - 1) ds, relative
+      // difference ~ th^2 / 5 = 2.4e-4 (measured)
+      CHECK(a[1] == Approx(u_ref).epsilon(5e-4));
+      // the constant-domain element is the same discretization (th^ = L th)
+      CHECK(cantilever_tip(st_avg, L, n, P)[0] == Approx(a[0]).epsilon(1e-9));
+    }
+    // the printed (pointwise) membrane strain locks: > 10 % too stiff at 8 elements
+    const Eigen::Vector2d p8 = cantilever_tip(pw, L, 8, P);
+    CHECK(p8[0] < 0.9 * v_ref);
+  }
+  SECTION("moderately large load k = P L^2 / EI = 1 (elastica v/L = 0.30172)") {
+    const double P = EI / (L * L);
+    const reference::ElasticaTip ref = reference::cantilever_dead_tip_load(0.0, 1.0);
+    CHECK(ref.y == Approx(0.30172077).margin(5e-9));  // the reference solver vs Mattiasson's value
+    const double v_ref = ref.y * L;
+    for (int n : {8, 16}) {
+      const double v = cantilever_tip(avg, L, n, P)[0];
+      CHECK(v == Approx(0.305205083 * L).epsilon(1e-5));  // the model's own limit (Ritz); FE: +1.2e-6 (finite EA)
+      CHECK(v == Approx(v_ref).epsilon(0.012));            // model error of (3.1.64): +1.155 %
+    }
+    CHECK(cantilever_tip(pw, L, 8, P)[0] < 0.9 * v_ref);
+  }
 }

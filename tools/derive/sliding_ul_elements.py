@@ -20,6 +20,11 @@ Kinematics (derived here from the physical kinetic energy, not copied from (5.1.
   T_e = 1/2 rhoA int_0^1 |D r/Dt|^2 lo dxi,
   Pi_e = lo int_0^1 EA/2 (u1' + u2'^2/2)^2 + EI/2 (u2''^2 - 2 u2''^2 u1' - 2 u2''^2 u2'^2) dxi
          ((3.1.64) with the middle term squared, see the docs; u1'' = 0 for linear N1),
+         membrane = "pointwise" (as printed, Appendix F; membrane-locks) or "averaged"
+         (default of the C++ elements): EA/2 (u1' + u2'^2/2)^2 replaced by EA/2 eps_bar^2,
+         eps_bar = (1/lo) int (u1' + u2'^2/2) ds, the effective strain of (2.1.110)-(2.1.111),
+         and in the EI terms u1' -> eps_bar - u2'^2/2, u1'' -> -u2' u2'' (consistent membrane field):
+         EI/2 u2''^2 (1 - 2 eps_bar + u2'^2),
   G_e  = -rhoA int g.r ds  (uniform gravity, channel-frame components g1, g2).
   Element residual  R = d/dt dT/dqd - dT/dq + dPi/dq + dG/dq  (Lagrange, no loads/damping),
   d/dt the total derivative through q, qd and the motion (lo, lo_dot, a, b, V).
@@ -149,12 +154,35 @@ def derive_ul():
     u2p = u2.diff(xi) / lo
     u2pp = u2.diff(xi, 2) / lo**2
     Pi = int01(lo * (EA / 2 * (u1p + u2p**2 / 2) ** 2 + EI / 2 * (u2pp**2 - 2 * u2pp**2 * u1p - 2 * u2pp**2 * u2p**2)))
+    # membrane-locking-free variant: element-averaged (effective) membrane strain, (2.1.110);
+    # u1' is constant (linear N1), so eps_bar = (u1b - u1a)/lo + 1/(2 lo) int u2'^2 ds.
+    # The bending terms of (3.1.64) also contain the membrane field (u1', u1''); linear u1 has
+    # u1' = const and u1'' = 0, which drops -2 u2' u2'' u1'' ~ +2 u2'^2 u2''^2 and makes the
+    # element SOFTEN with rotation (+38 % tip deflection at k = 1, converged; see the docs).
+    # Consistent with eps_bar: u1' = eps_bar - u2'^2/2, u1'' = -u2' u2'' pointwise, so
+    # u2''^2 - 2 u2''^2 u1' - 2 u2''^2 u2'^2 - 2 u2' u2'' u1'' = u2''^2 (1 - 2 eps_bar + u2'^2)
+    # (for eps = 0 the 4th-order expansion of theta'^2 = u2''^2 / (1 - u2'^2)).
+    eps_bar = u1p + int01(u2p**2) / 2
+    u1c, u1cc = eps_bar - u2p**2 / 2, -u2p * u2pp
+    bend_c = u2pp**2 - 2 * u2pp**2 * u1c - 2 * u2pp**2 * u2p**2 - 2 * u2p * u2pp * u1cc
+    assert sp.expand(bend_c - u2pp**2 * (1 - 2 * eps_bar + u2p**2)) == 0
+    Pi_avg = sp.expand(lo * EA / 2 * eps_bar**2 + int01(lo * EI / 2 * bend_c))
+    check_cgsm_effective_strain(eps_bar)
     G = -rhoA * int01(lo * (g1 * (s0 + lo * xi + (N1 * q)[0]) + g2 * u2))
     fg = -sp.Matrix([sp.diff(G, q[k]) for k in range(6)])
     print("  ul: inertia + energies derived in %.1f s" % (time.time() - t0))
     check_appendix_F(Pi, u1p, u2p, u2pp)
     check_dissertation_form(Tsc)
-    return dict(M=M, C=C, Kin=Kin, feq=feq, T=Tsc, Pi=Pi, G=G, fg=fg, m=m, P=P, Kb=Kb, f1=f1, f2=f2)
+    return dict(M=M, C=C, Kin=Kin, feq=feq, T=Tsc, Pi=Pi, Pi_avg=Pi_avg, G=G, fg=fg, m=m, P=P, Kb=Kb, f1=f1, f2=f2)
+
+
+def check_cgsm_effective_strain(eps_bar):
+    """With u2a = u2b = 0 (the co-rotational frame of 2.1.3) the bending part of eps_bar is the
+    quadratic form of (2.1.111): 1/60 [th_a th_b] [[4, -1], [-1, 4]] [th_a th_b]^T."""
+    quad = eps_bar.subs({q[0]: 0, q[3]: 0, q[1]: 0, q[4]: 0})
+    cg = sp.Rational(1, 60) * (4 * q[2]**2 - 2 * q[2] * q[5] + 4 * q[5]**2)
+    assert sp.expand(quad - cg) == 0, "eps_bar vs (2.1.111)"
+    print("  averaged membrane strain: bending part == 1/60 th^T [[4,-1],[-1,4]] th of (2.1.111) exactly")
 
 
 def check_appendix_F(Pi, u1p, u2p, u2pp):
@@ -290,11 +318,29 @@ def derive_stretched():
     u2z, u2zz = u2.diff(z), u2.diff(z, 2)
     Pi = I(EA / (2 * L) * (u1z + u2z**2 / (2 * L)) ** 2
            + EI / (2 * L**3) * (u2zz**2 - 2 / L * u2zz**2 * u1z - 2 / L**2 * u2zz**2 * u2z**2))
+    # averaged membrane strain over the element, eta-length 1/n (element length L/n)
+    # bending terms with the membrane field consistent with eps_bar, as in derive_ul
+    eps_bar = n * I(u1z / L + u2z**2 / (2 * L**2))
+    Pi_avg = sp.expand(EA * L / (2 * n) * eps_bar**2
+                       + I(EI / (2 * L**3) * u2zz**2 * (1 - 2 * eps_bar + u2z**2 / L**2)))
     G = -rhoA * L * I(g1 * (L * (li + z) + (H1 * q)[0]) + g2 * u2)
     fg = -sp.Matrix([sp.diff(G, q[k]) for k in range(6)])
-    F = Dt_LV(sp.diff(sp.expand(Tsc - Pi - G), V)) - sp.diff(sp.expand(Tsc - Pi - G), L)
+    F = stretched_drive(Tsc, Pi, G)
     print("  stretched: derived in %.1f s" % (time.time() - t0))
-    return dict(M=M, C=C, Kin=Kin, feq=feq, T=Tsc, Pi=Pi, G=G, fg=fg, F=F)
+    return dict(M=M, C=C, Kin=Kin, feq=feq, T=Tsc, Pi=Pi, Pi_avg=Pi_avg, G=G, fg=fg, F=F)
+
+
+def stretched_drive(Tsc, Pi, G):
+    return Dt_LV(sp.diff(sp.expand(Tsc - Pi - G), V)) - sp.diff(sp.expand(Tsc - Pi - G), L)
+
+
+def averaged(d, F=None):
+    """The same element with the averaged membrane strain (Pi -> Pi_avg; F recomputed)."""
+    e = dict(d)
+    e["Pi"] = d["Pi_avg"]
+    if "F" in d:
+        e["F"] = stretched_drive(d["T"], d["Pi_avg"], d["G"])
+    return e
 
 
 def check_stretched_equals_ul(ul, st):
@@ -423,6 +469,25 @@ def simp(e):
     return sp.factor_terms(sp.expand(e))
 
 
+# Pi depends on u1b - u1a and u2b - u2a only (rigid translations), so the elastic kernels are
+# generated in q2, q3 := q(3) - q(0), q4 := q(4) - q(1), q5: in the absolute DOFs the expanded
+# polynomials cancel terms ~ EA (u2/lo)^3 down to the force and Newton stalls at round-off
+# (measured: cantilever k = 1, 32 elements, ||R|| ~ 5e-6 relative).
+REL_PRELUDE = ["const double q2 = q(2), q3 = q(3) - q(0), q4 = q(4) - q(1), q5 = q(5);"]
+
+
+def relative_pi(Pi):
+    """Pi with q0 = q1 = 0 (q3, q4 then stand for the differences); invariance checked at a
+    random rational state."""
+    Pr = Pi.subs({q[0]: 0, q[1]: 0})
+    rnd = random.Random(11)
+    vals = {s: sp.Rational(rnd.randint(-20, 20), rnd.randint(1, 9)) for s in list(q)}
+    vals.update({lo: sp.Rational(2, 7), L: sp.Rational(7, 5), n: 4, EA: 40, EI: sp.Rational(5, 3)})
+    back = Pr.subs({q[3]: q[3] - q[0], q[4]: q[4] - q[1]}, simultaneous=True)
+    assert sp.simplify((Pi - back).subs(vals)) == 0, "Pi not translation invariant"
+    return Pr
+
+
 def q_prelude(names=("q", "qd", "qdd")):
     out = []
     for nm in names:
@@ -444,7 +509,11 @@ ST_MOTION = ["const double L = m.lo * m.count, V = m.V, dV = m.dV, n = m.count, 
 ST_NAMES = ["L", "V", "dV", "n", "i"]
 
 
-def generate(kind, d, F, motion, mnames):
+def generate(kind, d, F, motion, mnames, elastic_only=False, relative=True):
+    """All kernels of one element kind; elastic_only: only those that depend on Pi
+    (elastic, tangent, strain, drive), for a second strain-energy variant; relative: the
+    elastic kernels in the relative DOFs (REL_PRELUDE; off for the linear element, whose
+    kernels are linear in q and keep their original form)."""
     fns = []
     nrep = 0
     pre_all = motion
@@ -454,26 +523,31 @@ def generate(kind, d, F, motion, mnames):
         + [("K(%d,%d)" % (r, c), simp(d["Kin"][r, c])) for r in range(6) for c in range(6)] \
         + [("f(%d)" % r, simp(d["feq"][r])) for r in range(6)]
     pre = pre_all + unused([e for _, e in outs], mnames)
-    l_, k_ = emit_function("inline void %s_inertia(const SlidingElementMotion& m, double rhoA, Mat6& M, Mat6& C, Mat6& K, Vec6& f)" % kind,
+    l_, k_ = ([], 0) if elastic_only else emit_function("inline void %s_inertia(const SlidingElementMotion& m, double rhoA, Mat6& M, Mat6& C, Mat6& K, Vec6& f)" % kind,
                            pre, outs, "M.setZero(); C.setZero(); K.setZero(); f.setZero();")
     fns += l_; nrep += k_
-    # elastic force and tangent
-    grad = [sp.diff(d["Pi"], q[k]) for k in range(6)]
-    hess = [[sp.diff(grad[r], q[c]) for c in range(6)] for r in range(6)]
+    # elastic force and tangent, in the relative DOFs (see relative_pi)
+    Pr = relative_pi(d["Pi"]) if relative else d["Pi"]
+    red, sg = ([3, 4, 2, 3, 4, 5], [-1, -1, 1, 1, 1, 1]) if relative else (list(range(6)), [1] * 6)
+    rel_pre = REL_PRELUDE if relative else q_prelude(("q",))
+    qrel = ["q%d" % k for k in (range(2, 6) if relative else range(6))]
+    gr = {k: sp.diff(Pr, q[k]) for k in set(red)}
+    grad = [sg[r] * gr[red[r]] for r in range(6)]
+    hess = [[sg[r] * sg[c] * sp.diff(gr[red[r]], q[red[c]]) for c in range(6)] for r in range(6)]
     outs = [("f(%d)" % r, grad[r]) for r in range(6)]
-    pre = pre_all + q_prelude(("q",)) + unused(grad, mnames + ["q%d" % k for k in range(6)])
+    pre = pre_all + rel_pre + unused(grad, mnames + qrel)
     l_, k_ = emit_function("inline void %s_elastic(const SlidingElementMotion& m, double EA, double EI, const Vec6& q, Vec6& f)" % kind,
                            pre, outs, "f.setZero(); (void)EA; (void)EI;")
     fns += l_; nrep += k_
     outs = [("K(%d,%d)" % (r, c), hess[r][c]) for r in range(6) for c in range(6)]
-    pre = pre_all + q_prelude(("q",)) + unused(sum(hess, []), mnames + ["q%d" % k for k in range(6)])
+    pre = pre_all + rel_pre + unused(sum(hess, []), mnames + qrel)
     l_, k_ = emit_function("inline void %s_tangent(const SlidingElementMotion& m, double EA, double EI, const Vec6& q, Mat6& K)" % kind,
                            pre, outs, "K.setZero(); (void)EA; (void)EI;")
     fns += l_; nrep += k_
     # gravity load
     outs = [("f(%d)" % r, simp(d["fg"][r])) for r in range(6)]
     pre = pre_all + unused([e for _, e in outs], mnames)
-    l_, k_ = emit_function("inline void %s_gravity_load(const SlidingElementMotion& m, double rhoA, double g1, double g2, Vec6& f)" % kind,
+    l_, k_ = ([], 0) if elastic_only else emit_function("inline void %s_gravity_load(const SlidingElementMotion& m, double rhoA, double g1, double g2, Vec6& f)" % kind,
                            pre, outs, "f.setZero(); (void)g1; (void)g2;")
     fns += l_; nrep += k_
     # energies and drive force (scalars)
@@ -482,14 +556,19 @@ def generate(kind, d, F, motion, mnames):
                             ("gravity_energy", d["G"], "double rhoA, double g1, double g2, const Vec6& q", ("q",)),
                             ("drive", F, "double rhoA, double EA, double EI, double g1, double g2, const Vec6& q, const Vec6& qd, const Vec6& qdd",
                              ("q", "qd", "qdd"))):
+        if elastic_only and nm not in ("strain", "drive"):
+            continue
         qn = ["%s%d" % (s, k) for s in qs for k in range(6)]
         allargs = [s.strip().split()[-1] for s in args.split(",") if "Vec6" not in s]
         pre = pre_all + q_prelude(qs) + unused(e, mnames + qn + allargs)
+        if nm == "strain" and relative:
+            e = relative_pi(e)
+            pre = pre_all + REL_PRELUDE + unused(e, mnames + ["q%d" % k for k in range(2, 6)] + allargs)
         l_, k_ = emit_function("inline double %s_%s(const SlidingElementMotion& m, %s)" % (kind, nm, args),
                                pre, [("double r", e)], "")
         l_[-1:-1] = ["  return r;"]
         fns += l_; nrep += k_
-    if "KG" in d:
+    if "KG" in d and not elastic_only:
         outs = [("K(%d,%d)" % (r, c), simp(d["KG"][r, c])) for r in range(6) for c in range(6)]
         pre = pre_all + unused([e for _, e in outs], mnames)
         l_, k_ = emit_function("inline void %s_tension(const SlidingElementMotion& m, double rhoA, double g1, Mat6& K)" % kind,
@@ -498,7 +577,7 @@ def generate(kind, d, F, motion, mnames):
     return fns, nrep
 
 
-def write_generated(kind, fns, script_time):
+def write_generated(kind, fns, script_time, variants=False):
     path = INC / ("sliding_%s_beam2d_generated.hpp" % kind)
     head = ["#pragma once",
             "// GENERATED by tools/derive/sliding_ul_elements.py (sympy %s) -- do not edit." % sp.__version__,
@@ -506,8 +585,11 @@ def write_generated(kind, fns, script_time):
             "//   *_inertia: R_inertia = M qdd + C qd + K q - f  ((5.1.21)/(5.1.53): M = m, C = c_eq,",
             "//              K = k_m + dc2/dt, f = f2^T - df1/dt^T), all exact in the motion m;",
             "//   *_elastic / *_tangent: dPi/dq, d2Pi/dq2;  *_gravity_load: -dG/dq;",
-            "//   *_kinetic, *_strain, *_gravity_energy: T_e, Pi_e, G_e;  *_drive: F_e = d/dt dL/dV - dL/dL.",
-            "#include <Eigen/Core>",
+            "//   *_kinetic, *_strain, *_gravity_energy: T_e, Pi_e, G_e;  *_drive: F_e = d/dt dL/dV - dL/dL."]
+    if variants:
+        head += ["//   %s_*: membrane strain pointwise, as printed in (3.1.64)/Appendix F (membrane-locks);" % kind,
+                 "//   %s_avg_*: element-averaged membrane strain (effective strain (2.1.110)-(2.1.111))." % kind]
+    head += ["#include <Eigen/Core>",
             "",
             "#include \"slidebeam/sliding/sliding_element.hpp\"",
             "",
@@ -549,32 +631,43 @@ def main():
     ap.add_argument("--no-write", action="store_true")
     args = ap.parse_args()
     t_start = time.time()
+    res = lambda d: d["M"] * qdd + d["C"] * qd + d["Kin"] * q - d["feq"] + sp.Matrix(
+        [sp.diff(d["Pi"] + d["G"], q[k]) for k in range(6)])
     print("ul (variable-domain, 5.1.1):")
     ul = derive_ul()
+    ula = averaged(ul)
     Ful = drive_force(ul["T"], ul["Pi"], ul["G"])
-    Rul = ul["M"] * qdd + ul["C"] * qd + ul["Kin"] * q - ul["feq"] + sp.Matrix([sp.diff(ul["Pi"] + ul["G"], q[k]) for k in range(6)])
-    energy_identity_trajectory(Rul.subs(motion_subs()), ul["T"], ul["Pi"], ul["G"], Ful, "ul")
+    Fula = drive_force(ula["T"], ula["Pi"], ula["G"])
+    energy_identity_trajectory(res(ul).subs(motion_subs()), ul["T"], ul["Pi"], ul["G"], Ful, "ul")
+    energy_identity_trajectory(res(ula).subs(motion_subs()), ula["T"], ula["Pi"], ula["G"], Fula, "ul averaged")
     print("stretched (constant-domain, 5.1.2):")
     st = derive_stretched()
-    Rst = st["M"] * qdd + st["C"] * qd + st["Kin"] * q - st["feq"] + sp.Matrix([sp.diff(st["Pi"] + st["G"], q[k]) for k in range(6)])
-    energy_identity_trajectory(Rst, st["T"], st["Pi"], st["G"], st["F"], "stretched", qmap=True)
+    sta = averaged(st)
+    energy_identity_trajectory(res(st), st["T"], st["Pi"], st["G"], st["F"], "stretched", qmap=True)
+    energy_identity_trajectory(res(sta), sta["T"], sta["Pi"], sta["G"], sta["F"], "stretched averaged", qmap=True)
     check_stretched_equals_ul(ul, st)
+    check_stretched_equals_ul(ula, sta)
     print("linear (section 6.1):")
     li = derive_linear()
     Fli = drive_force(li["T"], li["Pi"], li["G"])
-    Rli = li["M"] * qdd + li["C"] * qd + li["Kin"] * q - li["feq"] + sp.Matrix([sp.diff(li["Pi"] + li["G"], q[k]) for k in range(6)])
-    energy_identity_trajectory(Rli.subs(motion_subs()), li["T"], li["Pi"], li["G"], Fli, "linear")
+    energy_identity_trajectory(res(li).subs(motion_subs()), li["T"], li["Pi"], li["G"], Fli, "linear")
     print("reference values:")
     reference_values("ul", ul, Ful)
+    reference_values("ul averaged", ula, Fula)
     reference_values("stretched", st, st["F"], generic=False)
+    reference_values("stretched averaged", sta, sta["F"], generic=False)
     reference_values("linear", li, Fli)
     t_derive = time.time() - t_start
     if not args.no_write:
         t0 = time.time()
-        for kind, d, F, mo, mn in (("ul", ul, Ful, GEN_MOTION, GEN_NAMES), ("stretched", st, st["F"], ST_MOTION, ST_NAMES),
-                                   ("linear", li, Fli, GEN_MOTION, GEN_NAMES)):
-            fns, nrep = generate(kind, d, F, mo, mn)
-            p = write_generated(kind, fns, t_derive)
+        for kind, d, F, mo, mn, avg in (("ul", ul, Ful, GEN_MOTION, GEN_NAMES, (ula, Fula)),
+                                        ("stretched", st, st["F"], ST_MOTION, ST_NAMES, (sta, sta["F"])),
+                                        ("linear", li, Fli, GEN_MOTION, GEN_NAMES, None)):
+            fns, nrep = generate(kind, d, F, mo, mn, relative=avg is not None)
+            if avg is not None:
+                fa, na = generate(kind + "_avg", avg[0], avg[1], mo, mn, elastic_only=True)
+                fns, nrep = fns + fa, nrep + na
+            p = write_generated(kind, fns, t_derive, variants=avg is not None)
             txt = p.read_text()
             print("  wrote %s: %d lines, %d bytes, %d cse temporaries" % (p.relative_to(ROOT), txt.count("\n"), len(txt), nrep))
         print("code generation: %.1f s" % (time.time() - t0))
