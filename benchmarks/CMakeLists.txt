@@ -3,6 +3,7 @@
 # run; nothing here asserts on time.
 #
 #   bench_end_to_end  Newmark + Newton cantilever (plain C++, no dependency)
+#   bench_sliding     sliding-beam kernel and reverse-spaghetti run (plain C++)
 #   bench_kernels     element kernels (Google Benchmark)
 #   bench_assembly    assembly of K, C, M and R, n = 10 ... 1e5 (Google Benchmark)
 #
@@ -12,6 +13,10 @@
 add_executable(bench_end_to_end bench_end_to_end.cpp)
 target_link_libraries(bench_end_to_end PRIVATE slidebeam::slidebeam)
 target_compile_options(bench_end_to_end PRIVATE -Wall -Wextra)
+
+add_executable(bench_sliding bench_sliding.cpp)
+target_link_libraries(bench_sliding PRIVATE slidebeam::slidebeam)
+target_compile_options(bench_sliding PRIVATE -Wall -Wextra)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

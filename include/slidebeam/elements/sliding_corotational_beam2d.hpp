@@ -30,8 +30,9 @@
 // Strain energy: the co-rotational energy of corotational_beam2d.hpp (CESM or CGSM) with the
 // current undeformed length lo(t) = L(t)/n. Rotary inertia is neglected, as in (5.2.6).
 //
-// Jacobians: K and C of the inertia part by forward-mode automatic differentiation of the
-// residual above (12 directions: q, qdot); M = A^T m A exactly; the elastic tangent is the
+// Jacobians: K and C of the inertia part by forward-mode dual numbers (core/dual.hpp) through
+// the primitives in 8 reduced directions (chord d, its rate, the two rotations and their
+// rates; see inertia_jacobians); M = A^T m A exactly; the elastic tangent is the
 // exact consistent tangent of CorotationalBeam2D. The drive force (the generalized force on
 // the prescribed coordinate L) is d/dt(dLag/dV) - dLag/dL of the element Lagrangian, by one
 // hyper-dual evaluation each (core/hyper_dual.hpp).
@@ -39,8 +40,8 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
-#include <unsupported/Eigen/AutoDiff>
 
+#include "slidebeam/core/dual.hpp"
 #include "slidebeam/core/hyper_dual.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
@@ -128,6 +129,8 @@ class SlidingCorotationalBeam2D {
   const BeamSection2D& section() const noexcept { return section_; }
   StrainMeasure strain_measure() const noexcept { return measure_; }
   const Eigen::Vector2d& gravity() const noexcept { return gravity_; }
+  /// Section rotation from the third nodal DOF (the rotation itself).
+  static double rotation(const SlidingElementMotion&, double theta) { return theta; }
 
   /// Residual R = inertia (when dynamic) + dPi/dq - gravity force and K = dR/dq,
   /// C = dR/dqdot, M = dR/dqddot (C, M zero when !dynamic).
@@ -145,55 +148,48 @@ class SlidingCorotationalBeam2D {
     }
     if (!dynamic) {
       // Gravity only (statics): -grad of the potential, with its tangent.
-      using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-      Eigen::Matrix<AD, 6, 1> qa;
-      for (int i = 0; i < 6; ++i) qa[i] = AD(q[i], 6, i);
-      Eigen::Matrix<AD, 6, 1> fg;
-      gravity_force<AD>(m, qa, fg);
-      for (int i = 0; i < 6; ++i) {
-        R[i] += fg[i].value();
-        if (K) K->row(i) += fg[i].derivatives().transpose();
+      if (!K) {
+        Vec6 fg;
+        gravity_force<double>(m, q, fg);
+        R += fg;
+      } else {
+        using D6 = Dual<6>;
+        Eigen::Matrix<D6, 6, 1> qa, fg;
+        for (int i = 0; i < 6; ++i) qa[i] = D6::variable(q[i], i);
+        gravity_force<D6>(m, qa, fg);
+        for (int i = 0; i < 6; ++i) {
+          R[i] += fg[i].v;
+          for (int j = 0; j < 6; ++j) (*K)(i, j) += fg[i].d[j];
+        }
       }
       if (C) C->setZero();
       if (M) M->setZero();
       return;
     }
-    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 12, 1>>;
-    Eigen::Matrix<AD, 6, 1> qa, qda;
-    for (int i = 0; i < 6; ++i) {
-      qa[i] = AD(q[i], 12, i);
-      qda[i] = AD(qd[i], 12, 6 + i);
+    if (!K && !C) {
+      // Residual only: the same double operations as the value part of the dual path.
+      Vec6 f;
+      inertia_force<double>(m, q, qd, qdd, f);
+      if (gravity) {
+        Vec6 fg;
+        gravity_force<double>(m, q, fg);
+        f += fg;
+      }
+      R += f;
+      if (M) *M = mass_matrix(m, q);
+      return;
     }
-    Eigen::Matrix<AD, 6, 1> f;
-    inertia_force<AD>(m, qa, qda, qdd.cast<AD>(), f);
-    if (gravity) {
-      Eigen::Matrix<AD, 6, 1> fg;
-      gravity_force<AD>(m, qa, fg);
-      f += fg;
-    }
-    for (int i = 0; i < 6; ++i) {
-      R[i] += f[i].value();
-      if (K) K->row(i) += f[i].derivatives().head<6>().transpose();
-      if (C) C->row(i) = f[i].derivatives().tail<6>().transpose();
-    }
-    if (M) *M = mass_matrix(m, q);
+    inertia_jacobians(m, q, qd, qdd, gravity, R, K, C, M);
   }
 
   /// Inertia force f_q = A^T f_P (see the header comment), any scalar type.
   template <class S>
   void inertia_force(const SlidingElementMotion& m, const Eigen::Matrix<S, 6, 1>& q, const Eigen::Matrix<S, 6, 1>& qd,
                      const Eigen::Matrix<S, 6, 1>& qdd, Eigen::Matrix<S, 6, 1>& f) const {
-    const auto& I = detail::SlidingCorotationalIntegrals::get();
     Primitives<S> p;
     primitives(m, q, qd, &qdd, p);
-    const double rhoA = section_.rho * section_.A;
-    const double mu = rhoA * m.lo, mu_dot = rhoA * m.lo_dot;
-    const Eigen::Matrix4d Bm = m.a * I.B0 + m.b * I.B1;
-    const Eigen::Matrix4d Bd = m.a_dot * I.B0 + m.b_dot * I.B1;
-    const Eigen::Matrix4d Sm = m.a * m.a * I.S0 + 2.0 * m.a * m.b * I.S1 + m.b * m.b * I.S2;
-    const Eigen::Matrix4d mass = mu * I.G;                                  // (5.2.26)
-    const Eigen::Matrix4d c_eq = mu_dot * I.G + mu * (Bm - Bm.transpose());  // (5.2.37)
-    const Eigen::Matrix4d k_eq = -mu * Sm + mu_dot * Bm + mu * Bd;           // (5.2.38)
+    Eigen::Matrix4d mass, c_eq, k_eq;
+    inertia_coefficients(m, mass, c_eq, k_eq);
     Eigen::Matrix<S, 4, 2> fP;
     for (int k = 0; k < 4; ++k)
       for (int c = 0; c < 2; ++c) {
@@ -221,15 +217,9 @@ class SlidingCorotationalBeam2D {
 
   /// M = A^T (mu G) A, exact (the residual is linear in qddot).
   Mat6 mass_matrix(const SlidingElementMotion& m, const Vec6& q) const {
-    const auto& I = detail::SlidingCorotationalIntegrals::get();
     Primitives<double> p;
     primitives<double>(m, q, Vec6::Zero(), nullptr, p);
-    Eigen::Matrix<double, 8, 6> A = jacobian(p, m.lo);
-    Eigen::Matrix<double, 8, 8> Gb = Eigen::Matrix<double, 8, 8>::Zero();
-    const double mu = section_.rho * section_.A * m.lo;
-    for (int k = 0; k < 4; ++k)
-      for (int l = 0; l < 4; ++l) Gb(2 * k, 2 * l) = Gb(2 * k + 1, 2 * l + 1) = mu * I.G(k, l);
-    return A.transpose() * Gb * A;
+    return mass_of(p, m.lo);
   }
 
   /// Small-displacement elastic stiffness at length lo in the undeformed configuration
@@ -368,10 +358,24 @@ class SlidingCorotationalBeam2D {
     const S e1x = p.c, e1y = p.s, e2x = -p.s, e2y = p.c;
     const S e2dx = -phid * e1x, e2dy = -phid * e1y;  // d e2/dt = -phi_dot e1
     const double lo = m.lo, lod = m.lo_dot, lodd = m.lo_ddot;
-    p.P << m.s_start + q[0], q[1], dx, dy, lo * p.tha * e2x, lo * p.tha * e2y, lo * p.thb * e2x, lo * p.thb * e2y;
+    // Element-wise (not comma-initialized: no temporaries for dual scalars).
+    p.P(0, 0) = m.s_start + q[0];
+    p.P(0, 1) = q[1];
+    p.P(1, 0) = dx;
+    p.P(1, 1) = dy;
+    p.P(2, 0) = lo * p.tha * e2x;
+    p.P(2, 1) = lo * p.tha * e2y;
+    p.P(3, 0) = lo * p.thb * e2x;
+    p.P(3, 1) = lo * p.thb * e2y;
     const S fa = lod * p.tha + lo * thad, fb = lod * p.thb + lo * thbd;
-    p.Pd << m.s_start_dot + qd[0], qd[1], ddx, ddy, fa * e2x + lo * p.tha * e2dx, fa * e2y + lo * p.tha * e2dy,
-        fb * e2x + lo * p.thb * e2dx, fb * e2y + lo * p.thb * e2dy;
+    p.Pd(0, 0) = m.s_start_dot + qd[0];
+    p.Pd(0, 1) = qd[1];
+    p.Pd(1, 0) = ddx;
+    p.Pd(1, 1) = ddy;
+    p.Pd(2, 0) = fa * e2x + lo * p.tha * e2dx;
+    p.Pd(2, 1) = fa * e2y + lo * p.tha * e2dy;
+    p.Pd(3, 0) = fb * e2x + lo * p.thb * e2dx;
+    p.Pd(3, 1) = fb * e2y + lo * p.thb * e2dy;
     if (!qdd) {
       p.Pdd.setZero();
       return;
@@ -383,9 +387,14 @@ class SlidingCorotationalBeam2D {
     // d2 e2/dt2 = -phi_ddot e1 - phi_dot^2 e2
     const S e2ddx = -phidd * e1x - phid * phid * e2x, e2ddy = -phidd * e1y - phid * phid * e2y;
     const S ga = lodd * p.tha + 2.0 * lod * thad + lo * thadd, gb = lodd * p.thb + 2.0 * lod * thbd + lo * thbdd;
-    p.Pdd << m.s_start_ddot + a[0], a[1], dddx, dddy, ga * e2x + 2.0 * fa * e2dx + lo * p.tha * e2ddx,
-        ga * e2y + 2.0 * fa * e2dy + lo * p.tha * e2ddy, gb * e2x + 2.0 * fb * e2dx + lo * p.thb * e2ddx,
-        gb * e2y + 2.0 * fb * e2dy + lo * p.thb * e2ddy;
+    p.Pdd(0, 0) = m.s_start_ddot + a[0];
+    p.Pdd(0, 1) = a[1];
+    p.Pdd(1, 0) = dddx;
+    p.Pdd(1, 1) = dddy;
+    p.Pdd(2, 0) = ga * e2x + 2.0 * fa * e2dx + lo * p.tha * e2ddx;
+    p.Pdd(2, 1) = ga * e2y + 2.0 * fa * e2dy + lo * p.tha * e2ddy;
+    p.Pdd(3, 0) = gb * e2x + 2.0 * fb * e2dx + lo * p.thb * e2ddx;
+    p.Pdd(3, 1) = gb * e2y + 2.0 * fb * e2dy + lo * p.thb * e2ddy;
   }
 
   /// f_q = A^T f_P with A = dP/dq (2.1.86: d phi = e2 . d(d) / l; d thbar = d th - d phi).
@@ -407,6 +416,120 @@ class SlidingCorotationalBeam2D {
     f[1] += w * zy;
     f[3] -= w * zx;
     f[4] -= w * zy;
+  }
+
+  /// Primitive-space inertia operators f_P = mass Pddot + c_eq Pdot + k_eq P (header comment).
+  void inertia_coefficients(const SlidingElementMotion& m, Eigen::Matrix4d& mass, Eigen::Matrix4d& c_eq,
+                            Eigen::Matrix4d& k_eq) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    const double rhoA = section_.rho * section_.A;
+    const double mu = rhoA * m.lo, mu_dot = rhoA * m.lo_dot;
+    const Eigen::Matrix4d Bm = m.a * I.B0 + m.b * I.B1;
+    const Eigen::Matrix4d Bd = m.a_dot * I.B0 + m.b_dot * I.B1;
+    const Eigen::Matrix4d Sm = m.a * m.a * I.S0 + 2.0 * m.a * m.b * I.S1 + m.b * m.b * I.S2;
+    mass = mu * I.G;                                  // (5.2.26)
+    c_eq = mu_dot * I.G + mu * (Bm - Bm.transpose());  // (5.2.37)
+    k_eq = -mu * Sm + mu_dot * Bm + mu * Bd;           // (5.2.38)
+  }
+
+  /// R += inertia (+ gravity) force, K += its q-derivative, C = its qdot-derivative, M = A^T m A.
+  /// Forward-mode dual numbers in 8 reduced directions z = (d_x, d_y, d_dot_x, d_dot_y, th_a,
+  /// th_b, th_dot_a, th_dot_b) (d = chord): apart from P_0 = (s_start + u1_a, u2_a) and its
+  /// rate, the primitives depend on node a's displacement and velocity only through d and
+  /// d_dot, so d/du_a = -d/d(d) there. Seeding u_b (d_dot: u_b dot) with unit derivatives and
+  /// holding u_a constant gives the z-gradients; f = A^T f_P (project) is then differentiated
+  /// through both the frame and f_P in one pass, and the direct P_0 terms (f_P linear in P_0,
+  /// P_0 dot with the coefficients k_eq(:,0), c_eq(:,0)) are added as A^T times constants.
+  /// The value part repeats inertia_force<double>'s operations, so R is unchanged.
+  void inertia_jacobians(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd, bool gravity,
+                         Vec6& R, Mat6* K, Mat6* C, Mat6* M) const {
+    using D8 = Dual<8>;
+    Eigen::Matrix<D8, 6, 1> qa, qda, qdda;
+    for (int i = 0; i < 6; ++i) {
+      qa[i] = D8(q[i]);
+      qda[i] = D8(qd[i]);
+      qdda[i] = D8(qdd[i]);
+    }
+    qa[3].d[0] = qa[4].d[1] = 1.0;    // d = lo + u_b - u_a
+    qda[3].d[2] = qda[4].d[3] = 1.0;  // d_dot
+    qa[2].d[4] = qa[5].d[5] = 1.0;
+    qda[2].d[6] = qda[5].d[7] = 1.0;
+    Primitives<D8> p;
+    primitives<D8>(m, qa, qda, &qdda, p);
+    Eigen::Matrix4d mass, c_eq, k_eq;
+    inertia_coefficients(m, mass, c_eq, k_eq);
+    Eigen::Matrix<D8, 4, 2> fP;
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 2; ++c) {
+        double acc = 0.0;  // inertia_force's order of operations
+        for (int l = 0; l < 4; ++l)
+          acc += mass(k, l) * p.Pdd(l, c).v + c_eq(k, l) * p.Pd(l, c).v + k_eq(k, l) * p.P(l, c).v;
+        Eigen::Matrix<double, 8, 1> g = k_eq(k, 1) * p.P(1, c).d + c_eq(k, 1) * p.Pd(1, c).d;  // P_0: no z-gradient
+        for (int l = 2; l < 4; ++l)
+          g.noalias() += mass(k, l) * p.Pdd(l, c).d + c_eq(k, l) * p.Pd(l, c).d + k_eq(k, l) * p.P(l, c).d;
+        fP(k, c) = D8(acc, g);
+      }
+    Eigen::Matrix<D8, 6, 1> f;
+    project(p, m.lo, fP, f);
+    Vec6 fv;
+    for (int i = 0; i < 6; ++i) fv[i] = f[i].v;
+    Primitives<double> pv;  // the frame as doubles
+    pv.c = p.c.v;
+    pv.s = p.s.v;
+    pv.l = p.l.v;
+    pv.tha = p.tha.v;
+    pv.thb = p.thb.v;
+    // z-gradients to columns (q, qdot): d/du_b = d/d(d), d/du_a = -d/d(d) + direct P_0 terms.
+    Eigen::Matrix<double, 6, 12> J;
+    for (int i = 0; i < 6; ++i) {
+      const auto& d = f[i].d;
+      J(i, 0) = -d[0], J(i, 1) = -d[1], J(i, 2) = d[4], J(i, 3) = d[0], J(i, 4) = d[1], J(i, 5) = d[5];
+      J(i, 6) = -d[2], J(i, 7) = -d[3], J(i, 8) = d[6], J(i, 9) = d[2], J(i, 10) = d[3], J(i, 11) = d[7];
+    }
+    for (int c = 0; c < 2; ++c) {
+      Eigen::Matrix<double, 4, 2> e = Eigen::Matrix<double, 4, 2>::Zero();
+      Vec6 col;
+      e.col(c) = k_eq.col(0);
+      project(pv, m.lo, e, col);
+      J.col(c) += col;
+      e.col(c) = c_eq.col(0);
+      project(pv, m.lo, e, col);
+      J.col(6 + c) += col;
+    }
+    if (gravity) {
+      // Gravity: f_P is constant, so its Jacobian is d(A^T) f_P only (q directions).
+      const auto& I = detail::SlidingCorotationalIntegrals::get();
+      const double mu = section_.rho * section_.A * m.lo;
+      Eigen::Matrix<D8, 4, 2> fPg;
+      for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 2; ++c) fPg(k, c) = D8(-mu * I.W[k] * gravity_[c]);
+      Eigen::Matrix<D8, 6, 1> fg;
+      project(p, m.lo, fPg, fg);
+      for (int i = 0; i < 6; ++i) {
+        fv[i] += fg[i].v;
+        const auto& d = fg[i].d;
+        J(i, 0) -= d[0], J(i, 1) -= d[1], J(i, 2) += d[4], J(i, 3) += d[0], J(i, 4) += d[1], J(i, 5) += d[5];
+      }
+    }
+    R += fv;
+    if (K) *K += J.leftCols<6>();
+    if (C) *C = J.rightCols<6>();
+    if (M) *M = mass_of(pv, m.lo);
+  }
+
+  /// A^T (mu G (x) I2) A with A = dP/dq (5.2.26), by small fixed-size loops (no GEMM).
+  Mat6 mass_of(const Primitives<double>& p, double lo) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    const Eigen::Matrix<double, 8, 6> A = jacobian(p, lo);
+    const double mu = section_.rho * section_.A * lo;
+    Eigen::Matrix<double, 8, 6> GA;
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 2; ++c) {
+        Eigen::Matrix<double, 1, 6> r = (mu * I.G(k, 0)) * A.row(c);
+        for (int l = 1; l < 4; ++l) r += (mu * I.G(k, l)) * A.row(2 * l + c);
+        GA.row(2 * k + c) = r;
+      }
+    return A.transpose().lazyProduct(GA);
   }
 
   static Eigen::Matrix<double, 8, 6> jacobian(const Primitives<double>& p, double lo) {
