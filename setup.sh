@@ -18,4 +18,4 @@ PY=${PYTHON:-python3}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j2 --target slidebeam_cli_exe
 mkdir -p out
-./build/apps/slidebeam run --example end-moment -o out/end-moment.csv
+./build/apps/slidebeam run --example reverse-spaghetti -o out/reverse-spaghetti.csv

@@ -7,7 +7,9 @@
 // early (the CSV holds every converged state); 130 interrupted by Ctrl-C (SIGINT) during
 // `run` (the CSV holds every converged state, as for 3).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -82,8 +84,10 @@ inline std::vector<std::string> example_names() {
 
 inline void print_table(std::ostream& out, const io::ResultTable& t, std::size_t max_rows = 12) {
   char buf[64];
+  std::vector<int> width;
   for (const auto& c : t.columns) {
-    std::snprintf(buf, sizeof buf, "%14s", c.c_str());
+    width.push_back(std::max(14, static_cast<int>(c.size()) + 2));  // names never run together
+    std::snprintf(buf, sizeof buf, "%*s", width.back(), c.c_str());
     out << buf;
   }
   out << '\n';
@@ -96,12 +100,45 @@ inline void print_table(std::ostream& out, const io::ResultTable& t, std::size_t
     pick.push_back(n - 1);
   }
   for (std::size_t i : pick) {
-    for (double v : t.rows[i]) {
-      std::snprintf(buf, sizeof buf, "%14.7g", v);
+    for (std::size_t j = 0; j < t.rows[i].size(); ++j) {
+      std::snprintf(buf, sizeof buf, "%*.7g", j < width.size() ? width[j] : 14, t.rows[i][j]);
       out << buf;
     }
     out << '\n';
   }
+}
+
+/// A sliding-beam run: a few columns of the history and the tip-deflection summary.
+inline void print_sliding_summary(std::ostream& out, const io::ResultTable& t) {
+  io::ResultTable brief;
+  const std::vector<std::string> keep = {"t", "L", "tip_deflection", "tip_theta", "drive_force", "iterations"};
+  std::vector<int> idx;
+  for (const auto& k : keep) {
+    const int i = t.column(k);
+    if (i >= 0) {
+      brief.columns.push_back(k);
+      idx.push_back(i);
+    }
+  }
+  for (const auto& row : t.rows) {
+    std::vector<double> r;
+    for (int i : idx) r.push_back(row[static_cast<std::size_t>(i)]);
+    brief.rows.push_back(r);
+  }
+  print_table(out, brief);
+  const int it = t.column("t"), id = t.column("tip_deflection"), iL = t.column("L");
+  if (t.rows.empty() || it < 0 || id < 0 || iL < 0) return;
+  std::size_t kmax = 0;
+  for (std::size_t k = 0; k < t.rows.size(); ++k)
+    if (std::abs(t.rows[k][id]) > std::abs(t.rows[kmax][id])) kmax = k;
+  const auto& first = t.rows.front();
+  const auto& last = t.rows.back();
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "tip deflection: initial %.6g m, max |.| %.6g m at t = %.6g s (L = %.6g m), final %.6g m at t = %.6g s "
+                "(L = %.6g m)\n",
+                first[id], std::abs(t.rows[kmax][id]), t.rows[kmax][it], t.rows[kmax][iL], last[id], last[it], last[iL]);
+  out << buf;
 }
 
 inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::cout, std::ostream& err = std::cerr) {
@@ -137,6 +174,21 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     }
     if (*validate) {
       const io::CaseSpec c = io::load_case_file(validate_path);
+      if (c.model == io::CaseModel::Galerkin) {  // parsing checked every key and the motion over the span
+        out << validate_path << ": ok (Galerkin modal model, " << c.galerkin.options.modes << " modes, motion " << c.galerkin.motion.kind << ")\n";
+        return kOk;
+      }
+      if (c.model == io::CaseModel::Sliding) {
+        static const char* names[] = {"cc", "ul", "stretched", "linear"};
+        out << validate_path << ": ok (sliding beam, formulation " << names[static_cast<int>(c.sliding.formulation)] << ", "
+            << c.sliding.options.elements << " elements, motion " << c.sliding.motion.kind << ")\n";
+        return kOk;
+      }
+      if (c.model == io::CaseModel::Frame3D) {  // building the system checks supports and connectivity
+        out << validate_path << ": ok (3D frame, " << c.frame3d.nodes.size() << " nodes, " << c.frame3d.elements.size()
+            << " updated Lagrangian elements, " << io::frame3d_free_dofs(c.frame3d) << " free DOFs)\n";
+        return kOk;
+      }
       BeamSystem2D system(io::build_model(c));  // also checks supports and connectivity
       out << validate_path << ": ok (" << c.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
       return kOk;
@@ -175,7 +227,10 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
           c, [&](const std::vector<std::string>& cols) { csv.header(cols); }, [&](const std::vector<double>& row) { csv.row(row); });
     }
     if (!quiet) {
-      print_table(out, r.table);
+      if (c.model == io::CaseModel::Sliding)
+        print_sliding_summary(out, r.table);
+      else
+        print_table(out, r.table);
       out << r.table.rows.size() << " states written to " << csv_path << "\n";
     }
     if (r.interrupted) {

@@ -337,9 +337,38 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("text"), py::arg("source") = "case");
   m.def(
+      "run_sliding_case_text",
+      [](const std::string& text, const std::string& source, std::function<double(double)> L, std::function<double(double)> V,
+         std::function<double(double)> dV) {
+        // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
+        // (pybind11 re-acquires the GIL for each call); the [motion] table of `text` is replaced.
+        io::CaseSpec c = io::parse_case(text, source);
+        if (c.model != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
+        c.sliding.motion.kind = "user";
+        c.sliding.motion.motion = AxialMotion::user(std::move(L), std::move(V), std::move(dV));
+        const double L0 = c.sliding.motion.motion.at(c.sliding.run.time.t_start).L;
+        require_positive("motion.L(t_start)", L0);
+        std::optional<double> LB;
+        if (c.sliding.options.total_length > 0.0) LB = c.sliding.options.total_length;
+        io::validate_motion(c.sliding.motion, c.sliding.run.time.t_start, c.sliding.run.time.t_end, 1e-3 * L0, LB);
+        io::RunOutcome r;
+        {
+          py::gil_scoped_release release;
+          r = io::run_case(c);
+        }
+        return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message);
+      },
+      py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"));
+  m.def(
       "validate_case_text",
       [](const std::string& text, const std::string& source) {
         const io::CaseSpec c = io::parse_case(text, source);
+        if (c.model == io::CaseModel::Galerkin) return c.galerkin.options.modes;  // parsing validated the case
+        if (c.model == io::CaseModel::Sliding) {  // free DOFs of the sliding-beam mesh
+          const int n = c.sliding.options.elements;
+          return 3 * n - (c.sliding.options.axially_rigid ? n : 0) - (c.sliding.options.far_end_clamped ? 2 : 0);
+        }
+        if (c.model == io::CaseModel::Frame3D) return io::frame3d_free_dofs(c.frame3d);
         BeamSystem2D system(io::build_model(c));
         return system.size();
       },

@@ -40,3 +40,9 @@ from . import plot, stability, sweep  # noqa: E402  (plot imports matplotlib onl
 from .stability import floquet, stability_chart  # noqa: E402
 
 __all__ += ["floquet", "plot", "stability", "stability_chart", "sweep"]
+
+# Finite-element sliding beams (chapters 5 and 6).
+from . import sliding  # noqa: E402
+from .sliding import SlidingBeam, UserMotion  # noqa: E402
+
+__all__ += ["sliding", "SlidingBeam", "UserMotion"]

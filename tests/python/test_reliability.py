@@ -180,7 +180,9 @@ def test_validate_and_help_exit_0(cli):
     for path in sorted((REPO / "examples").glob("*.toml")):
         proc = cli("validate", str(path))
         assert proc.returncode == 0, proc.stderr
-        assert proc.stdout.strip().endswith("free DOFs)")
+        out = proc.stdout.strip()
+        # frame models report their DOFs; the sliding-beam models their formulation and motion
+        assert out.endswith("free DOFs)") or ": ok (Galerkin modal model" in out or ": ok (sliding beam, formulation" in out, out
     assert cli("--help").returncode == 0
     assert cli("run", "--help").returncode == 0
 

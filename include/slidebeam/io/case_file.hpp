@@ -9,7 +9,10 @@
 #include <vector>
 
 #include "slidebeam/core/model.hpp"
+#include "slidebeam/io/case3d.hpp"
 #include "slidebeam/io/case_dynamic.hpp"
+#include "slidebeam/io/galerkin_case.hpp"
+#include "slidebeam/io/sliding_case.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 
@@ -26,7 +29,15 @@ struct LoadSpec {
   LoadHistory history{};  ///< dynamics: f(t) scaling the load (statics: the load factor)
 };
 
+/// Which model a case describes, chosen by a top-level table ([galerkin], [sliding],
+/// [frame3d]; default: a planar frame mesh).
+enum class CaseModel { Frame, Galerkin, Sliding, Frame3D };
+
 struct CaseSpec {
+  CaseModel model = CaseModel::Frame;
+  GalerkinCase galerkin;           ///< model == Galerkin: the whole case (the fields below are unused)
+  SlidingCase sliding;             ///< model == Sliding: the whole case (finite-element sliding beam)
+  Frame3DCase frame3d;             ///< model == Frame3D: the whole case (3D updated Lagrangian frame)
   std::string title;
   std::string description;
   BeamSection2D section;
@@ -89,17 +100,56 @@ inline const toml::array* array_of_tables(const toml::table& root, const std::st
 
 }  // namespace detail
 
-/// Parses and validates a case from TOML text. `source` names the file in errors.
-inline CaseSpec parse_case(const std::string& text, const std::string& source = "case") {
-  toml::table root;
+/// The TOML tree of a case file (syntax only). `source` names the file in errors.
+inline toml::table parse_case_tree(const std::string& text, const std::string& source = "case") {
   try {
-    root = toml::parse(text, source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "TOML syntax error at line " << e.source().begin.line << ", column " << e.source().begin.column << ": " << e.description();
     throw InputError(source, os.str());
   }
+}
+
+inline CaseSpec parse_case(const toml::table& root, const std::string& source);
+
+/// Parses and validates a case from TOML text. `source` names the file in errors.
+inline CaseSpec parse_case(const std::string& text, const std::string& source = "case") { return parse_case(parse_case_tree(text, source), source); }
+
+/// Validates a case from its TOML tree (e.g. after io/case_overrides.hpp changed it).
+inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
   CaseSpec c;
+  // Model routes: a top-level table names a model with its own keys (docs/galerkin.md).
+  if (root.contains("galerkin")) {
+    c.model = CaseModel::Galerkin;
+    c.galerkin = parse_galerkin_case(root, source);
+    c.title = c.galerkin.title;
+    c.description = c.galerkin.description;
+    return c;
+  }
+  if (root.contains("sliding")) {
+    c.model = CaseModel::Sliding;
+    c.sliding = parse_sliding_case(root);
+    c.title = c.sliding.title;
+    c.description = c.sliding.description;
+    return c;
+  }
+  if (root.contains("frame3d")) {
+    c.model = CaseModel::Frame3D;
+    c.frame3d = parse_frame3d_case(root);
+    c.title = c.frame3d.title;
+    c.description = c.frame3d.description;
+    return c;
+  }
+  for (const auto& kv : root) {  // a misspelt model table
+    const std::string k(kv.first.str());
+    const std::string dym = did_you_mean(k, {"galerkin", "sliding", "frame3d"});
+    if (!dym.empty()) throw InputError(k, "unknown key" + dym);
+  }
+  for (const char* k : {"beam", "motion"})  // tables of a sliding-beam model without its model table
+    if (root.contains(k))
+      throw InputError(k, std::string("[") + k + "] belongs to a sliding-beam model: add a [galerkin] table (modal model, "
+                                                 "docs/galerkin.md) or a [sliding] table (finite elements, docs/sliding-beams.md)");
   const TableReader top(root, "", {"title", "description", "material", "section", "mesh", "supports", "loads", "analysis", "output",
                                    "mass", "damping", "gravity", "point_masses", "springs", "trusses", "initial"});
   c.title = top.string("title", std::string());
@@ -207,13 +257,15 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
     const toml::table* at = top.subtable("analysis", true);
     const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
-                                                           "max_cutbacks", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf"})
+                                                           "max_cutbacks", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
+                                                           "rtol", "atol", "max_order"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
       const TableReader a(*at, "analysis", {"type", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
-                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks"});
-      read_dynamic_analysis(a, c.dyn.settings);
+                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks",
+                                            "rtol", "atol", "max_order"});
+      read_dynamic_analysis(a, c.dyn.settings, &c.dyn.ida);
     } else {
       const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
                                             "residual_tolerance", "max_iterations", "max_cutbacks"});
@@ -353,6 +405,11 @@ inline CaseSpec load_case_file(const std::string& path) { return parse_case(read
 
 /// The model a case describes.
 inline Model2D build_model(const CaseSpec& c) {
+  if (c.model == CaseModel::Frame3D) throw InputError("frame3d", "a [frame3d] case has a 3D model: use build_model3d(c.frame3d)");
+  if (c.model != CaseModel::Frame)
+    throw InputError(c.model == CaseModel::Galerkin ? "galerkin" : "sliding",
+                     c.model == CaseModel::Galerkin ? "a Galerkin modal case has no finite-element model"
+                                                    : "a finite-element sliding-beam case has no frame model");
   Model2D m;
   if (c.straight) {
     m.add_straight_beam(c.start, c.end, c.elements, c.section, c.formulation, c.beam_formulation);

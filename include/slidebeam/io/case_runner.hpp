@@ -8,6 +8,9 @@
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#if defined(SLIDEBEAM_HAVE_IDA)
+#include "slidebeam/io/case_ida.hpp"  // integrator = "ida" (CMake target slidebeam::ida)
+#endif
 
 namespace slidebeam::io {
 
@@ -19,6 +22,9 @@ struct RunOutcome {
 };
 
 inline std::vector<std::string> result_columns(const CaseSpec& c) {
+  if (c.model == CaseModel::Galerkin) return galerkin_columns(c.galerkin);
+  if (c.model == CaseModel::Sliding) return sliding_columns();
+  if (c.model == CaseModel::Frame3D) return frame3d_columns(c.frame3d);
   if (c.dynamic) {
     std::vector<std::string> cols = {"t",      "tip_u1", "tip_u2", "tip_theta", "tip_v1", "tip_v2", "tip_vtheta", "tip_a1", "tip_a2",
                                      "tip_atheta", "kinetic_energy", "strain_energy", "external_work", "damping_work", "iterations"};
@@ -101,8 +107,15 @@ inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(c
     }
     first = false;
   };
+#if defined(SLIDEBEAM_HAVE_IDA)
+  // integrator = "ida": the observer sees the output grid k dt (st.step = k) and the work
+  // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
+  const DynamicResult r = c.dyn.ida.enabled ? run_ida(system, ida_settings(c.dyn.ida, s), 1, u0, v0, observer)
+                                            : TimeIntegrator(system, s).run(u0, v0, observer);
+#else
   TimeIntegrator integrator(system, s);
   const DynamicResult r = integrator.run(u0, v0, observer);
+#endif
   out.completed = r.completed;
   out.interrupted = r.interrupted;
   out.message = r.message;
@@ -111,6 +124,30 @@ inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(c
 
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
                            const std::function<void(const std::vector<double>&)>& on_row = {}) {
+  if (c.model == CaseModel::Galerkin) {
+    RunOutcome out;
+    const GalerkinRunStatus st = run_galerkin_case(c.galerkin, out.table, on_header, on_row);
+    out.completed = st.completed;
+    out.interrupted = st.interrupted;
+    out.message = st.message;
+    return out;
+  }
+  if (c.model == CaseModel::Sliding) {
+    RunOutcome out;
+    const SlidingRunStatus st = run_sliding_case(c.sliding, out.table, on_header, on_row);
+    out.completed = st.completed;
+    out.interrupted = st.interrupted;
+    out.message = st.message;
+    return out;
+  }
+  if (c.model == CaseModel::Frame3D) {
+    RunOutcome out;
+    const Frame3DRunStatus st = run_frame3d_case(c.frame3d, out.table, on_header, on_row);
+    out.completed = st.completed;
+    out.interrupted = st.interrupted;
+    out.message = st.message;
+    return out;
+  }
   if (c.dynamic) return run_dynamic_case(c, on_header, on_row);
   RunOutcome out;
   out.table.columns = result_columns(c);

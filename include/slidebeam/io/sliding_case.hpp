@@ -7,13 +7,14 @@
 //   [motion]   kind = ... (io/motion_spec.hpp)
 //   [sliding]  formulation = "cc" | "ul" | "stretched" | "linear"   (5.2, 5.1.1, 5.1.2, 6.1)
 //              elements = n (default 8), strain = "cgsm" | "cesm" (cc only), far_end = "free" | "clamped",
+//              membrane = "averaged" | "pointwise" (ul, stretched: docs/derivations/sliding-ul.md),
 //              gravity = [g1, g2] in the channel frame [m/s^2] (default none)
 //   [damping]  kind = "none" | "rayleigh" (alpha, beta) | "yuh-young" (k1 = 0.4874, k2 = 3.124) (6.1.1)
 //   [[loads]]  f1, f2, moment (channel frame, at the tip) and history = ... (as dynamic cases)
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
 //              static deflection released at t_start (section 6.3); velocity = "mesh" | "material"
-//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha", beta, gamma,
-//              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases)
+//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida", beta, gamma,
+//              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step)
 #include <cmath>
 #include <functional>
@@ -33,6 +34,9 @@
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
+#if defined(SLIDEBEAM_HAVE_IDA)
+#include "slidebeam/io/case_ida.hpp"  // integrator = "ida" (CMake target slidebeam::ida)
+#endif
 
 namespace slidebeam::io {
 
@@ -42,6 +46,7 @@ struct SlidingCase {
   std::string title, description;
   BeamSection2D section;
   StrainMeasure measure = StrainMeasure::GreenLagrange;
+  MembraneStrain membrane = MembraneStrain::Averaged;  ///< ul / stretched membrane strain
   SlidingFormulation formulation = SlidingFormulation::Corotational;
   MotionSpec motion;
   SlidingBeamOptions options;
@@ -49,6 +54,7 @@ struct SlidingCase {
   ChannelPlacement channel;
   std::vector<SlidingTipLoad> loads;
   SlidingRunSettings run;
+  IdaCaseSettings ida;                           ///< integrator = "ida" (run.time.dt: the output interval)
   std::optional<double> initial_tip_deflection;  ///< solve the preload f2 for this deflection
 };
 
@@ -73,8 +79,8 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     c.section.A = b.number("A");
     c.section.I = b.number("I");
     c.section.rho = b.number("rho");
+    require_positive("beam.rho", c.section.rho);  // before validate(), which allows rho = 0 (statics)
     c.section.validate("beam");
-    require_positive("beam.rho", c.section.rho);
     c.options.total_length = b.number("total_length", 0.0);
     require_non_negative("beam.total_length", c.options.total_length);
   }
@@ -88,7 +94,7 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   c.motion = parse_motion(*top.subtable("motion", true), "motion", MotionBeam{c.section.EI(), c.section.rho * c.section.A});
   {
     const toml::table* st = top.subtable("sliding", true);
-    const TableReader s(*st, "sliding", {"formulation", "elements", "strain", "far_end", "gravity"});
+    const TableReader s(*st, "sliding", {"formulation", "elements", "strain", "membrane", "far_end", "gravity"});
     const std::string f = s.choice("formulation", {"cc", "ul", "stretched", "linear"}, std::string("cc"));
     c.formulation = f == "cc"          ? SlidingFormulation::Corotational
                     : f == "ul"        ? SlidingFormulation::UpdatedLagrangian
@@ -101,6 +107,9 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     if (s.has("strain") && c.formulation != SlidingFormulation::Corotational)
       throw InputError("sliding.strain", "applies to formulation = \"cc\" only");
     c.measure = sm == "cgsm" ? StrainMeasure::GreenLagrange : StrainMeasure::Engineering;
+    if (s.has("membrane") && c.formulation != SlidingFormulation::UpdatedLagrangian && c.formulation != SlidingFormulation::Stretched)
+      throw InputError("sliding.membrane", "applies to formulation = \"ul\" or \"stretched\" only");
+    c.membrane = parse_membrane_strain("sliding.membrane", s.choice("membrane", {"averaged", "pointwise"}, std::string("averaged")));
     c.options.far_end_clamped = s.choice("far_end", {"free", "clamped"}, std::string("free")) == "clamped";
     if (s.has("gravity")) c.gravity = s.point2("gravity");
     c.options.axially_rigid = c.formulation == SlidingFormulation::Linear;
@@ -172,9 +181,10 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   {
     const TableReader a(*top.subtable("analysis", true), "analysis",
                         {"t_start", "t_end", "dt", "integrator", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
-                         "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks"});
+                         "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks", "rtol", "atol",
+                         "max_order"});
     c.run.time.t_start = a.number("t_start", 0.0);
-    read_dynamic_analysis(a, c.run.time);
+    read_dynamic_analysis(a, c.run.time, &c.ida);
   }
   if (const toml::table* ot = top.subtable("output", false)) {
     const TableReader o(*ot, "output", {"every"});
@@ -182,10 +192,30 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     if (c.run.time.record_every < 1)
       throw InputError("output.every", "must be >= 1, got " + std::to_string(c.run.time.record_every));
   }
-  const double L0 = c.motion.motion.at(c.run.time.t_start).L;
+  // The parabolic law cannot be evaluated at t_start <= 0: validate_motion names analysis.t_start.
+  const bool singular_start = c.motion.motion.kind() == AxialMotion::Kind::Parabolic && !(c.run.time.t_start > 0.0);
+  const double L0 = singular_start ? 1.0 : c.motion.motion.at(c.run.time.t_start).L;
   std::optional<double> LB;
   if (c.options.total_length > 0.0) LB = c.options.total_length;
   validate_motion(c.motion, c.run.time.t_start, c.run.time.t_end, 1e-3 * std::max(L0, 1e-300), LB);
+  if (c.options.far_end_clamped) {
+    // The clamped far end fixes the tip's u2 and theta: a transverse tip force or moment
+    // would silently vanish, and there is no tip deflection to prescribe.
+    if (c.run.initial.static_preload)
+      throw InputError(c.initial_tip_deflection ? "initial.tip_deflection" : "initial.tip_load",
+                       "a static tip preload needs sliding.far_end = \"free\" (the clamped far end has no free transverse tip DOF)");
+    for (std::size_t i = 0; i < c.loads.size(); ++i)
+      if (c.loads[i].f2 != 0.0 || c.loads[i].moment != 0.0)
+        throw InputError("loads[" + std::to_string(i) + "]" + (c.loads[i].f2 != 0.0 ? ".f2" : ".moment"),
+                         "acts on a DOF that sliding.far_end = \"clamped\" fixes (only f1 acts there), got " +
+                             slidebeam::detail::format_value(c.loads[i].f2 != 0.0 ? c.loads[i].f2 : c.loads[i].moment));
+  }
+  if (c.initial_tip_deflection && !(std::abs(*c.initial_tip_deflection) < L0))
+    // A cantilever's tip under a transverse tip load stays within |d| < L (the elastica
+    // tends to d = L as P -> infinity); beyond that only a stretched or looped mesh "reaches" d.
+    throw InputError("initial.tip_deflection", "must be smaller in magnitude than the free length L(t_start) = " +
+                                                   slidebeam::detail::format_value(L0) + " m, got " +
+                                                   slidebeam::detail::format_value(*c.initial_tip_deflection));
   return c;
 }
 
@@ -196,43 +226,74 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
                                   const std::function<void(const std::vector<double>&)>& on_row) {
   SlidingRunStatus st;
   SlidingRunSettings rs = c.run;
-  if (c.initial_tip_deflection) {
-    // Secant iteration on the transverse preload f2 for the requested static tip deflection.
-    const double target = *c.initial_tip_deflection;
-    const double L0 = c.motion.motion.at(rs.time.t_start).L;
-    auto deflection = [&](double f2) {
-      SlidingBeamSystem<E> s(element, c.motion.motion, c.options, {});
-      SlidingTipLoad load;
-      load.f2 = f2;
-      const Eigen::VectorXd u = static_preload_state(s, rs.time.t_start, load, rs.initial.preload_increments, rs.time.newton);
-      return s.full(u)[s.dofs().index(s.elements(), 1)];
-    };
-    double f_a = 3.0 * c.section.EI() * target / (L0 * L0 * L0);  // linear cantilever PL^3/(3EI)
-    double d_a = deflection(f_a);
-    double f_b = f_a * target / d_a, d_b = deflection(f_b);
-    for (int it = 0; it < 30 && std::abs(d_b - target) > 1e-10 * std::abs(target); ++it) {
-      const double f_c = f_b + (target - d_b) * (f_b - f_a) / (d_b - d_a);
-      f_a = f_b;
-      d_a = d_b;
-      f_b = f_c;
-      d_b = deflection(f_b);
+  try {
+    if (c.initial_tip_deflection) {
+      // Secant iteration on the transverse preload f2 for the requested static tip deflection.
+      const double target = *c.initial_tip_deflection;
+      const double L0 = c.motion.motion.at(rs.time.t_start).L;
+      double theta = 0.0;  // tip rotation of the last static solution
+      auto deflection = [&](double f2) {
+        if (!std::isfinite(f2))
+          throw AnalysisError("initial.tip_deflection: the secant iteration for the tip preload broke down (load " +
+                              slidebeam::detail::format_value(f2) + " N) for a deflection of " + slidebeam::detail::format_value(target) + " m");
+        SlidingBeamSystem<E> s(element, c.motion.motion, c.options, {});
+        SlidingTipLoad load;
+        load.f2 = f2;
+        const Eigen::VectorXd u = static_preload_state(s, rs.time.t_start, load, rs.initial.preload_increments, rs.time.newton);
+        const Eigen::VectorXd z = Eigen::VectorXd::Zero(u.size());
+        theta = s.outputs(rs.time.t_start, u, z, z).tip_theta;
+        return s.full(u)[s.dofs().index(s.elements(), 1)];
+      };
+      double f_a = 3.0 * c.section.EI() * target / (L0 * L0 * L0);  // linear cantilever PL^3/(3EI)
+      double d_a = deflection(f_a);
+      double f_b = f_a * target / d_a, d_b = deflection(f_b);
+      for (int it = 0; it < 30 && std::abs(d_b - target) > 1e-10 * std::abs(target) && d_b != d_a; ++it) {
+        const double f_c = f_b + (target - d_b) * (f_b - f_a) / (d_b - d_a);
+        f_a = f_b;
+        d_a = d_b;
+        f_b = f_c;
+        d_b = deflection(f_b);
+      }
+      if (std::abs(d_b - target) > 1e-8 * std::abs(target))
+        throw AnalysisError("initial.tip_deflection: no static tip load found that gives a deflection of " +
+                            slidebeam::detail::format_value(target) + " m (reached " + slidebeam::detail::format_value(d_b) + ")");
+      // On the physical branch a transverse tip load turns the tip by less than pi/2; a
+      // solution past half a turn is a looped mesh (seen for d > ~0.9 L with 8 elements).
+      if (!(std::abs(theta) < 3.14159265358979323846))
+        throw AnalysisError("initial.tip_deflection: the static solution for a deflection of " + slidebeam::detail::format_value(target) +
+                            " m has a tip rotation of " + slidebeam::detail::format_value(theta) +
+                            " rad (the beam loops): no physical tip-load deflection; use a smaller tip_deflection");
+      rs.initial.preload.f2 = f_b;
     }
-    if (std::abs(d_b - target) > 1e-8 * std::abs(target))
-      throw AnalysisError("initial.tip_deflection: no static tip load found that gives a deflection of " +
-                          slidebeam::detail::format_value(target) + " m (reached " + slidebeam::detail::format_value(d_b) + ")");
-    rs.initial.preload.f2 = f_b;
+    SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
+    st.preload = rs.initial.preload.f2;
+    SlidingIntegrate integrate;  // empty: Newmark / generalized-alpha
+#if defined(SLIDEBEAM_HAVE_IDA)
+    if (c.ida.enabled)
+      integrate = [&](const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const std::function<void(const DynamicState&)>& obs) {
+        return run_ida(sys, ida_settings(c.ida, rs.time), rs.time.record_every, u0, v0, obs);
+      };
+#endif
+    auto out = run_sliding(
+        sys, rs, c.channel,
+        [&](const std::vector<double>& row) {
+          table.rows.push_back(row);
+          if (on_row) on_row(row);
+        },
+        integrate);
+    st.completed = out.result.completed;
+    st.interrupted = out.result.interrupted;
+    st.message = out.result.message;
+    st.steps = out.result.steps;
+    st.total_iterations = out.result.total_iterations;
+  } catch (const AnalysisError& e) {
+    // A failed static preload (or a solver error) ends the run like a failed step: a
+    // message and the rows streamed so far (CLI exit 3, Python AnalysisError), or an
+    // interruption when Ctrl-C stopped the preload.
+    st.completed = false;
+    st.interrupted = cancel_requested();
+    st.message = st.interrupted ? std::string("sliding run interrupted before the first step: ") + e.what() : e.what();
   }
-  SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
-  st.preload = rs.initial.preload.f2;
-  auto out = run_sliding(sys, rs, c.channel, [&](const std::vector<double>& row) {
-    table.rows.push_back(row);
-    if (on_row) on_row(row);
-  });
-  st.completed = out.result.completed;
-  st.interrupted = out.result.interrupted;
-  st.message = out.result.message;
-  st.steps = out.result.steps;
-  st.total_iterations = out.result.total_iterations;
   return st;
 }
 
@@ -248,9 +309,9 @@ inline SlidingRunStatus run_sliding_case(const SlidingCase& c, ResultTable& tabl
     case SlidingFormulation::Corotational:
       return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row);
     case SlidingFormulation::UpdatedLagrangian:
-      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity), table, on_row);
+      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity, c.membrane), table, on_row);
     case SlidingFormulation::Stretched:
-      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity), table, on_row);
+      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity, c.membrane), table, on_row);
     case SlidingFormulation::Linear:
       // with the axial force of the inextensible beam: Tabarrok's (3.1.54)
       return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row);

@@ -1,0 +1,133 @@
+"""Sliding beams by finite elements (dissertation chapters 5 and 6) from Python.
+
+A thin layer over the [sliding] case files (docs/sliding-beams.md): every argument maps to
+a case-file key, so the validation, the error messages and the results are those of the
+CLI. Units are SI (m, s, kg, N, Pa)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Dict, Optional, Sequence, Union
+
+from . import _core
+from ._toml import dumps
+from .results import AnalysisError, Table
+
+
+@dataclass
+class UserMotion:
+    """A user-defined axial motion: the free length L(t) [m], its rate V(t) = dL/dt [m/s]
+    and dV/dt [m/s^2], as Python callables of t [s]. They must be consistent (they are not
+    differentiated numerically)."""
+
+    L: Callable[[float], float]
+    V: Callable[[float], float]
+    dV: Callable[[float], float]
+
+
+def quadratic(L0: float, V0: float = 0.0, A0: float = 0.0) -> dict:
+    """L = L0 + V0 t + A0 t^2 / 2 (6.1.2)."""
+    return {"kind": "quadratic", "L0": L0, "V0": V0, "A0": A0}
+
+
+def repositional(L0: float, c0: float, t0: float) -> dict:
+    """L = L0 + c0/t0 (t - t0/(2 pi) sin(2 pi t/t0)) (6.1.3)."""
+    return {"kind": "repositional", "L0": L0, "c0": c0, "t0": t0}
+
+
+def perturbed(L0: float, eps: float, V0: float = 0.0, omega_hat: Optional[float] = None,
+              omega_hat_over_omega1: Optional[float] = None) -> dict:
+    """L = L0 (1 + eps sin(omega_hat t)) + V0 t (6.1.4)."""
+    d = {"kind": "perturbed", "L0": L0, "eps": eps, "V0": V0}
+    if omega_hat is not None:
+        d["omega_hat"] = omega_hat
+    if omega_hat_over_omega1 is not None:
+        d["omega_hat_over_omega1"] = omega_hat_over_omega1
+    return d
+
+
+def parabolic(alpha: float) -> dict:
+    """L = alpha sqrt(t) (6.1.5); singular at t = 0, so runs need t_start > 0."""
+    return {"kind": "parabolic", "alpha": alpha}
+
+
+def periodic(L0: float, a: float, omega: Optional[float] = None, omega_ratio: Optional[float] = None) -> dict:
+    """L = L0 (1 - a cos(omega t)) (6.5.1); omega_ratio = sqrt(omega / (2 omega1)) instead of omega."""
+    d = {"kind": "periodic", "L0": L0, "a": a}
+    if omega is not None:
+        d["omega"] = omega
+    if omega_ratio is not None:
+        d["omega_ratio"] = omega_ratio
+    return d
+
+
+@dataclass
+class SlidingBeam:
+    """A beam sliding through a rigid channel: section, formulation and mesh of the free part.
+
+    formulation: "cc" (co-rotational, section 5.2), "ul" (updated Lagrangian, 5.1.1),
+    "stretched" (5.1.2) or "linear" (inextensible, 6.1). elements: the fixed number of
+    variable-domain elements on the free part. gravity: (g1, g2) in the channel frame
+    [m/s^2]. total_length: L_B [m] (default: the longest free length of the run)."""
+
+    E: float
+    A: float
+    I: float
+    rho: float
+    formulation: str = "cc"
+    elements: int = 8
+    strain: Optional[str] = None
+    membrane: Optional[str] = None
+    far_end: str = "free"
+    gravity: Optional[Sequence[float]] = None
+    total_length: Optional[float] = None
+    channel_exit: Sequence[float] = (0.0, 0.0)
+    channel_angle: float = 0.0  # degrees
+
+    def case(self, motion: Union[dict, UserMotion], t_end: float, dt: float, *, t_start: float = 0.0,
+             damping: Union[None, str, dict] = None, loads: Sequence[dict] = (),
+             initial: Optional[dict] = None, integrator: str = "newmark", rho_inf: Optional[float] = None,
+             output_every: int = 1, **analysis) -> dict:
+        """The case dict (the keys of a TOML case file) for these settings."""
+        beam = {"E": self.E, "A": self.A, "I": self.I, "rho": self.rho}
+        if self.total_length is not None:
+            beam["total_length"] = self.total_length
+        sliding = {"formulation": self.formulation, "elements": self.elements, "far_end": self.far_end}
+        if self.strain is not None:
+            sliding["strain"] = self.strain
+        if self.membrane is not None:
+            sliding["membrane"] = self.membrane
+        if self.gravity is not None:
+            sliding["gravity"] = list(self.gravity)
+        if isinstance(motion, UserMotion):
+            mot = {"kind": "constant", "L0": float(motion.L(t_start))}  # replaced by the callables
+        else:
+            mot = dict(motion)
+        an = {"t_start": t_start, "t_end": t_end, "dt": dt, "integrator": integrator}
+        if rho_inf is not None:
+            an["rho_inf"] = rho_inf
+        an.update(analysis)
+        case = {"beam": beam, "channel": {"exit": list(self.channel_exit), "angle": self.channel_angle},
+                "motion": mot, "sliding": sliding, "analysis": an, "output": {"every": output_every}}
+        if damping is not None:
+            case["damping"] = {"kind": damping} if isinstance(damping, str) else dict(damping)
+        if loads:
+            case["loads"] = [dict(l) for l in loads]
+        if initial:
+            case["initial"] = dict(initial)
+        return case
+
+    def run(self, motion: Union[dict, UserMotion], t_end: float, dt: float, **kwargs) -> Table:
+        """Runs the sliding beam and returns the history table (columns as the CLI's CSV:
+        t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,
+        strain_energy, gravity_energy, drive_force, drive_power, load_power, damping_power,
+        iterations). Raises InputError for bad input and AnalysisError (with `.partial`)
+        when the run stops early."""
+        text = dumps(self.case(motion, t_end, dt, **kwargs))
+        if isinstance(motion, UserMotion):
+            columns, rows, completed, message = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V, motion.dV)
+        else:
+            columns, rows, completed, message = _core.run_case_text(text, "sliding")
+        table = Table(columns, rows, completed, message)
+        if not completed:
+            raise AnalysisError(message, table)
+        return table

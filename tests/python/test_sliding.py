@@ -1,0 +1,68 @@
+"""Finite-element sliding beams from Python (slidebeam.SlidingBeam, docs/sliding-beams.md)."""
+import math
+
+import numpy as np
+import pytest
+
+import slidebeam as sb
+
+STRIP = dict(E=68.96e9, A=4.3434e-5, I=1.059e-11, rho=3144.3858)  # section 6.1.1
+
+
+def test_reverse_spaghetti_example_runs_and_follows_the_motion():
+    t = sb.run_case("reverse-spaghetti")
+    # L(t) = L0 + V0 t exactly (the prescribed motion), tip released from 1 cm
+    assert t["t"][-1] == pytest.approx(10.0)
+    assert np.allclose(t["L"], 0.4255 + 0.041 * t["t"], rtol=0, atol=1e-12)
+    assert t["tip_deflection"][0] == pytest.approx(0.01, rel=1e-9)
+    assert np.all(np.abs(t["tip_deflection"]) <= 0.0101)  # damped: never above the release value
+
+
+def test_user_motion_equals_the_builtin_law():
+    # The same quadratic law through Python callables and through the case-file kind: the
+    # C++ core sees the same numbers, so the histories agree to round-off.
+    beam = sb.SlidingBeam(**STRIP, elements=4)
+    L0, V0, A0 = 0.44, 0.008, 0.015
+    kw = dict(t_end=0.5, dt=1e-3, initial={"tip_deflection": 0.01}, damping="yuh-young")
+    a = beam.run(sb.sliding.quadratic(L0, V0, A0), **kw)
+    b = beam.run(sb.UserMotion(L=lambda t: L0 + V0 * t + 0.5 * A0 * t * t, V=lambda t: V0 + A0 * t, dV=lambda t: A0), **kw)
+    assert a.columns == b.columns
+    assert np.allclose(a["tip_deflection"], b["tip_deflection"], rtol=0, atol=1e-13)
+    assert np.allclose(a["drive_force"], b["drive_force"], rtol=1e-10, atol=1e-14)
+
+
+def test_energy_balance_with_the_drive_power():
+    # No damping, no loads: T + Pi changes only by the work of the axial drive,
+    # d(T + Pi)/dt = F V (docs/sliding-beams.md). Trapezoidal work integral, dt fine enough
+    # to resolve the axial waves of this short mesh (see tests/sliding/sliding_beam_system.test.cpp).
+    beam = sb.SlidingBeam(**STRIP, elements=2, total_length=1.0)
+    t = beam.run(sb.sliding.quadratic(0.3, 0.2, 0.5), t_end=0.2, dt=2e-5, initial={"tip_deflection": 0.02})
+    E = t["kinetic_energy"] + t["strain_energy"] + t["gravity_energy"]
+    P = t["drive_power"]
+    work = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t["t"]) * (P[1:] + P[:-1]))])
+    change = np.max(np.abs(E - E[0]))
+    assert change > 1e-4
+    assert np.max(np.abs(E - E[0] - work)) < 2e-3 * change
+
+
+def test_bad_input_names_the_field():
+    with pytest.raises(sb.InputError, match="sliding.elements"):
+        sb.SlidingBeam(**STRIP, elements=0).run(sb.sliding.quadratic(0.5), t_end=1, dt=1e-3)
+    with pytest.raises(sb.InputError, match="sliding.formulation"):
+        sb.SlidingBeam(**STRIP, formulation="fem").run(sb.sliding.quadratic(0.5), t_end=1, dt=1e-3)
+    # a user motion that pulls the beam into the channel inside the span: rejected before the run, with the time
+    with pytest.raises(sb.InputError, match=r"t = 2\.49"):
+        sb.SlidingBeam(**STRIP).run(sb.UserMotion(L=lambda t: 0.5 - 0.2 * t, V=lambda t: -0.2, dV=lambda t: 0.0), t_end=3, dt=1e-3)
+
+
+def test_formulations_agree_in_the_linear_range():
+    # Small amplitude (0.1 mm on 0.4255 m): CC, UL (averaged membrane), stretched and the linear
+    # inextensible element solve the same linear problem; the differences are the geometric
+    # nonlinearity (~amplitude^2) and the initial-shape differences of the static preload.
+    res = {}
+    for f in ("cc", "ul", "stretched", "linear"):
+        beam = sb.SlidingBeam(**STRIP, formulation=f, elements=8)
+        res[f] = beam.run(sb.sliding.quadratic(0.4255, 0.041), t_end=0.5, dt=5e-4,
+                          initial={"tip_deflection": 1e-4})["tip_deflection"]
+    for f in ("ul", "stretched", "linear"):
+        assert np.max(np.abs(res[f] - res["cc"])) < 1e-3 * 1e-4, f
