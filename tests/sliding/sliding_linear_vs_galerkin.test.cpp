@@ -27,11 +27,13 @@ BeamSection2D strip() {
   return s;
 }
 
-Histories galerkin(const AxialMotion& motion, double q1, double t_end, double out_dt) {
+Histories galerkin(const AxialMotion& motion, double q1, double t_end, double out_dt,
+                   BeamSupport support = BeamSupport::Cantilever) {
   const BeamSection2D s = strip();
   BeamProperties p{s.E, s.I, s.rho, s.A, 0.0};
   GalerkinOptions o;
   o.modes = 10;
+  o.support = support;
   GalerkinSlidingBeam beam(p, motion, o);
   GalerkinRunSettings rs;
   rs.t_end = t_end;
@@ -45,22 +47,25 @@ Histories galerkin(const AxialMotion& motion, double q1, double t_end, double ou
   return {h.t, h.tip_deflection};
 }
 
-Histories finite_elements(const AxialMotion& motion, double q1, double t_end, double dt, int n, int every) {
+Histories finite_elements(const AxialMotion& motion, double q1, double t_end, double dt, int n, int every,
+                          BeamSupport support = BeamSupport::Cantilever) {
   const BeamSection2D s = strip();
   SlidingBeamOptions opt;
   opt.elements = n;
   opt.axially_rigid = true;
+  opt.far_end_clamped = support == BeamSupport::ClampedClamped;
   SlidingBeamSystem<SlidingLinearBeam2D> sys(SlidingLinearBeam2D(s, {0.0, 0.0}, true), motion, opt);
   sys.check_motion(0.0, t_end);
   // Initial shape: x2 = L0 q1 phi_1(s / L0) (the Galerkin state), slopes phi_1'; rates: the
   // Galerkin state has d(eta)/dt = 0 at fixed S = s/L, so nodal deflections are at rest and
   // the slopes L0 q1 phi'(S)/L change as -V/L times themselves.
-  const BeamModes modes(BeamSupport::Cantilever, 1);
+  const BeamModes modes(support, 1);
   const AxialState st = motion.at(0.0);
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(sys.size()), v0 = Eigen::VectorXd::Zero(sys.size());
   const auto& d = sys.dofs();
   for (int k = 1; k <= n; ++k) {
     const double S = static_cast<double>(k) / n;
+    if (d.equation(d.index(k, 1)) < 0) continue;  // clamped far end
     u0[d.equation(d.index(k, 1))] = st.L * q1 * modes.value(0, 0, S);
     const double slope = q1 * modes.value(0, 1, S);
     u0[d.equation(d.index(k, 2))] = slope;
@@ -121,4 +126,27 @@ TEST_CASE("linear FE sliding beam converges to the linear Galerkin model", "[sli
       prev = diff;
     }
   }
+}
+
+TEST_CASE("linear FE sliding beam, clamped-clamped, converges to the Galerkin model", "[sliding][galerkin]") {
+  // Far end held by a second channel moving with the motion (section 4.2.3.2): FE with
+  // far_end_clamped (u2 = theta = 0 at the far end) vs the Galerkin clamped-clamped modes
+  // (4.2.22)-(4.2.23); mid-span deflection, released from the first mode.
+  const AxialMotion motion = AxialMotion::quadratic(0.8, 0.1, 0.2);
+  const double amp = 0.01;
+  const BeamModes modes(BeamSupport::ClampedClamped, 1);
+  const double q1 = amp / (motion.at(0).L * std::abs(modes.value(0, 0, 0.5)));
+  const double dt = 5e-5, out = 1e-3, t_end = 0.5;
+  const Histories ref = galerkin(motion, q1, t_end, out, BeamSupport::ClampedClamped);
+  double prev = 0.0;
+  for (int n : {4, 8, 16}) {
+    const Histories fe = finite_elements(motion, q1, t_end, dt, n, static_cast<int>(std::lround(out / dt)), BeamSupport::ClampedClamped);
+    const double diff = max_difference(fe, ref) / amp;
+    WARN("clamped-clamped: n = " << n << ", max |mid-span FE - Galerkin| / amplitude = " << diff);
+    if (prev > 0.0) CHECK(diff < 0.2 * prev);
+    prev = diff;
+  }
+  // measured: 5.0e-2, 3.1e-3, 1.56e-4 for n = 4, 8, 16 (fourth order; the clamped-clamped
+  // first mode is 6.4 times stiffer than the cantilever's, hence the larger mesh error)
+  CHECK(prev < 3e-4);
 }
