@@ -66,3 +66,21 @@ def test_formulations_agree_in_the_linear_range():
                           initial={"tip_deflection": 1e-4})["tip_deflection"]
     for f in ("ul", "stretched", "linear"):
         assert np.max(np.abs(res[f] - res["cc"])) < 1e-3 * 1e-4, f
+
+
+def test_initial_velocity_conventions():
+    # "material": the material does not deform at t_start (du/dt|_s = -V du/ds), so every
+    # material point moves with V J1 and the kinetic energy is the rigid transport
+    # 1/2 rhoA L_B V^2, up to the central-difference slopes (O(h^2)); "mesh": the nodes are
+    # at rest, the material streams along the bent shape with speed V (|dr/ds| = 1 + O(strain),
+    # the energy differs from the rigid one at the order of the interpolation of the shape).
+    V, LB = 2.0, 1.0
+    rhoA = STRIP["rho"] * STRIP["A"]
+    rigid = 0.5 * rhoA * LB * V * V
+    err = []
+    for n in (8, 16, 32):
+        beam = sb.SlidingBeam(**STRIP, elements=n, total_length=LB)
+        t = beam.run(sb.sliding.quadratic(0.5, V), t_end=1e-4, dt=1e-4, initial={"tip_deflection": 0.05, "velocity": "material"})
+        err.append(abs(t["kinetic_energy"][0] - rigid) / rigid)
+    assert err[-1] < 1e-4
+    assert err[2] < 0.4 * err[1] < 0.16 * err[0]  # second order in the mesh

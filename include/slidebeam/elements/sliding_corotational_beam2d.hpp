@@ -233,6 +233,24 @@ class SlidingCorotationalBeam2D {
     return K;
   }
 
+  /// Stiffness-proportional (Rayleigh) damping matrix on the rates of the local
+  /// deformations only: B^T K_l B, B = d(u_bar, thbar_a, thbar_b)/dq (2.1.71) at q and K_l
+  /// the linear local stiffness at lo (2.1.75), as CorotationalBeam2D does. Rigid rotations
+  /// and the axial drawing-in of a bending beam (no strain) are not damped, so the damping
+  /// force is objective; K0 in the channel frame would damp them.
+  Mat6 stiffness_damping_matrix(const SlidingElementMotion& m, const Vec6& q) const {
+    const double dx = m.lo + q[3] - q[0], dy = q[4] - q[1];
+    const double l = std::sqrt(dx * dx + dy * dy), c = dx / l, s = dy / l;
+    Eigen::Matrix<double, 3, 6> B;
+    B << -c, -s, 0.0, c, s, 0.0,  // d(lc)/dq
+        -s / l, c / l, 1.0, s / l, -c / l, 0.0,  // d(thbar_a)/dq = e_tha - d(phi)/dq
+        -s / l, c / l, 0.0, s / l, -c / l, 1.0;
+    const double EA = section_.EA(), EI = section_.EI(), lo = m.lo;
+    Eigen::Matrix3d Kl;
+    Kl << EA / lo, 0.0, 0.0, 0.0, 4.0 * EI / lo, 2.0 * EI / lo, 0.0, 2.0 * EI / lo, 4.0 * EI / lo;
+    return B.transpose() * Kl * B;
+  }
+
   double strain_energy(const SlidingElementMotion& m, const Vec6& q) const {
     return lagrangian_parts<double, double>(m, q, Vec6(Vec6::Zero()), m.lo * m.count, m.V)[1];
   }

@@ -99,6 +99,9 @@ class SlidingLinearBeam2D {
     return M;
   }
 
+  /// Stiffness-proportional (Rayleigh) damping matrix: the linear stiffness (the axial
+  /// DOFs are fixed by the system).
+  Mat6 stiffness_damping_matrix(const SlidingElementMotion& m, const Vec6&) const { return linear_stiffness(m); }
   /// Interface shared with SlidingCorotationalBeam2D (sliding_beam_system.hpp).
   const BeamSection2D& section() const noexcept { return section_; }
   const Eigen::Vector2d& gravity() const noexcept { return g_; }

@@ -103,6 +103,18 @@ class SlidingStretchedBeam2D {
     return M;
   }
 
+  /// Stiffness-proportional (Rayleigh) damping matrix: the bending part of the linear
+  /// stiffness (axial rows and columns dropped). The axial nodes of a bending beam move
+  /// without straining (foreshortening); damping them with EA/lo would over-damp every
+  /// bending vibration (measured: 2-3 times faster decay than the linear element).
+  Mat6 stiffness_damping_matrix(const SlidingElementMotion& m, const Vec6&) const {
+    Mat6 K = linear_stiffness(m);
+    for (int i : {0, 3}) {
+      K.row(i).setZero();
+      K.col(i).setZero();
+    }
+    return K;
+  }
   /// Interface shared with SlidingCorotationalBeam2D (sliding_beam_system.hpp).
   const BeamSection2D& section() const noexcept { return section_; }
   const Eigen::Vector2d& gravity() const noexcept { return g_; }

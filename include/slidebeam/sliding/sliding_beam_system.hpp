@@ -15,8 +15,10 @@
 //    fixed (axially inextensible, (3.1.54)).
 //  * Assembled equation ((5.2.42), (5.1.27)): R = sum_e R_e(q, qdot, qddot; motion)
 //    + damping - tip loads = 0, with K, C, M assembled on one cached pattern.
-//  * Damping: Rayleigh C_d = alpha M_0 + beta K_0 of each element (undeformed mass and
-//    linear stiffness at the current element length), with constant (alpha, beta) or the
+//  * Damping: Rayleigh C_d = alpha M_0 + beta K_d of each element (undeformed mass at the
+//    current element length; K_d the element's stiffness_damping_matrix: the linear local
+//    stiffness on the co-rotated deformation rates (CC), the bending stiffness (UL,
+//    stretched), the linear stiffness (linear)), with constant (alpha, beta) or the
 //    Yuh & Young law (6.1.1): 2 zeta_i omega_i = k_i / (2 L^2), fitted to the first two
 //    instantaneous cantilever frequencies omega_i = beta_i^2 sqrt(EI/rhoA) / L(t)^2.
 //  * Energy bookkeeping: kinetic energy (free part + the rigid part in the channel,
@@ -168,7 +170,7 @@ class SlidingBeamSystem : public ResidualSystem {
       const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
       element_.evaluate(m, q, qd, qdd, dynamic, Re, needK ? &Ke : nullptr, needC ? &Ce : nullptr, needM ? &Me : nullptr);
       if (dynamic && (alpha > 0.0 || beta > 0.0)) {
-        const Mat6 Cd = damping_matrix(m, alpha, beta);
+        const Mat6 Cd = damping_matrix(m, q, alpha, beta);
         Re.noalias() += Cd * qd;
         if (needC) Ce += Cd;
       }
@@ -260,7 +262,7 @@ class SlidingBeamSystem : public ResidualSystem {
       o.strain += element_.strain_energy(m, q);
       o.gravity += element_.gravity_energy(m, q);
       o.drive_force += element_.drive_force(m, q, qd, qdd);
-      if (alpha > 0.0 || beta > 0.0) o.damping_power += qd.dot(damping_matrix(m, alpha, beta) * qd);
+      if (alpha > 0.0 || beta > 0.0) o.damping_power += qd.dot(damping_matrix(m, q, alpha, beta) * qd);
     }
     o.drive_power = o.drive_force * st.V;
     const Eigen::Vector3d P = tip_load(t);
@@ -276,10 +278,10 @@ class SlidingBeamSystem : public ResidualSystem {
   void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
     for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
   }
-  Mat6 damping_matrix(const SlidingElementMotion& m, double alpha, double beta) const {
+  Mat6 damping_matrix(const SlidingElementMotion& m, const Vec6& q, double alpha, double beta) const {
     Mat6 Cd = Mat6::Zero();
     if (alpha > 0.0) Cd += alpha * element_.mass_matrix(m, Vec6(Vec6::Zero()));
-    if (beta > 0.0) Cd += beta * element_.linear_stiffness(m);
+    if (beta > 0.0) Cd += beta * element_.stiffness_damping_matrix(m, q);
     return Cd;
   }
   static void check_state(const AxialState& st, double t) {

@@ -1,0 +1,360 @@
+"""The content of the dissertation's chapter 6 figures (sections 6.3-6.5) from our runs.
+
+Each figure overlays the tip histories of one built-in example run with several
+formulations ("linear", "cc", "ul": docs/sliding-beams.md), the way the dissertation
+compares its linear and nonlinear solvers::
+
+    from slidebeam import figures
+    fig = figures.figure_6_3_1()                        # spaghetti: linear vs CC
+    fig = figures.compare_formulations("forced-spaghetti", ("linear", "cc", "ul"))
+    figures.save_all("out/figures")                     # every figure as PNG
+
+The cases are the examples' TOML (slidebeam.example_text, parsed with tomllib) with a
+formulation override and, for the variants of a section (doubled velocity, a second
+load history, the 33.5 % initial deflection of 6.3.2), a few more overrides: see
+FIGURES. The load-history figures of 6.4 are lost; our histories are described in each
+example (plot_load_history draws them). docs/sliding-studies.md gives the numbers and
+what we do and do not reproduce.
+
+Runs go through slidebeam.run_case by default; pass runner=cli_runner() to use the
+command-line program and its CSV files instead. A run that stops early (AnalysisError)
+is drawn up to where it stopped, labelled "(stopped at t = ...)"."""
+from __future__ import annotations
+
+import copy
+import os
+import subprocess
+import tempfile
+from typing import Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import plot
+from .results import AnalysisError, Table
+
+try:  # Python >= 3.11
+    import tomllib as _tomllib
+except ModuleNotFoundError:  # pragma: no cover - older Pythons
+    _tomllib = None
+
+Runner = Callable[[dict], Table]
+
+FORMULATION_LABELS = {"linear": "linear", "cc": "CC", "ul": "UL", "stretched": "stretched"}
+
+# Options that belong to one formulation only: dropped when the formulation is overridden
+# (the case parser rejects them elsewhere, io/sliding_case.hpp).
+_ONLY_FOR = {"strain": ("cc",), "membrane": ("ul", "stretched")}
+
+# Generalized-alpha with a little dissipation for the large-amplitude runs (see
+# examples/free-vibration-large.toml: average-acceleration Newmark diverges there).
+_GA = {"analysis.integrator": "generalized-alpha", "analysis.rho_inf": 0.9}
+_LARGE = {"initial.tip_deflection": 0.1759}  # 33.5 % of L0 = 0.525 m (section 6.3.2)
+
+
+def _toml_loads(text: str) -> dict:
+    if _tomllib is None:  # pragma: no cover
+        from .sweep import _toml_loads as loads
+
+        return loads(text, "example")
+    return _tomllib.loads(text)
+
+
+def _examples_dir() -> Optional[str]:
+    env = os.environ.get("SLIDEBEAM_EXAMPLES")
+    if env:
+        return env
+    here = os.path.dirname(os.path.abspath(__file__))
+    cand = os.path.normpath(os.path.join(here, "..", "..", "examples"))  # a source checkout
+    return cand if os.path.isdir(cand) else None
+
+
+def example_case(name: str) -> dict:
+    """The case dict of a built-in example (slidebeam.example_text). Falls back to
+    $SLIDEBEAM_EXAMPLES/<name>.toml or the source tree's examples/ when the installed
+    module predates the example."""
+    from .cases import example_text
+
+    try:
+        return _toml_loads(example_text(name))
+    except Exception as err:  # InputError: not built into this module
+        d = _examples_dir()
+        path = os.path.join(d, name + ".toml") if d else None
+        if path and os.path.exists(path):
+            with open(path, "rb") as f:
+                return _toml_loads(f.read().decode("utf-8"))
+        raise err
+
+
+def case_with(example: str, formulation: Optional[str] = None, damping: Optional[str] = None,
+              overrides: Optional[Mapping[str, object]] = None) -> dict:
+    """The example's case dict with `formulation` ("linear", "cc", "ul", "stretched"),
+    `damping` ("none" removes the [damping] table; None keeps the example's) and dotted
+    `overrides` ({"motion.V0": -0.229, "loads.0.history": "ramp-constant"}; a value of
+    None deletes the key)."""
+    case = copy.deepcopy(example_case(example))
+    if formulation is not None:
+        s = case.setdefault("sliding", {})
+        s["formulation"] = formulation
+        for key, forms in _ONLY_FOR.items():
+            if formulation not in forms:
+                s.pop(key, None)
+    if damping == "none":
+        case.pop("damping", None)
+    elif damping is not None:
+        raise ValueError(f"damping: 'none' or None (the example's), got {damping!r}")
+    for dotted, value in (overrides or {}).items():
+        keys = dotted.split(".")
+        node = case
+        for k in keys[:-1]:
+            node = node[int(k)] if isinstance(node, list) else node.setdefault(k, {})
+        last = keys[-1]
+        if isinstance(node, list):
+            node[int(last)] = value
+        elif value is None:
+            node.pop(last, None)
+        else:
+            node[last] = value
+    return case
+
+
+def _default_runner(case: dict) -> Table:
+    from .cases import run_case
+
+    return run_case(case)
+
+
+def cli_runner(executable: str = "slidebeam", workdir: Optional[str] = None) -> Runner:
+    """A runner through the command-line program: writes the case to a TOML file, runs
+    `executable run case.toml -o case.csv` and reads the CSV (plot.read_csv). A run that
+    stops early raises AnalysisError with the rows written so far."""
+    from ._toml import dumps
+
+    def run(case: dict) -> Table:
+        with tempfile.TemporaryDirectory(dir=workdir) as tmp:
+            toml_path, csv_path = os.path.join(tmp, "case.toml"), os.path.join(tmp, "case.csv")
+            with open(toml_path, "w", encoding="utf-8") as f:
+                f.write(dumps(case))
+            p = subprocess.run([executable, "run", "-q", toml_path, "-o", csv_path], capture_output=True, text=True)
+            if not os.path.exists(csv_path):
+                raise RuntimeError(f"{executable}: {p.stderr.strip()}")
+            table = plot.read_csv(csv_path)
+            if p.returncode != 0 or p.stderr.strip():
+                table.completed, table.message = False, p.stderr.strip()
+                raise AnalysisError(table.message, table)
+            return table
+
+    return run
+
+
+def run_formulations(example: str, formulations: Sequence[str] = ("linear", "cc"), damping: Optional[str] = None,
+                     overrides: Optional[Mapping[str, object]] = None, runner: Optional[Runner] = None) -> Dict[str, Table]:
+    """{formulation: Table} of the example run with each formulation. A run that stops
+    early gives its partial table (completed = False, message set)."""
+    runner = runner or _default_runner
+    out = {}
+    for f in formulations:
+        try:
+            out[f] = runner(case_with(example, f, damping, overrides))
+        except AnalysisError as e:
+            t = e.partial
+            t.completed, t.message = False, str(e)
+            out[f] = t
+    return out
+
+
+_COLUMN_LABELS = {"tip_u2": "tip deflection u2 [m] (channel frame)", "tip_u1": "tip axial displacement u1 [m]",
+                  "tip_theta": "tip rotation [rad]"}
+
+
+def _label(formulation: str, table: Table) -> str:
+    lab = FORMULATION_LABELS.get(formulation, formulation)
+    if not table.completed and len(table):
+        lab += f" (stopped at t = {table['t'][-1]:.3g} s)"
+    return lab
+
+
+def compare_formulations(example: str, formulations: Sequence[str] = ("linear", "cc"), column: str = "tip_u2",
+                         damping: Optional[str] = None, overrides: Optional[Mapping[str, object]] = None,
+                         runner: Optional[Runner] = None, path=None, ax=None, title: Optional[str] = None):
+    """Overlays `column` (default tip_u2, the transverse tip displacement in the channel
+    frame) of the example run with each formulation; returns the matplotlib Figure (and
+    writes it to `path`). The runs are kept on the figure as `fig.slidebeam_runs`."""
+    runs = run_formulations(example, formulations, damping, overrides, runner)
+    tables = [runs[f] for f in formulations]
+    labels = [_label(f, runs[f]) for f in formulations]
+    if title is None:
+        title = example + (" (undamped)" if damping == "none" else "")
+    fig = plot.plot_history(tables, column=column, labels=labels, path=None, ax=ax, title=title)
+    if column in _COLUMN_LABELS:
+        (ax if ax is not None else fig.axes[0]).set_ylabel(_COLUMN_LABELS[column])
+    fig.slidebeam_runs = runs
+    return plot._finish(fig, path)
+
+
+# --- measures used in docs/sliding-studies.md ------------------------------------------
+
+def window_maxima(table: Table, parts: int = 5, column: str = "tip_u2") -> np.ndarray:
+    """max |column| over each of `parts` equal time windows of the run."""
+    t, y = table["t"], np.abs(table[column])
+    edges = np.linspace(t[0], t[-1], parts + 1)
+    return np.array([y[(t >= a) & (t <= b)].max() for a, b in zip(edges[:-1], edges[1:])])
+
+
+def up_crossings(table: Table, column: str = "tip_u2") -> np.ndarray:
+    """Times where `column` crosses zero upwards (linear interpolation between rows)."""
+    t, y = table["t"], table[column]
+    i = np.where((y[:-1] < 0.0) & (y[1:] >= 0.0))[0]
+    return t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
+
+
+# --- load histories (core/load_history.hpp) ---------------------------------------------
+
+def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0, times=None, values=None) -> np.ndarray:
+    """f(t) of a load history by name, as core/load_history.hpp evaluates it."""
+    t = np.asarray(t, dtype=float)
+    if history == "constant":
+        return (t >= 0.0).astype(float)
+    if history == "step":
+        return (t >= t1).astype(float)
+    if history == "ramp":
+        return t / t1
+    if history == "ramp-constant":
+        return np.clip(t / t1, 0.0, 1.0)
+    if history == "ramp-ramp":
+        up, down = t / t1, (t2 - t) / (t2 - t1)
+        return np.where((t <= 0.0) | (t >= t2), 0.0, np.where(t <= t1, up, down))
+    if history == "rectangular-pulse":
+        return ((t >= t1) & (t < t2)).astype(float)
+    if history == "finite-duration":
+        return ((t >= 0.0) & (t < t1)).astype(float)
+    if history == "table":
+        return np.interp(t, times, values)
+    raise ValueError(f"history: unknown load history {history!r}")
+
+
+def plot_load_history(example: str, overrides: Optional[Mapping[str, object]] = None, n: int = 2001, path=None, ax=None,
+                      title: Optional[str] = None):
+    """The tip loads of an example against time (the dissertation's "Concentrated Tip
+    Load History" figures of 6.4, which are lost: these are our choices)."""
+    case = case_with(example, overrides=overrides)
+    a = case.get("analysis", {})
+    t = np.linspace(a.get("t_start", 0.0), a["t_end"], n)
+    fig, ax = plot._figure(ax)
+    for i, load in enumerate(case.get("loads", [])):
+        f = history_value(load.get("history", "constant"), t, load.get("t1", 0.0), load.get("t2", 0.0),
+                          load.get("times"), load.get("values"))
+        for key, unit in (("f1", "N"), ("f2", "N"), ("moment", "N m")):
+            if load.get(key, 0.0):
+                ax.plot(t, load[key] * f, label=f"load {i + 1}: {key} [{unit}]", lw=1.2)
+    ax.set_xlabel(plot._label("t"))
+    ax.set_ylabel("tip load")
+    ax.set_title(title or f"{example}: tip load history")
+    ax.grid(True, alpha=0.3)
+    if ax.lines:
+        ax.legend()
+    return plot._finish(fig, path)
+
+
+# --- the chapter 6 figures ----------------------------------------------------------------
+
+# figure id -> (example, formulations, overrides, title). Our choices where the text is
+# incomplete are stated in the examples' descriptions and in docs/sliding-studies.md.
+FIGURES: Dict[str, Tuple[str, Tuple[str, ...], Dict[str, object], str]] = {
+    "6_3_1": ("spaghetti", ("linear", "cc"), {}, "6.3.1 Spaghetti: constant-velocity retraction"),
+    "6_3_2": ("spaghetti-accelerated", ("linear", "cc"), {}, "6.3.2 Spaghetti: accelerated retraction"),
+    "6_3_3": ("reverse-spaghetti-accelerated", ("linear", "cc"), {}, "6.3.3 Reverse spaghetti: accelerated extrusion"),
+    "6_3_4": ("repositional-extrusion", ("linear", "cc"), {}, "6.3.4 Reverse spaghetti: low-frequency extrusion"),
+    "6_3_5": ("repositional-retraction", ("linear", "cc"), {}, "6.3.5 Spaghetti: low-frequency retraction"),
+    "6_3_6": ("repositional-extrusion-fast", ("linear", "cc"), {}, "6.3.6 Reverse spaghetti: high-frequency extrusion"),
+    "6_3_7": ("free-vibration-large", ("linear", "cc"), {}, "6.3.7 Spaghetti: constant-velocity retraction, 33.5 % of L0"),
+    "6_3_8": ("free-vibration-large", ("linear", "cc"), {"motion.V0": -0.229, "analysis.t_end": 1.5},
+              "6.3.8 Spaghetti: doubled retraction speed, 33.5 % of L0"),
+    "6_3_9": ("reverse-spaghetti-accelerated", ("linear", "cc"),
+              dict(_LARGE, **_GA, **{"motion.L0": 0.525, "sliding.elements": 8, "analysis.dt": 5e-4}),
+              "6.3.9 Reverse spaghetti: accelerated extrusion, 33.5 % of L0"),
+    "6_3_10": ("reverse-spaghetti-accelerated", ("linear", "cc"),
+               dict(_LARGE, **_GA, **{"motion.L0": 0.525, "motion.V0": 0.016, "motion.A0": 0.03, "sliding.elements": 8,
+                                      "analysis.dt": 5e-4}),
+               "6.3.10 Reverse spaghetti: doubled V0 and A0, 33.5 % of L0"),
+    "6_3_11": ("repositional-extrusion", ("linear", "cc"), dict(_LARGE, **_GA, **{"motion.L0": 0.525}),
+               "6.3.11 Reverse spaghetti: low-frequency extrusion, 33.5 % of L0"),
+    "6_3_12": ("repositional-extrusion-fast", ("linear", "cc"),
+               dict(_LARGE, **_GA, **{"motion.L0": 0.525, "motion.t0": 0.4, "analysis.t_end": 1.2, "sliding.elements": 8}),
+               "6.3.12 Reverse spaghetti: high-frequency extrusion t0 = 0.4 s, 33.5 % of L0"),
+    "6_4_2": ("forced-spaghetti", ("linear", "cc", "ul"), {}, "6.4.2 Spaghetti: infinite-duration tip load"),
+    "6_4_3": ("forced-reverse-spaghetti-accelerated", ("linear", "cc", "ul"), {},
+              "6.4.3 Reverse spaghetti: accelerated extrusion, infinite-duration tip load"),
+    "6_4_5": ("forced-spaghetti-pulse", ("linear", "cc"), {}, "6.4.5 Spaghetti: ramp-ramp tip load"),
+    "6_4_7": ("forced-spaghetti-pulse", ("linear", "cc"),
+              {"loads.0.history": "ramp-constant", "loads.0.f2": 1.0, "loads.0.t1": 0.25, "loads.0.t2": None},
+              "6.4.7 Spaghetti: ramp-constant tip load"),
+    "6_4_9": ("forced-spaghetti-moment", ("linear", "cc"), {}, "6.4.9 Spaghetti: tip moment"),
+    "6_4_11": ("forced-reverse-spaghetti-ramp-ramp", ("linear", "cc"), {}, "6.4.11 Reverse spaghetti: accelerated, ramp-ramp load"),
+    "6_4_13": ("forced-repositional-extrusion", ("linear", "cc"), {}, "6.4.13 Low-frequency extrusion, finite-duration load"),
+    "6_4_14": ("forced-repositional-extrusion", ("linear", "cc"), {"motion.c0": 1.4},
+               "6.4.14 Low-frequency extrusion, doubled speed"),
+    "6_4_16": ("forced-repositional-retraction", ("linear", "cc"), {}, "6.4.16 Low-frequency retraction, ramp-ramp load"),
+    "6_4_18": ("forced-repositional-extrusion-fast", ("linear", "cc"), {}, "6.4.18 High-frequency extrusion t0 = 0.4 s"),
+    "6_4_20": ("forced-repositional-retraction-fast", ("linear", "cc"), {},
+               "6.4.20 High-frequency retraction, finite-duration load"),
+    "6_4_22": ("forced-repositional-retraction-fast", ("linear", "cc"), {"loads.0.history": "ramp-constant", "loads.0.t1": 0.02},
+               "6.4.22 High-frequency retraction, ramp-constant load"),
+    "6_5_1": ("parametric-067", ("linear", "cc"), {}, "6.5.1 Periodic length, sqrt(omega/2omega1) = 0.67"),
+    "6_5_3": ("parametric-100", ("linear", "cc"), {}, "6.5.2/6.5.3 Periodic length, sqrt(omega/2omega1) = 1.0"),
+    "6_5_5": ("parametric-170", ("linear", "cc"), {}, "6.5.4/6.5.5 Periodic length, sqrt(omega/2omega1) = 1.7"),
+}
+
+
+def figure(fid: str, damping: Optional[str] = None, runner: Optional[Runner] = None, path=None, ax=None):
+    """Figure `fid` ("6_3_1", "6.3.1", ...: see FIGURES) as compare_formulations draws it.
+    damping="none" runs it without the example's damping (docs/sliding-studies.md: the
+    Rayleigh damping of the nonlinear elements damps the foreshortening motion)."""
+    key = fid.replace(".", "_")
+    if key not in FIGURES:
+        raise KeyError(f"no figure {fid!r}; available: {', '.join(FIGURES)}")
+    example, forms, overrides, title = FIGURES[key]
+    if damping == "none":
+        title += " (undamped)"
+    return compare_formulations(example, forms, damping=damping, overrides=overrides, runner=runner, path=path, ax=ax,
+                                title=title)
+
+
+def _make(fid: str):
+    def f(damping: Optional[str] = None, runner: Optional[Runner] = None, path=None, ax=None):
+        return figure(fid, damping=damping, runner=runner, path=path, ax=ax)
+
+    example, forms, overrides, title = FIGURES[fid]
+    f.__name__ = f.__qualname__ = f"figure_{fid}"
+    f.__doc__ = (f"{title}: example {example!r}, formulations {', '.join(forms)}"
+                 + (f", overrides {overrides}" if overrides else "") + ". See figure().")
+    return f
+
+
+for _fid in FIGURES:
+    globals()[f"figure_{_fid}"] = _make(_fid)
+del _fid
+
+
+def save_all(outdir, figures: Optional[Iterable[str]] = None, damping: Optional[str] = None,
+             runner: Optional[Runner] = None, fmt: str = "png") -> List[str]:
+    """Writes every figure of FIGURES (or those in `figures`) to outdir/figure_<id>.<fmt>
+    and the load histories of the forced examples to outdir/loads_<example>.<fmt>;
+    returns the paths written."""
+    outdir = os.fspath(outdir)
+    os.makedirs(outdir, exist_ok=True)
+    paths = []
+    ids = [f.replace(".", "_") for f in figures] if figures is not None else list(FIGURES)
+    suffix = "_undamped" if damping == "none" else ""
+    for fid in ids:
+        p = os.path.join(outdir, f"figure_{fid}{suffix}.{fmt}")
+        figure(fid, damping=damping, runner=runner, path=p)
+        paths.append(p)
+    for example in sorted({FIGURES[f][0] for f in ids if FIGURES[f][0].startswith("forced-")}):
+        p = os.path.join(outdir, f"loads_{example}.{fmt}")
+        plot_load_history(example, path=p)
+        paths.append(p)
+    return paths
+
+
+__all__ = ["FIGURES", "case_with", "cli_runner", "compare_formulations", "example_case", "figure", "history_value",
+           "plot_load_history", "run_formulations", "save_all", "up_crossings", "window_maxima"] + [f"figure_{f}" for f in FIGURES]
