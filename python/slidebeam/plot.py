@@ -21,6 +21,12 @@ _LABELS = {
     "energy": "energy [J]",
     "kinetic_energy": "kinetic energy",
     "strain_energy": "strain energy",
+    "V": "axial velocity V [m/s]",
+    "tip_u1": "tip axial displacement u1 [m]",
+    "tip_u2": "tip transverse displacement u2 [m]",
+    "tip_theta": "tip rotation [rad]",
+    "drive_force": "drive force [N]",
+    "drive_power": "drive power [W]",
 }
 
 
