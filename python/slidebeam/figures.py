@@ -307,8 +307,8 @@ FIGURES: Dict[str, Tuple[str, Tuple[str, ...], Dict[str, object], str]] = {
 
 def figure(fid: str, damping: Optional[str] = None, runner: Optional[Runner] = None, path=None, ax=None):
     """Figure `fid` ("6_3_1", "6.3.1", ...: see FIGURES) as compare_formulations draws it.
-    damping="none" runs it without the example's damping (docs/sliding-studies.md: the
-    Rayleigh damping of the nonlinear elements damps the foreshortening motion)."""
+    damping="none" runs it without the example's damping (docs/sliding-studies.md
+    compares both)."""
     key = fid.replace(".", "_")
     if key not in FIGURES:
         raise KeyError(f"no figure {fid!r}; available: {', '.join(FIGURES)}")
