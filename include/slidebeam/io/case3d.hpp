@@ -256,9 +256,9 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
         else throw InputError(r.field("fix"), "unknown support '" + *name + "'" + did_you_mean(*name, {"clamp", "pin"}) + "; use \"clamp\", \"pin\" or a list of DOFs");
       } else if (const toml::array* fa = fix->as_array(); fa && !fa->empty()) {
         for (const auto& d : *fa) {
-          auto name = d.value_exact<std::string>();
-          if (!name) throw InputError(r.field("fix"), "entries must be DOF names u1, u2, u3, r1, r2, r3");
-          s.dofs.push_back(detail3d::dof_from_name(r.field("fix"), *name));
+          auto dof = d.value_exact<std::string>();
+          if (!dof) throw InputError(r.field("fix"), "entries must be DOF names u1, u2, u3, r1, r2, r3");
+          s.dofs.push_back(detail3d::dof_from_name(r.field("fix"), *dof));
         }
       } else {
         throw InputError(r.field("fix"), "must be \"clamp\", \"pin\" or a non-empty list of DOF names, got " + TableReader::describe(*fix));
