@@ -2,6 +2,8 @@
 // The slidebeam command line: parses arguments, loads a case (file or built-in
 // example), runs it through the library's case runner and writes the CSV. Shared by the
 // native executable and the Python console script, so both behave identically.
+// `--set key=value` overrides case fields before validation (io/case_overrides.hpp); the
+// progress line of long runs lives in progress.hpp.
 //
 // Exit codes: 0 success; 1 internal error; 2 bad input or usage; 3 the analysis stopped
 // early (the CSV holds every converged state); 130 interrupted by Ctrl-C (SIGINT) during
@@ -16,7 +18,9 @@
 #include <vector>
 
 #include "slidebeam/core/cancellation.hpp"
+#include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "progress.hpp"
 #include "slidebeam_builtin_examples.hpp"
 
 namespace slidebeam::app {
@@ -151,10 +155,17 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
   run->add_option("--example,-e", example, "Run a built-in example instead (see 'slidebeam examples')");
   run->add_option("-o,--output", csv_path, "CSV output file (default: <example or case name>.csv)");
   run->add_flag("-q,--quiet", quiet, "Print nothing but errors");
+  std::vector<std::string> set_args;  // --set key=value (io/case_overrides.hpp)
+  bool progress = false;
+  const char* set_help = "Override a case field before validation: dotted key, TOML value (repeatable), e.g. --set sliding.elements=16 "
+                         "--set loads.0.f2=2.0 --set analysis.integrator=ida";
+  run->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
+  run->add_flag("--progress", progress, "Show a progress line on stderr (default: only when stderr is a terminal; --quiet: never)");
   CLI::App* examples = app.add_subcommand("examples", "List the built-in examples");
   std::string validate_path;
   CLI::App* validate = app.add_subcommand("validate", "Check a case file without running it");
   validate->add_option("case", validate_path, "Case file (TOML)")->required();
+  validate->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -172,8 +183,10 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       }
       return kOk;
     }
+    std::vector<io::CaseOverride> overrides;
+    for (const auto& s : set_args) overrides.push_back(io::parse_override(s));
     if (*validate) {
-      const io::CaseSpec c = io::load_case_file(validate_path);
+      const io::CaseSpec c = io::load_case_file(validate_path, overrides);
       if (c.model == io::CaseModel::Galerkin) {  // parsing checked every key and the motion over the span
         out << validate_path << ": ok (Galerkin modal model, " << c.galerkin.options.modes << " modes, motion " << c.galerkin.motion.kind << ")\n";
         return kOk;
@@ -207,10 +220,10 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
             << "; available: " << join(example_names()) << "\n";
         return kBadInput;
       }
-      c = io::parse_case(text, example);
+      c = io::parse_case_with_overrides(text, example, overrides);
       stem = example;
     } else {
-      c = io::load_case_file(case_path);
+      c = io::load_case_file(case_path, overrides);
       stem = case_path;
       const auto slash = stem.find_last_of('/');
       if (slash != std::string::npos) stem = stem.substr(slash + 1);
@@ -223,8 +236,17 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     io::RunOutcome r;
     {
       const SigintGuard sigint;  // Ctrl-C stops the run cleanly; the CSV keeps every converged row
+      ProgressMeter meter(err, !quiet && (progress || is_terminal(err)), progress, progress_span(c));  // erased on exit
       r = io::run_case(
-          c, [&](const std::vector<std::string>& cols) { csv.header(cols); }, [&](const std::vector<double>& row) { csv.row(row); });
+          c,
+          [&](const std::vector<std::string>& cols) {
+            csv.header(cols);
+            meter.header(cols);
+          },
+          [&](const std::vector<double>& row) {
+            csv.row(row);
+            meter.row(row);
+          });
     }
     if (!quiet) {
       if (c.model == io::CaseModel::Sliding)

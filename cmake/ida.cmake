@@ -51,6 +51,9 @@ else()
   add_library(slidebeam::ida ALIAS slidebeam_ida)
   set_target_properties(slidebeam_ida PROPERTIES EXPORT_NAME ida)
   target_link_libraries(slidebeam_ida INTERFACE slidebeam ${_slidebeam_ida_libs})
+  # Consumers (the CLI, the Python module, the tests) compile the case-file route
+  # integrator = "ida" only with this definition (io/case_ida.hpp).
+  target_compile_definitions(slidebeam_ida INTERFACE SLIDEBEAM_HAVE_IDA=1)
   if(_slidebeam_ida_klu)
     target_compile_definitions(slidebeam_ida INTERFACE SLIDEBEAM_IDA_HAVE_KLU=1)
     set(_slidebeam_ida_solvers "KLU sparse, band, dense")

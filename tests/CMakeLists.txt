@@ -47,3 +47,33 @@ if(TARGET slidebeam_cli_exe)
   add_test(NAME cli_sliding_bad_motion COMMAND slidebeam_cli_exe validate ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/sliding_retracts_to_zero.toml)
   set_tests_properties(cli_sliding_bad_motion PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# --set overrides (io/case_overrides.hpp), --progress and integrator = "ida" from the CLI
+if(TARGET slidebeam_cli_exe)
+  # 0.5 s at dt = 1e-3 with output.every = 10: the initial state and 50 rows
+  add_test(NAME cli_set_t_end COMMAND slidebeam_cli_exe run --example reverse-spaghetti --set analysis.t_end=0.5
+                                      -o ${CMAKE_CURRENT_BINARY_DIR}/cli-set-t-end.csv)
+  set_tests_properties(cli_set_t_end PROPERTIES PASS_REGULAR_EXPRESSION "final [-0-9.e]+ m at t = 0.5 s.*51 states written")
+  add_test(NAME cli_set_repeated COMMAND slidebeam_cli_exe run --example reverse-spaghetti --set analysis.t_end=0.5 --set output.every=1
+                                         --set sliding.elements=4 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-set-repeated.csv)
+  set_tests_properties(cli_set_repeated PROPERTIES PASS_REGULAR_EXPRESSION "501 states written")
+  add_test(NAME cli_set_bad_path COMMAND slidebeam_cli_exe run --example reverse-spaghetti --set analysis.dt.x=1)
+  set_tests_properties(cli_set_bad_path PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_set_unknown_key COMMAND slidebeam_cli_exe validate ${CMAKE_SOURCE_DIR}/examples/spaghetti.toml --set sliding.elemnts=16)
+  set_tests_properties(cli_set_unknown_key PROPERTIES PASS_REGULAR_EXPRESSION "sliding.elemnts: unknown key.*from --set sliding.elemnts=16")
+  add_test(NAME cli_set_validate COMMAND slidebeam_cli_exe validate ${CMAKE_SOURCE_DIR}/examples/spaghetti.toml --set sliding.elements=16)
+  set_tests_properties(cli_set_validate PROPERTIES PASS_REGULAR_EXPRESSION "ok \\(sliding beam, formulation ul, 16 elements")
+  add_test(NAME cli_progress COMMAND slidebeam_cli_exe run --example reverse-spaghetti --set analysis.t_end=0.2 --progress
+                                     -o ${CMAKE_CURRENT_BINARY_DIR}/cli-progress.csv)
+  set_tests_properties(cli_progress PROPERTIES PASS_REGULAR_EXPRESSION "t = 0 / 0.2 s \\(0%\\)  step 0/200")
+  if(TARGET slidebeam_ida)
+    # 1 s at output interval 0.01 s: 101 rows on the output grid
+    add_test(NAME cli_run_ida COMMAND slidebeam_cli_exe run --example bathe-pendulum --set analysis.t_end=1 --set analysis.integrator=ida
+                                      --set analysis.rtol=1e-8 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-ida.csv)
+    set_tests_properties(cli_run_ida PROPERTIES PASS_REGULAR_EXPRESSION "101 states written")
+  else()
+    add_test(NAME cli_ida_unavailable COMMAND slidebeam_cli_exe validate ${CMAKE_SOURCE_DIR}/examples/bathe-pendulum.toml
+                                              --set analysis.integrator=ida)
+    set_tests_properties(cli_ida_unavailable PROPERTIES PASS_REGULAR_EXPRESSION "analysis.integrator: .*this build has no SUNDIALS IDA")
+  endif()
+endif()

@@ -16,8 +16,27 @@ struct SpringCase { int node = 0, dof = 0; double stiffness = 0, damping = 0; };
 struct TrussCase { int node1 = 0, node2 = 0; double E = 0, A = 0, rho = 0; bool lumped = false; };
 struct InitialValue { int node = 0, dof = 0; double value = 0; };
 
+/// [analysis] integrator = "ida": SUNDIALS IDA (variable-order BDF, docs/ida.md) instead of
+/// the fixed-step TimeIntegrator; dt is then the output interval (IDA picks its own steps).
+struct IdaCaseSettings {
+  bool enabled = false;
+  double rtol = 1e-6, atol = 1e-9;  ///< IDA's local error test (atol on every u and v component)
+  int max_order = 5;                ///< BDF order 1..5 (1, 2: A-stable, dissipative)
+};
+
+/// True when this build can run integrator = "ida": the CLI, the Python module and the tests
+/// get SLIDEBEAM_HAVE_IDA from the CMake target slidebeam::ida (only made when SUNDIALS is found).
+constexpr bool case_ida_available() {
+#if defined(SLIDEBEAM_HAVE_IDA)
+  return true;
+#else
+  return false;
+#endif
+}
+
 struct DynamicCase {
   TimeIntegrationSettings settings;
+  IdaCaseSettings ida;
   BeamMassModel mass_model = BeamMassModel::Corotational;
   bool rotary_inertia = false;
   double rayleigh_alpha = 0, rayleigh_beta = 0;
@@ -55,9 +74,29 @@ inline LoadHistory read_history(const TableReader& r, const std::string& default
   return h;
 }
 
-inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s) {
-  const std::string integrator = a.choice("integrator", {"newmark", "generalized-alpha"}, std::string("newmark"));
-  s.scheme = integrator == "newmark" ? TimeScheme::Newmark : TimeScheme::GeneralizedAlpha;
+/// The [analysis] time-integration keys. With `ida` given, integrator = "ida" and its keys
+/// rtol, atol, max_order are accepted (the Newmark/generalized-alpha keys are then ignored).
+inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s, IdaCaseSettings* ida = nullptr) {
+  std::vector<std::string> schemes = {"newmark", "generalized-alpha"};
+  if (ida) schemes.push_back("ida");
+  const std::string integrator = a.choice("integrator", schemes, std::string("newmark"));
+  s.scheme = integrator == "generalized-alpha" ? TimeScheme::GeneralizedAlpha : TimeScheme::Newmark;
+  if (ida) {
+    ida->enabled = integrator == "ida";
+    if (ida->enabled && !case_ida_available())
+      throw InputError(a.field("integrator"), "'ida' (SUNDIALS IDA) was requested, but this build has no SUNDIALS IDA: install SUNDIALS >= 6 "
+                                              "(Debian: libsundials-dev) and reconfigure (docs/ida.md), or use \"newmark\" or \"generalized-alpha\"");
+    for (const char* k : {"rtol", "atol", "max_order"})
+      if (a.has(k) && !ida->enabled) throw InputError(a.field(k), "applies to integrator = \"ida\" only");
+    ida->rtol = a.number("rtol", ida->rtol);
+    ida->atol = a.number("atol", ida->atol);
+    ida->max_order = a.integer("max_order", ida->max_order);
+    require_positive(a.field("rtol"), ida->rtol);
+    if (ida->rtol >= 1.0) throw InputError(a.field("rtol"), "must be < 1, got " + slidebeam::detail::format_value(ida->rtol));
+    require_positive(a.field("atol"), ida->atol);
+    if (ida->max_order < 1 || ida->max_order > 5)
+      throw InputError(a.field("max_order"), "must be in 1..5 (BDF order), got " + std::to_string(ida->max_order));
+  }
   s.dt = a.number("dt");
   s.t_end = a.number("t_end");
   s.beta = a.number("beta", 0.25);

@@ -185,6 +185,8 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
                          "max_order"});
     c.run.time.t_start = a.number("t_start", 0.0);
     read_dynamic_analysis(a, c.run.time, &c.ida);
+    for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
+      if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
   if (const toml::table* ot = top.subtable("output", false)) {
     const TableReader o(*ot, "output", {"every"});

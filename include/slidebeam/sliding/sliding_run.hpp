@@ -5,12 +5,14 @@
 //
 // Initial velocity conventions (the nodes of the variable-domain mesh are not material
 // points, so "at rest" needs saying):
-//  * Mesh: the nodal DOF rates are zero: the deflected shape stands still in the channel
-//    frame while the material flows through it with V (what a fixed-number-of-elements code
-//    gets from zero initial rates; the default).
-//  * Material: the material does not deform at t_start: du/dt|_s = -V du/ds, i.e. the shape
-//    is carried along J1 with the material; du/ds at the nodes by central differences on
-//    the mesh (one-sided at the tip).
+//  * Mesh: the nodal DOF rates are zero: the displacements at the moving mesh points s_k(t)
+//    stay put, i.e. the deflected shape is held at fixed S = s/L and stretches with the mesh
+//    while the material streams along it with V (what a fixed-number-of-elements code gets
+//    from zero initial rates, and the Galerkin model's dq/dt = 0; the default).
+//  * Material: the material does not deform at t_start: du/dt|_s = -V du/ds, every material
+//    point moves with V J1 (the shape is carried along J1). The nodal DOF u_k = u(s_k(t), t)
+//    then has du_k/dt = -(V - ds_k/dt) du/ds = -V (1 - k/n) du/ds; du/ds at the nodes by
+//    central differences on the mesh (one-sided at the tip, where the rate is zero anyway).
 #include <Eigen/Core>
 #include <functional>
 #include <string>
@@ -104,9 +106,15 @@ struct ChannelPlacement {
   double angle = 0.0;  ///< [rad]
 };
 
+/// Another integrator for run_sliding: (u0, v0, observer) -> result, e.g. SUNDIALS IDA
+/// (io/case_ida.hpp); empty: TimeIntegrator with rs.time.
+using SlidingIntegrate = std::function<DynamicResult(const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                                     const std::function<void(const DynamicState&)>&)>;
+
 template <class E>
 SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSettings& rs, const ChannelPlacement& place,
-                              const std::function<void(const std::vector<double>&)>& on_row = {}) {
+                              const std::function<void(const std::vector<double>&)>& on_row = {},
+                              const SlidingIntegrate& integrate = {}) {
   validate(rs.time);
   sys.check_motion(rs.time.t_start, rs.time.t_end);
   const int n = sys.size();
@@ -128,12 +136,11 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
         if (eq < 0) continue;
         const double slope = (k < ne) ? (full[d.index(k + 1, c)] - full[d.index(k - 1, c)]) / (2.0 * lo)
                                       : (full[d.index(k, c)] - full[d.index(k - 1, c)]) / lo;
-        v0[eq] = -st.V * slope;
+        v0[eq] = -st.V * (1.0 - static_cast<double>(k) / ne) * slope;  // relative to the moving mesh point
       }
   }
   TimeIntegrationSettings ts = rs.time;
   ts.store_states = false;
-  TimeIntegrator ti(sys, ts);
   const double ca = std::cos(place.angle), sa = std::sin(place.angle);
   auto observer = [&](const DynamicState& s) {
     const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
@@ -158,7 +165,7 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
     out.last_row = row;
     if (on_row) on_row(row);
   };
-  out.result = ti.run(u0, v0, observer);
+  out.result = integrate ? integrate(u0, v0, observer) : TimeIntegrator(sys, ts).run(u0, v0, observer);
   return out;
 }
 

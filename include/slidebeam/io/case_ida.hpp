@@ -1,0 +1,40 @@
+#pragma once
+// [analysis] integrator = "ida" in case files (docs/ida.md, docs/case-files.md): the IDA
+// settings from the case's keys, and a run whose observer sees the output grid
+// t_start + k dt thinned like TimeIntegrator's record_every. IDA is adaptive: dt is only
+// the output interval (each output time is an IDA stop time, so rows are computed steps,
+// not interpolants). Needs the CMake target slidebeam::ida: include only under
+// SLIDEBEAM_HAVE_IDA (case_runner.hpp and sliding_case.hpp do).
+#include <cmath>
+#include <functional>
+
+#include "slidebeam/io/case_dynamic.hpp"
+#include "slidebeam/solvers/ida.hpp"
+
+namespace slidebeam::io {
+
+inline IdaSettings ida_settings(const IdaCaseSettings& c, const TimeIntegrationSettings& s) {
+  IdaSettings is;
+  is.rtol = c.rtol;
+  is.atol = c.atol;
+  is.max_order = c.max_order;
+  is.dt_out = s.dt;
+  is.t_start = s.t_start;
+  is.t_end = s.t_end;
+  return is;
+}
+
+/// Integrates with IDA; `observer` sees the initial state, every `every`-th output, the last
+/// one (t_end) and, after a failure, the state IDA reached past the last output.
+inline DynamicResult run_ida(ResidualSystem& sys, const IdaSettings& s, int every, const Eigen::VectorXd& u0, const Eigen::VectorXd& v0,
+                             const std::function<void(const DynamicState&)>& observer) {
+  IdaIntegrator ida(sys, s);
+  return ida.run(u0, v0, [&](const DynamicState& st) {
+    if (!observer) return;
+    const bool last = st.t >= s.t_end - 1e-12 * s.dt_out;
+    const bool on_grid = std::abs(st.t - (s.t_start + st.step * s.dt_out)) <= 1e-9 * s.dt_out;
+    if (st.step == 0 || last || !on_grid || st.step % every == 0) observer(st);
+  });
+}
+
+}  // namespace slidebeam::io
