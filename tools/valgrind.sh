@@ -12,7 +12,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-TESTS=${TESTS:-"[io],[elements],[element],[corotational],[inertia],[integrator],[sliding],[validation],[end-moment]"}
+TESTS=${TESTS:-"[io],[elements],[element],[corotational],[inertia],[integrator],[sliding],[validation],[end-moment]"}  # [io] includes [sliding][io], [galerkin][io]
 command -v valgrind >/dev/null 2>&1 || { echo "tools/valgrind.sh: valgrind not found (Debian: apt-get install valgrind)" >&2; exit 127; }
 TEST_EXE=$BUILD_DIR/tests/slidebeam_tests
 CLI_EXE=$BUILD_DIR/apps/slidebeam
@@ -29,6 +29,12 @@ if [ -x "$CLI_EXE" ]; then
   trap 'rm -rf "$tmp"' EXIT
   echo "== valgrind: $CLI_EXE run --example end-moment"
   "${VG[@]}" "$CLI_EXE" run --example end-moment -q -o "$tmp/em.csv" || { echo "tools/valgrind.sh: CLI run FAILED (exit $?)" >&2; status=1; }
+  # the sliding-beam models: a few steps of a [sliding] case using every table, and a
+  # [galerkin] case (fuzz seeds, each well under a second natively)
+  for seed in fuzz/seeds/sliding-cc-cesm-channel-loads.toml fuzz/seeds/galerkin-clamped-constant-damping.toml; do
+    echo "== valgrind: $CLI_EXE run $seed"
+    "${VG[@]}" "$CLI_EXE" run "$seed" -q -o "$tmp/seed.csv" || { echo "tools/valgrind.sh: CLI run $seed FAILED (exit $?)" >&2; status=1; }
+  done
   echo "== valgrind: $CLI_EXE validate tests/io/cases/negative_E.toml (expects exit 2)"
   rc=0
   "${VG[@]}" "$CLI_EXE" validate tests/io/cases/negative_E.toml 2>"$tmp/err" || rc=$?

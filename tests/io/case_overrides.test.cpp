@@ -61,7 +61,7 @@ InputError input_error(F&& f) {
 
 }  // namespace
 
-TEST_CASE("--set: key=value parsing", "[io][overrides]") {
+TEST_CASE("case overrides (--set): key=value parsing", "[io][overrides]") {
   const CaseOverride o = parse_override("loads.0.f2=2.0");
   CHECK(o.path == "loads.0.f2");
   CHECK(o.value == "2.0");
@@ -73,7 +73,7 @@ TEST_CASE("--set: key=value parsing", "[io][overrides]") {
   CHECK(input_error([] { parse_override("sliding elements=3"); }).field() == "--set");
 }
 
-TEST_CASE("--set: values are TOML values, bare words are strings", "[io][overrides]") {
+TEST_CASE("case overrides (--set): values are TOML values, bare words are strings", "[io][overrides]") {
   auto value = [](const char* text) { return override_value(CaseOverride{"k", text}); };
   CHECK(value("16").get("v")->value_exact<int64_t>() == 16);
   CHECK(value("5e-4").get("v")->value_exact<double>() == 5e-4);
@@ -93,7 +93,7 @@ TEST_CASE("--set: values are TOML values, bare words are strings", "[io][overrid
   for (const char* bad : {"[1, 2", "{ f2 = }", "\"open"}) CHECK_THROWS_AS(value(bad), InputError);
 }
 
-TEST_CASE("--set: overrides reach the sliding case (reverse spaghetti)", "[io][overrides]") {
+TEST_CASE("case overrides (--set): overrides reach the sliding case (reverse spaghetti)", "[io][overrides]") {
   const std::string text = overrides_example_text("reverse-spaghetti");
   const CaseSpec base = parse_case(text, "reverse-spaghetti");
   REQUIRE(base.sliding.options.elements == 8);
@@ -116,7 +116,7 @@ TEST_CASE("--set: overrides reach the sliding case (reverse spaghetti)", "[io][o
   CHECK(parse_case_with_overrides(text, "rs", sets({"sliding.elements=16", "sliding.elements=4"})).sliding.options.elements == 4);
 }
 
-TEST_CASE("--set: array-of-tables indices, appending, created tables", "[io][overrides]") {
+TEST_CASE("case overrides (--set): array-of-tables indices, appending, created tables", "[io][overrides]") {
   const CaseSpec c = parse_case_with_overrides(kFrame, "frame", sets({"loads.0.force=[0.0, 2.0]", "loads.1.node=2", "loads.1.moment=0.5",
                                                                        "mass.rotary_inertia=true", "output.every=10"}));
   REQUIRE(c.loads.size() == 2);
@@ -132,7 +132,7 @@ TEST_CASE("--set: array-of-tables indices, appending, created tables", "[io][ove
   CHECK(d.end.x() == 2.0);
 }
 
-TEST_CASE("--set: errors name the --set", "[io][overrides]") {
+TEST_CASE("case overrides (--set): errors name the --set", "[io][overrides]") {
   const std::string text = overrides_example_text("reverse-spaghetti");
   auto err = [&](const char* arg) { return input_error([&] { parse_case_with_overrides(text, "rs", sets({arg})); }); };
   {  // a misspelt key: created, then rejected by validation with a suggestion

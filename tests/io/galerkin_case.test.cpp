@@ -184,7 +184,7 @@ TEST_CASE("motion validation names the time at which L(t) leaves its bounds", "[
   CHECK_THROWS_WITH(validate_motion(m, 0.0, 1.0, 0.0), Catch::StartsWith("motion.L_min: must be a finite number > 0"));
 }
 
-TEST_CASE("galerkin case: parsing routes [galerkin] and keeps every setting", "[galerkin][io]") {
+TEST_CASE("galerkin case: parsing routes the galerkin table and keeps every setting", "[galerkin][io]") {
   const CaseSpec c = parse_case(kCase);
   REQUIRE(c.model == CaseModel::Galerkin);
   CHECK(c.title == "test");

@@ -55,7 +55,7 @@ TEST_CASE("ida case: rtol, atol, max_order need integrator = \"ida\"", "[io][ida
 
 #if defined(SLIDEBEAM_HAVE_IDA)
 
-TEST_CASE("ida case: the [analysis] keys reach the IDA settings", "[io][ida]") {
+TEST_CASE("ida case: the analysis keys reach the IDA settings", "[io][ida]") {
   const CaseSpec c = ida_example("bathe-pendulum", {"analysis.integrator=ida", "analysis.rtol=1e-7", "analysis.atol=1e-9", "analysis.max_order=3"});
   REQUIRE(c.dyn.ida.enabled);
   const IdaSettings s = ida_settings(c.dyn.ida, c.dyn.settings);

@@ -18,7 +18,9 @@
 // of its own column, or NaN/Inf). A ratio against max |D| is meaningless for long stiff
 // chains, whose healthy pivots span many orders of magnitude.
 #include <Eigen/SparseCholesky>
+#include <Eigen/Dense>
 #include <Eigen/SparseLU>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -70,6 +72,28 @@ class LinearSolver {
           ok_ = std::isfinite(d[i]) && std::abs(d[i]) > 1e-13 * aii && d[i] != 0.0;
         }
       }
+    } else if (A.rows() <= kDenseLimit) {
+      // Small unsymmetric systems (sliding beams of a few elements, modal models): a dense
+      // partial-pivoting LU in preallocated storage beats the supernodal sparse LU's
+      // overhead by far and allocates nothing after the first call.
+      const Eigen::Index n = A.rows();
+      if (dense_.rows() != n) {
+        dense_.resize(n, n);
+        colmax_.resize(n);
+        dense_lu_ = std::make_unique<Eigen::PartialPivLU<Eigen::MatrixXd>>(n);
+      }
+      dense_.setZero();
+      for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+        for (Matrix::InnerIterator it(A, j); it; ++it) dense_(it.row(), j) = it.value();
+      for (Eigen::Index j = 0; j < n; ++j) colmax_[j] = dense_.col(j).cwiseAbs().maxCoeff();
+      dense_lu_->compute(dense_);  // same size every time: no reallocation
+      ok_ = true;
+      const Eigen::MatrixXd& lu = dense_lu_->matrixLU();
+      for (Eigen::Index i = 0; i < n && ok_; ++i) {
+        const double u = lu(i, i);
+        ok_ = std::isfinite(u) && std::abs(u) > 1e-13 * colmax_[i] && u != 0.0;  // per-pivot test, as LDL^T
+      }
+      n_ = n;
     } else {
       if (!analysed_) lu_.analyzePattern(A);
       lu_.factorize(A);
@@ -92,6 +116,8 @@ class LinearSolver {
       ldlt_.matrixU().solveInPlace(xp_);
       x.resize(n_);
       for (Eigen::Index i = 0; i < n_; ++i) x[i] = xp_[perm_[i]];  // x = P^T xp
+    } else if (dense_lu_ && n_ == dense_.rows() && n_ <= kDenseLimit) {
+      x = dense_lu_->solve(b);  // evaluated into x: P b, then the two triangular solves in place
     } else {
       x = lu_.solve(b);
     }
@@ -157,6 +183,11 @@ class LinearSolver {
   mutable Eigen::VectorXd bp_, xp_;
   detail::PreorderedLDLT ldlt_;
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu_;
+  // Dense path of the unsymmetric solver (n <= kDenseLimit).
+  static constexpr Eigen::Index kDenseLimit = 60;
+  Eigen::MatrixXd dense_;
+  Eigen::VectorXd colmax_;
+  std::unique_ptr<Eigen::PartialPivLU<Eigen::MatrixXd>> dense_lu_;
 };
 
 }  // namespace slidebeam

@@ -324,7 +324,16 @@ inline GalerkinRunStatus run_galerkin_case(const GalerkinCase& c, ResultTable& t
   const auto res = ti.run(q0, qd0, [&](const DynamicState& d) { record(d.t, d.u, d.v); });
   st.completed = res.completed;
   st.interrupted = res.interrupted;
-  st.message = res.message;
+  if (!res.completed) {
+    // The integrator ran in tau (4.1.24): report the physical time of the last kept row.
+    std::ostringstream os;
+    os.precision(10);
+    os << "Galerkin run " << (res.interrupted ? "interrupted" : "stopped") << "; results up to t = " << t_last
+       << " s kept (integrator, in the nondimensional time tau = " << cs << " t: " << res.message << ")";
+    st.message = os.str();
+  } else {
+    st.message = res.message;
+  }
   return st;
 }
 

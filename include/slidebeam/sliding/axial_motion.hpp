@@ -170,6 +170,9 @@ class AxialMotion {
     require_finite("analysis.t_start", t0);
     require_finite("analysis.t_end", t1);
     if (!(t1 >= t0)) throw InputError("analysis.t_end", "must be >= t_start " + detail::format_value(t0) + ", got " + detail::format_value(t1));
+    if (!std::isfinite(t1 - t0))  // e.g. t_end = 1e308: the samples below would overflow to inf
+      throw InputError("analysis.t_end", "the analysis span t_end - t_start is not a finite number of seconds, got " +
+                                             detail::format_value(t1));
     require_non_negative("axial_motion.L_min", L_min);
     if (!(L_max > L_min))
       throw InputError("axial_motion.L_max", "must exceed L_min " + detail::format_value(L_min) + ", got " + detail::format_value(L_max));
@@ -191,12 +194,12 @@ class AxialMotion {
     const long ns = static_cast<long>(std::ceil(n));
     double prev = t0;
     for (long k = 0; k <= ns; ++k) {
-      const double t = (k == ns) ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(ns);
+      const double t = (k == ns) ? t1 : t0 + (t1 - t0) * (static_cast<double>(k) / static_cast<double>(ns));
       if (bad(t)) {
         double lo = prev, hi = t;  // lo is inside (or t0 itself is outside)
         if (k > 0) {
           while (hi - lo > 1e-9 * std::max(t1 - t0, 1e-300)) {
-            const double mid = 0.5 * (lo + hi);
+            const double mid = lo + 0.5 * (hi - lo);  // no overflow for huge times
             (bad(mid) ? hi : lo) = mid;
           }
         }
