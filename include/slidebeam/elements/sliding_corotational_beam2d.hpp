@@ -8,6 +8,7 @@
 // (2.1.53), the co-rotational interpolation places the material at xi in [0, 1] at
 //     r(xi) = x1 + xi d + lo (N3(xi) thbar_a + N4(xi) thbar_b) e2 = sum_k N_k(xi) P_k,
 //     N = [1, xi, xi (1-xi)^2, -xi^2 (1-xi)],   P = [x1, d, lo thbar_a e2, lo thbar_b e2]
+// (N3, N4 here are the rotation entries 3 and 6 of H2 in (5.2.15), numbered by position in N)
 // (the axial part of (5.2.14) is exactly xi d because lo + u_bar = |d|; the transverse part
 // is (5.2.15) with zeta = 2 xi - 1). P are "primitives": nonlinear in q, explicitly time
 // dependent through lo(t) and the mesh points s_k(t).
@@ -201,7 +202,8 @@ class SlidingCorotationalBeam2D {
     project(p, m.lo, fP, f);
   }
 
-  /// Gravity force -d(potential)/dq, potential = -mu sum_k W_k g.P_k.
+  /// Residual term of gravity: +d(potential)/dq, potential = -mu sum_k W_k g.P_k (the
+  /// residual holds internal minus external forces, so this is minus the gravity load).
   template <class S>
   void gravity_force(const SlidingElementMotion& m, const Eigen::Matrix<S, 6, 1>& q, Eigen::Matrix<S, 6, 1>& f) const {
     const auto& I = detail::SlidingCorotationalIntegrals::get();
