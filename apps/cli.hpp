@@ -194,7 +194,8 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       if (c.model == io::CaseModel::Sliding) {
         static const char* names[] = {"cc", "ul", "stretched", "linear"};
         out << validate_path << ": ok (sliding beam, formulation " << names[static_cast<int>(c.sliding.formulation)] << ", "
-            << c.sliding.options.elements << " elements, motion " << c.sliding.motion.kind << ")\n";
+            << c.sliding.options.elements << " elements, " << sliding_free_dofs(c.sliding.options) << " free DOFs, motion "
+            << c.sliding.motion.kind << ")\n";
         return kOk;
       }
       if (c.model == io::CaseModel::Frame3D) {  // building the system checks supports and connectivity

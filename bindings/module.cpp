@@ -364,10 +364,7 @@ PYBIND11_MODULE(_core, m) {
       [](const std::string& text, const std::string& source) {
         const io::CaseSpec c = io::parse_case(text, source);
         if (c.model == io::CaseModel::Galerkin) return c.galerkin.options.modes;  // parsing validated the case
-        if (c.model == io::CaseModel::Sliding) {  // free DOFs of the sliding-beam mesh
-          const int n = c.sliding.options.elements;
-          return 3 * n - (c.sliding.options.axially_rigid ? n : 0) - (c.sliding.options.far_end_clamped ? 2 : 0);
-        }
+        if (c.model == io::CaseModel::Sliding) return sliding_free_dofs(c.sliding.options);
         if (c.model == io::CaseModel::Frame3D) return io::frame3d_free_dofs(c.frame3d);
         BeamSystem2D system(io::build_model(c));
         return system.size();

@@ -170,3 +170,31 @@ TEST_CASE("sliding system: co-rotational element tends to the linear inextensibl
     CHECK(rel[1] < 0.05 * rel[0]);  // quadratic in the amplitude: ratio ~ 1/100
   }
 }
+
+TEST_CASE("sliding system: free DOFs known without building the system", "[sliding][system]") {
+  // sliding_free_dofs (validation front ends) must count what the system builds: checked
+  // against DofMap of the built system for each support/axial option; hand count for one.
+  for (int n : {1, 3, 8}) {
+    for (bool rigid : {false, true}) {
+      for (bool far_end : {false, true}) {
+        SlidingBeamOptions o{n};
+        o.axially_rigid = rigid;
+        o.far_end_clamped = far_end;
+        if (sliding_free_dofs(o) == 0) {  // n = 1, rigid, far end clamped: everything fixed
+          CHECK_THROWS_AS(SlidingBeamSystem<SlidingCorotationalBeam2D>(SlidingCorotationalBeam2D(spaghetti_section()),
+                                                                       AxialMotion::constant(0.5), o),
+                          InputError);
+          continue;
+        }
+        SlidingBeamSystem<SlidingCorotationalBeam2D> s(SlidingCorotationalBeam2D(spaghetti_section()),
+                                                      AxialMotion::constant(0.5), o);
+        INFO("n " << n << " rigid " << rigid << " far_end " << far_end);
+        CHECK(sliding_free_dofs(o) == s.size());
+      }
+    }
+  }
+  SlidingBeamOptions o{4};
+  o.axially_rigid = true;
+  o.far_end_clamped = true;
+  CHECK(sliding_free_dofs(o) == 3 * 5 - 3 - 4 - 2);  // 15 DOFs, clamp 3, axial of nodes 1..4, far-end u2, theta
+}

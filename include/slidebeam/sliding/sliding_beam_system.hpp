@@ -69,6 +69,26 @@ struct SlidingOutputs {
   double load_power = 0.0, damping_power = 0.0;
 };
 
+/// The (node, dof) pairs a sliding-beam mesh fixes: node 0 clamped at the exit, the axial
+/// DOFs of an axially rigid beam, the far end's transverse DOFs when it is clamped in a
+/// second channel.
+inline std::vector<std::pair<int, int>> sliding_fixed_dofs(const SlidingBeamOptions& options) {
+  const int n = options.elements;
+  std::vector<std::pair<int, int>> fixed = {{0, 0}, {0, 1}, {0, 2}};
+  if (options.axially_rigid)
+    for (int k = 1; k <= n; ++k) fixed.emplace_back(k, 0);
+  if (options.far_end_clamped) {
+    fixed.emplace_back(n, 1);
+    fixed.emplace_back(n, 2);
+  }
+  return fixed;
+}
+
+/// Free DOFs of the system these options build (3 per mesh point), without building it.
+inline int sliding_free_dofs(const SlidingBeamOptions& options) {
+  return 3 * (options.elements + 1) - static_cast<int>(sliding_fixed_dofs(options).size());
+}
+
 template <class E>
 class SlidingBeamSystem : public ResidualSystem {
  public:
@@ -93,14 +113,7 @@ class SlidingBeamSystem : public ResidualSystem {
       require_finite("loads.moment", l.moment);
     }
     n_ = options.elements;
-    std::vector<std::pair<int, int>> fixed = {{0, 0}, {0, 1}, {0, 2}};  // clamped at the exit
-    if (options.axially_rigid)
-      for (int k = 1; k <= n_; ++k) fixed.emplace_back(k, 0);
-    if (options.far_end_clamped) {
-      fixed.emplace_back(n_, 1);
-      fixed.emplace_back(n_, 2);
-    }
-    dofs_.fix_all(fixed);
+    dofs_.fix_all(sliding_fixed_dofs(options));
     if (dofs_.num_free() == 0) throw InputError("mesh.elements", "the model has no free degree of freedom");
     std::vector<std::vector<int>> eqs;
     for (int e = 1; e <= n_; ++e) {
