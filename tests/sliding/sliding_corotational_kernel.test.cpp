@@ -198,3 +198,27 @@ TEST_CASE("sliding CC element: energy identity with the drive force", "[sliding]
     CHECK(dEdt == Approx(power_q + F * st.V).epsilon(1e-8).margin(1e-12));
   }
 }
+
+TEST_CASE("sliding CC element: a rigidly turned shape carried through a moving mesh is not damped", "[sliding][corotational][damping]") {
+  // Exact kinematics: the material line r(s) = s (cos psi, sin psi) (straight, turned by psi,
+  // at rest in shape) seen at the mesh points s_k(t) = k L(t)/n has u(s_k) = s_k (cos psi - 1,
+  // sin psi), theta = psi, so qdot = ds_k/dt (cos psi - 1, sin psi, 0): nonzero while the
+  // element does not deform at all. The stiffness-damping force must vanish; with B qdot
+  // alone (no lo_dot term) it has an axial part beta EA/lo (1 - cos psi) lo_dot.
+  const SlidingCorotationalBeam2D el(test_section());
+  for (double psi : {0.3, 1.2, -2.5}) {
+    const AxialState st{0.6, 0.8, 0.0, 0.0};  // extruding at 0.8 m/s
+    const SlidingElementMotion m = SlidingElementMotion::at(st, 2, 4);
+    const double sa = m.s_start, sb = m.s_start + m.lo, sa_dot = m.s_start_dot, sb_dot = m.s_start_dot + m.lo_dot;
+    const double c = std::cos(psi), s = std::sin(psi);
+    Vec6 q, qd;
+    q << sa * (c - 1.0), sa * s, psi, sb * (c - 1.0), sb * s, psi;
+    qd << sa_dot * (c - 1.0), sa_dot * s, 0.0, sb_dot * (c - 1.0), sb_dot * s, 0.0;
+    const Vec6 with_B_only = el.stiffness_damping_matrix(m, q) * qd;
+    const Vec6 total = with_B_only + el.stiffness_damping_rate_offset(m, q);
+    const double scale = test_section().E * test_section().A / m.lo * m.lo_dot;  // EA/lo * lo_dot [N/s]
+    INFO("psi " << psi << " B-only " << with_B_only.transpose() << " total " << total.transpose());
+    CHECK(with_B_only.norm() > 0.01 * scale);  // the defect this term removes
+    CHECK(total.norm() <= 1e-12 * scale);
+  }
+}

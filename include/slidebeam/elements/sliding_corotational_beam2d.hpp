@@ -253,6 +253,28 @@ class SlidingCorotationalBeam2D {
     return B.transpose() * Kl * B;
   }
 
+  /// The explicit lo(t) part of the local deformation rates, as a damping force:
+  /// Bᵀ K_l (∂d/∂lo) lo_dot, d = (u_bar, thbar_a, thbar_b). The element length grows with
+  /// the deployment while the DOFs are held at the moving mesh points, so
+  /// d(d)/dt = B qdot + (∂d/∂lo) lo_dot; with B qdot alone a stationary bent (or rigidly
+  /// turned) shape carried through a moving mesh would be "stretched" at
+  /// (1 - cos phi) lo_dot and damped with beta EA / lo (measured: CC strain energy 33 J
+  /// against UL 0.005 J in a fast extrusion with beta = 3e-3 s). From dx = lo + q4 - q1:
+  /// ∂l/∂lo = c, ∂u_bar/∂lo = c - 1 = -dy^2 / (l (l + dx)), ∂thbar/∂lo = -∂phi/∂lo = s / l.
+  /// The total stiffness-damping force is beta (stiffness_damping_matrix qdot + this).
+  Vec6 stiffness_damping_rate_offset(const SlidingElementMotion& m, const Vec6& q) const {
+    const double dx = m.lo + q[3] - q[0], dy = q[4] - q[1];
+    const double l = std::sqrt(dx * dx + dy * dy), c = dx / l, s = dy / l;
+    Eigen::Matrix<double, 3, 6> B;
+    B << -c, -s, 0.0, c, s, 0.0, -s / l, c / l, 1.0, s / l, -c / l, 0.0, -s / l, c / l, 0.0, s / l, -c / l, 1.0;
+    const double EA = section_.EA(), EI = section_.EI(), lo = m.lo;
+    const Eigen::Vector3d d_lo(-dy * dy / (l * (l + dx)), s / l, s / l);
+    const Eigen::Vector3d rate = d_lo * m.lo_dot;
+    const Eigen::Vector3d force(EA / lo * rate[0], EI / lo * (4.0 * rate[1] + 2.0 * rate[2]),
+                                EI / lo * (2.0 * rate[1] + 4.0 * rate[2]));
+    return B.transpose() * force;
+  }
+
   double strain_energy(const SlidingElementMotion& m, const Vec6& q) const {
     return lagrangian_parts<double, double>(m, q, Vec6(Vec6::Zero()), m.lo * m.count, m.V)[1];
   }

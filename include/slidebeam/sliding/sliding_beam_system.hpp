@@ -28,6 +28,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "slidebeam/core/dof_map.hpp"
@@ -185,6 +187,8 @@ class SlidingBeamSystem : public ResidualSystem {
       if (dynamic && (alpha > 0.0 || beta > 0.0)) {
         const Mat6 Cd = damping_matrix(m, q, alpha, beta);
         Re.noalias() += Cd * qd;
+        // Its q-derivative is left out of K, as is that of the q-dependent B in Cd.
+        if (beta > 0.0) add_damping_rate_offset(m, q, beta, Re);
         if (needC) Ce += Cd;
       }
       if (R)
@@ -275,7 +279,11 @@ class SlidingBeamSystem : public ResidualSystem {
       o.strain += element_.strain_energy(m, q);
       o.gravity += element_.gravity_energy(m, q);
       o.drive_force += element_.drive_force(m, q, qd, qdd);
-      if (alpha > 0.0 || beta > 0.0) o.damping_power += qd.dot(damping_matrix(m, q, alpha, beta) * qd);
+      if (alpha > 0.0 || beta > 0.0) {
+        Vec6 fd = damping_matrix(m, q, alpha, beta) * qd;
+        if (beta > 0.0) add_damping_rate_offset(m, q, beta, fd);
+        o.damping_power += qd.dot(fd);  // power of the damping force on the DOFs
+      }
     }
     o.drive_power = o.drive_force * st.V;
     const Eigen::Vector3d P = tip_load(t);
@@ -290,6 +298,17 @@ class SlidingBeamSystem : public ResidualSystem {
   int global(int e, int i) const noexcept { return dofs_.index(e - 1 + i / 3, i % 3); }
   void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
     for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
+  }
+  /// Elements whose deformations depend on lo explicitly (co-rotational) supply the lo_dot
+  /// part of their deformation rates (stiffness_damping_rate_offset); others have none.
+  template <class T, class = void>
+  struct HasRateOffset : std::false_type {};
+  template <class T>
+  struct HasRateOffset<T, std::void_t<decltype(std::declval<const T&>().stiffness_damping_rate_offset(
+                              std::declval<const SlidingElementMotion&>(), std::declval<const Vec6&>()))>>
+      : std::true_type {};
+  void add_damping_rate_offset(const SlidingElementMotion& m, const Vec6& q, double beta, Vec6& f) const {
+    if constexpr (HasRateOffset<E>::value) f.noalias() += beta * element_.stiffness_damping_rate_offset(m, q);
   }
   Mat6 damping_matrix(const SlidingElementMotion& m, const Vec6& q, double alpha, double beta) const {
     Mat6 Cd = Mat6::Zero();
