@@ -111,7 +111,7 @@ Eigen::Vector3d ul_cantilever(int n, int inc, Eigen::Vector3d load, NewtonMethod
 /// clamp at the origin (tangent +x, centre (0, 100, 0)), 1 x 1 in square, E = 1e7 psi,
 /// G = 5e6 psi, J = 0.140577 in^4 (St Venant constant of a square, 0.1406 a^4), tip load
 /// 600 lb along +z. Returns the tip displacement (ux, uy, uz).
-Eigen::Vector3d bend45(int n, int inc, bool* ok) {
+Eigen::Vector3d bend45(int n, int inc, bool* ok, int max_iterations = 30) {
   BeamSection3D s;
   s.E = 1e7;
   s.G = 5e6;
@@ -130,9 +130,13 @@ Eigen::Vector3d bend45(int n, int inc, bool* ok) {
   BeamSystem3D sys(m);
   StaticSettings st;
   st.increments = inc;
-  st.newton.max_iterations = 200;
+  // As in examples/bend45.toml: a long Newton search (200 iterations) can wander to another
+  // equilibrium branch (docs/updated-lagrangian.md), so a slow increment is halved instead.
+  st.newton.max_iterations = max_iterations;
+  st.max_cutbacks = 8;
   const StaticResult r = solve_static(sys, st, {}, [&](double l) { return std::abs(l) * 600; });
   *ok = r.completed;
+  if (!r.completed) WARN("bend45 " << n << "/" << inc << ": " << r.message);
   return sys.displacement(ids.back(), r.steps.back().u);
 }
 }  // namespace
@@ -238,7 +242,7 @@ TEST_CASE("UL 45-degree bend: within 1 % of the published tip displacement and n
   // Axes: bend in the x-y plane, load +z. Published (Bathe & Bolourchi 1979, REFERENCES.md)
   // in these axes: (-23.5, -13.4, 53.4) in. Peer (OpenSeesPy 3.7.1.2 corotational, 8 el.,
   // 60 inc., benchmarks/compare_opensees_3d.py): (-23.8198, -13.7172, 53.6779).
-  // Measured UL 8 el./60 inc.: (-23.64, -13.53, 53.51).
+  // Measured UL 8 el./60 inc. (30 iterations, cutbacks): (-23.63, -13.53, 53.52).
   bool ok = false;
   const Eigen::Vector3d d = bend45(8, 60, &ok);
   REQUIRE(ok);
@@ -250,9 +254,18 @@ TEST_CASE("UL 45-degree bend: within 1 % of the published tip displacement and n
   CHECK(std::abs(d.z() - peer.z()) / peer.z() < 0.005);
   CHECK((d - peer).norm() / peer.norm() < 0.01);
   // Convergence (dissertation Fig. 2.1.12): fewer elements or increments give a smaller z
-  // deflection. Measured: 4/60 (-23.24, -13.08, 53.36), 8/30 (-22.87, -13.19, 53.07).
+  // deflection. Measured: 4/60 (-23.24, -13.08, 53.36), 8/30 (-23.17, -13.38, 53.15); with
+  // 200 iterations and no cutbacks 8/30 gave (-22.87, -13.19, 53.07).
   bool ok4 = false, ok30 = false;
-  const Eigen::Vector3d d4 = bend45(4, 60, &ok4), d30 = bend45(8, 30, &ok30);
+  // The 4-element mesh needs the long Newton search: its converged state at load factor 0.4
+  // has a negative tangent eigenvalue (-334 lb/in, dense eigensolver on K at the committed
+  // state), iterations per increment grow 6, 7, 9, 30 towards 0.4167, and from there no
+  // increment down to 1/256 converges in 30 iterations. The 8-element mesh also passes such
+  // states (-204 lb/in at load factor 0.267, where 24 equal increments without cutbacks
+  // stop); halving gets it through. The real bend is stable on this path: a spurious
+  // indefiniteness of the UL 3D tangent under large moments (docs/updated-lagrangian.md),
+  // not yet explained; the 200-iteration search crosses it.
+  const Eigen::Vector3d d4 = bend45(4, 60, &ok4, 200), d30 = bend45(8, 30, &ok30);
   REQUIRE(ok4);
   REQUIRE(ok30);
   WARN("4/60 " << d4.transpose() << "   8/30 " << d30.transpose());
