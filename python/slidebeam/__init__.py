@@ -46,3 +46,9 @@ from . import sliding  # noqa: E402
 from .sliding import SlidingBeam, UserMotion  # noqa: E402
 
 __all__ += ["sliding", "SlidingBeam", "UserMotion"]
+
+# Saving and loading results (.npz, .h5 with h5py), deformed shapes for drawing.
+from . import shapes, storage  # noqa: E402
+from .storage import load  # noqa: E402
+
+__all__ += ["load", "shapes", "storage"]

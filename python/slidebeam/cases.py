@@ -4,6 +4,8 @@ from __future__ import annotations
 import os
 from typing import List, Tuple, Union
 
+import numpy as np
+
 from . import _core
 from ._toml import dumps
 from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted
@@ -34,7 +36,7 @@ def run_case(case: Union[str, os.PathLike, dict]) -> Table:
     computed so far) when the analysis stops early."""
     text, source = _case_text(case)
     columns, rows, completed, message = _core.run_case_text(text, source)
-    table = Table(columns, rows, completed, message)
+    table = Table(columns, rows, completed, message, case_text=text, source=source)
     if not completed:
         raise AnalysisError(message, table)
     return table
@@ -79,7 +81,8 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
     the converged states in `.partial`."""
     r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
                            max_cutbacks)
-    result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"])
+    result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"],
+                          nodes=np.asarray(model.nodes))
     if r["interrupted"]:
         raise interrupted(result.message, result)
     if not result.completed:
@@ -103,7 +106,8 @@ def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str
     r = _core.solve_dynamic(model, dt, t_end, integrator, rho_inf, beta, gamma, newton, energy_tolerance, residual_tolerance,
                             max_iterations, max_cutbacks, record_every, u0, v0)
     result = DynamicResult(r["t"], r["displacements"], r["velocities"], r["accelerations"], r["kinetic_energy"],
-                           r["strain_energy"], r["iterations"], r["completed"], r["message"])
+                           r["strain_energy"], r["iterations"], r["completed"], r["message"],
+                          nodes=np.asarray(model.nodes))
     if r["interrupted"]:
         raise interrupted(result.message, result)
     if not result.completed:

@@ -358,3 +358,28 @@ def save_all(outdir, figures: Optional[Iterable[str]] = None, damping: Optional[
 
 __all__ = ["FIGURES", "case_with", "cli_runner", "compare_formulations", "example_case", "figure", "history_value",
            "plot_load_history", "run_formulations", "save_all", "up_crossings", "window_maxima"] + [f"figure_{f}" for f in FIGURES]
+
+
+def main(argv=None) -> int:
+    """python -m slidebeam.figures OUTDIR (every chapter 6 figure) or --gallery DIR (docs/gallery.md)."""
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m slidebeam.figures", description="Write the chapter 6 figures or the docs gallery.")
+    p.add_argument("outdir", nargs="?", default=None, help="directory for the chapter 6 figures (save_all)")
+    p.add_argument("--gallery", metavar="DIR", default=None, help="write the docs gallery PNGs to DIR instead")
+    a = p.parse_args(argv)
+    if a.gallery:
+        from .gallery import main as gallery_main
+
+        return gallery_main([a.gallery])
+    if not a.outdir:
+        p.error("give OUTDIR or --gallery DIR")
+    for path in save_all(a.outdir):
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())

@@ -161,3 +161,327 @@ def plot_stability_chart(chart, points: Optional[Iterable] = None, path=None, ax
     ax.set_ylabel("a  (L = L0 (1 - a cos wt))")
     ax.set_title(title or f"Floquet stability of the linear Galerkin model, N = {getattr(chart, 'modes', '?')}")
     return _finish(fig, path)
+
+
+# --- sliding beams: deformed shapes, the channel, animation (shapes.py reconstructs the
+# free part from the tip columns a sliding run records) -----------------------------------
+
+def _sliding_table(result) -> Table:
+    from . import shapes
+
+    tab = _table(result)
+    if not shapes.is_sliding(tab):
+        missing = [c for c in shapes.SLIDING_COLUMNS if c not in tab.columns]
+        raise ValueError(f"result: not a sliding-beam run (missing columns {', '.join(missing)})")
+    if not len(tab):
+        raise ValueError("result: the run has no rows")
+    return tab
+
+
+def _channel_style(tab: Table, ch, scale: float):
+    """Depth and half-width of the drawn channel: deep enough to hold the beam at its
+    shortest free length, a few percent of the longest free length wide."""
+    Lmax, Lmin = float(np.max(tab["L"])), float(np.min(tab["L"]))
+    depth = max(ch.total_length - Lmin, 0.0) + 0.08 * Lmax
+    return depth, 0.025 * Lmax
+
+
+def _draw_channel(ax, tab, ch, scale):
+    from matplotlib.patches import Polygon  # lazy
+
+    from . import shapes
+
+    depth, hw = _channel_style(tab, ch, scale)
+    patch = Polygon(shapes.channel_outline(ch, depth, hw), closed=True, fc="0.85", ec="0.35", lw=0.8, zorder=1,
+                    label="channel")
+    ax.add_patch(patch)
+    return patch
+
+
+def _limits(ax, xs, ys, pad=0.06):
+    """Axes limits holding every point; returns the data aspect dy/dx."""
+    xs, ys = np.concatenate(xs), np.concatenate(ys)
+    dx, dy = np.ptp(xs) or 1.0, np.ptp(ys) or 1.0
+    ax.set_xlim(xs.min() - pad * dx, xs.max() + pad * dx)
+    ax.set_ylim(ys.min() - pad * dy, ys.max() + pad * dy)
+    return dy / dx
+
+
+def _fit_height(fig, aspect: float, panels: int = 1, extra: float = 1.3, lo: float = 1.8, hi: float = 6.0):
+    """Figure height for equal-aspect panels side by side (less empty space)."""
+    w = fig.get_figwidth() / panels
+    fig.set_figheight(float(np.clip(w * aspect + extra, lo, hi)))
+
+
+def plot_shapes(result, times: Sequence[float], scale: float = 1.0, channel: bool = True, points: int = 41, path=None,
+                ax=None, title: str = "", aspect: Optional[str] = "equal"):
+    """Deformed shapes at the recorded states nearest to `times`.
+
+    result: a sliding run (Table from run_case / SlidingBeam.run / slidebeam.load, or its
+    CSV): the free part reconstructed from the tip row (slidebeam.shapes) with the
+    channel and the part inside it drawn; or a StaticResult / DynamicResult (solve_static,
+    solve_dynamic: the true nodal shapes, `times` being load factors or times). scale
+    magnifies the transverse deflection (sliding: the channel-frame u2; models: all
+    displacements). Each line is labelled with the time it shows (`line.slidebeam_time`)."""
+    from . import shapes
+
+    own = ax is None
+    fig, ax = _figure(ax)
+    xs, ys = [], []
+    cmap = _colormap()
+    times = list(times)
+    if isinstance(result, (Table, str, os.PathLike)):
+        tab = _sliding_table(result)
+        ch = shapes.channel_of(tab)
+        if channel:
+            patch = _draw_channel(ax, tab, ch, scale)
+            xs.append(patch.get_xy()[:, 0])
+            ys.append(patch.get_xy()[:, 1])
+        for k, t in enumerate(times):
+            i = shapes.row_index(tab, t)
+            x, y = shapes.sliding_shape(tab, i, ch, points, scale)
+            color = cmap(k / max(len(times) - 1, 1))
+            ti = float(tab["t"][i])
+            (line,) = ax.plot(x, y, color=color, lw=1.6, label=f"t = {ti:.4g} s", zorder=3)
+            line.slidebeam_time = ti
+            if channel:
+                xi, yi = shapes.inner_part(tab, i, ch)
+                ax.plot(xi, yi, color=color, lw=1.2, alpha=0.6, zorder=2)
+            xs.append(x)
+            ys.append(y)
+        ax.plot(*ch.exit, "k|", ms=12, mew=1.5, zorder=4)
+    else:
+        key = "t" if hasattr(result, "t") else "load_factor"
+        tv = np.asarray(getattr(result, key))
+        for k, t in enumerate(times):
+            i = int(np.argmin(np.abs(tv - float(t))))
+            x, y = shapes.model_shape(result, i, scale)
+            color = cmap(k / max(len(times) - 1, 1))
+            lab = f"t = {tv[i]:.4g} s" if key == "t" else f"load factor {tv[i]:.4g}"
+            (line,) = ax.plot(x, y, "-o", ms=2.5, color=color, lw=1.4, label=lab)
+            line.slidebeam_time = float(tv[i])
+            xs.append(x)
+            ys.append(y)
+    ratio = _limits(ax, xs, ys)
+    if aspect:
+        ax.set_aspect(aspect, adjustable="box")
+        if own and aspect == "equal":
+            _fit_height(fig, ratio)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
+    ax.set_title((title or "deformed shapes") + sfx)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    return _finish(fig, path)
+
+
+def _colormap():
+    from matplotlib import colormaps  # lazy
+
+    return colormaps["viridis"]
+
+
+class _SlidingFrames:
+    """Frame drawer of animate_sliding (its artists are public for tests and callers)."""
+
+    def __init__(self, ax, tab, rows, ch, scale, points, channel, trace, label=True):
+        from . import shapes
+
+        self.tab, self.rows, self.ch, self.scale, self.points = tab, rows, ch, scale, points
+        self._shapes = shapes
+        self.channel = _draw_channel(ax, tab, ch, scale) if channel else None
+        (self.beam,) = ax.plot([], [], color="C0", lw=2.0, zorder=3, label="free part")
+        (self.inner,) = ax.plot([], [], color="C0", lw=1.2, alpha=0.6, zorder=2, label="inside the channel") if channel \
+            else (None,)
+        (self.trace,) = ax.plot([], [], color="C1", lw=0.8, alpha=0.8, zorder=2, label="tip path") if trace else (None,)
+        (self.tip,) = ax.plot([], [], "o", color="C3", ms=5, zorder=4, label="tip")
+        self.text = ax.text(0.02, 0.95, "", transform=ax.transAxes, va="top", fontsize=9) if label else None
+        tipx, tipy = shapes.channel_of(tab).to_global(tab["L"] + tab["tip_u1"], scale * tab["tip_u2"])
+        self._tip_path = (np.asarray(tipx), np.asarray(tipy))
+        self.frame = -1
+
+    def artists(self):
+        return [a for a in (self.beam, self.inner, self.trace, self.tip, self.text) if a is not None]
+
+    def __call__(self, k: int):
+        """Draws frame k (row self.rows[k]); returns the changed artists."""
+        i = int(self.rows[k])
+        x, y = self._shapes.sliding_shape(self.tab, i, self.ch, self.points, self.scale)
+        self.beam.set_data(x, y)
+        self.tip.set_data([x[-1]], [y[-1]])
+        if self.inner is not None:
+            self.inner.set_data(*self._shapes.inner_part(self.tab, i, self.ch))
+        if self.trace is not None:
+            self.trace.set_data(self._tip_path[0][: i + 1], self._tip_path[1][: i + 1])
+        t, L = float(self.tab["t"][i]), float(self.tab["L"][i])
+        if self.text is not None:
+            self.text.set_text(f"t = {t:.3f} s   L = {L:.4f} m")
+        self.frame = k
+        return self.artists()
+
+
+def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = None, scale: float = 1.0,
+                    channel: bool = True, trace: bool = True, points: int = 41, interval: float = 50.0, path=None,
+                    fps: Optional[float] = None, dpi: float = 80, ax=None, title: str = "", blit: bool = False):
+    """A matplotlib FuncAnimation of a deploying / retracting sliding beam with the channel.
+
+    result: a sliding run (Table, a saved result's path via slidebeam.load, or a CSV).
+    Frames are recorded rows: every `every`-th row, or `frames` rows evenly spread over the
+    run (the first and last included). The free part is reconstructed from the tip columns
+    (slidebeam.shapes; with scale = 1 it ends exactly at the row's tip_x, tip_y); the part
+    inside the channel is drawn dotted, the tip path so far in orange. scale magnifies the
+    transverse deflection. path: also writes the animation (.gif: pillow writer; .mp4:
+    ffmpeg, which must be installed) at `fps` (default 1000/interval) and `dpi`.
+    The returned animation has `.slidebeam_rows` (row of each frame), `.slidebeam_times`
+    and `.slidebeam_draw` (draws frame k and returns its artists)."""
+    from matplotlib.animation import FuncAnimation  # lazy
+
+    if isinstance(result, (str, os.PathLike)) and os.fspath(result).lower().endswith((".npz", ".h5", ".hdf5")):
+        from .storage import load
+
+        result = load(result)
+    tab = _sliding_table(result)
+    from . import shapes
+
+    n = len(tab)
+    if every is not None:
+        if int(every) < 1:
+            raise ValueError(f"every: must be >= 1, got {every}")
+        rows = np.arange(0, n, int(every))
+    else:
+        k = max(1, min(int(frames or n), n))
+        rows = np.unique(np.round(np.linspace(0, n - 1, k)).astype(int))
+    ch = shapes.channel_of(tab)
+    own = ax is None
+    if own:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg  # a canvas without pyplot (headless)
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(7.0, 4.0), layout="constrained")
+        FigureCanvasAgg(fig)
+        ax = fig.add_subplot()
+    fig = ax.figure
+    drawer = _SlidingFrames(ax, tab, rows, ch, scale, points, channel, trace)
+    # Fixed limits: every frame's shape, the channel and the tip path.
+    xs, ys = [drawer._tip_path[0]], [drawer._tip_path[1]]
+    for i in rows:
+        x, y = shapes.sliding_shape(tab, int(i), ch, points, scale)
+        xs.append(x)
+        ys.append(y)
+    if drawer.channel is not None:
+        xs.append(drawer.channel.get_xy()[:, 0])
+        ys.append(drawer.channel.get_xy()[:, 1])
+    ratio = _limits(ax, xs, ys)
+    ax.set_aspect("equal", adjustable="box")
+    if own:
+        _fit_height(fig, ratio)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
+    ax.set_title((title or "sliding beam") + sfx)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="best")
+    drawer(0)
+    anim = FuncAnimation(fig, drawer, frames=len(rows), init_func=lambda: drawer(0), interval=interval, blit=blit,
+                         repeat=True)
+    anim.slidebeam_rows = rows  # type: ignore[attr-defined]
+    anim.slidebeam_times = tab["t"][rows]  # type: ignore[attr-defined]
+    anim.slidebeam_draw = drawer  # type: ignore[attr-defined]
+    if own:
+        fig.canvas.draw()  # renders frame 0 (the animation counts as started: no "deleted without rendering" warning)
+    if path is not None:
+        save_animation(anim, path, fps=fps if fps is not None else 1000.0 / interval, dpi=dpi)
+    return anim
+
+
+def save_animation(anim, path, fps: float = 20.0, dpi: float = 80) -> str:
+    """Writes an animation: .gif with the pillow writer, .mp4 with ffmpeg (if installed)."""
+    from matplotlib import animation  # lazy
+
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower()
+    writer: animation.AbstractMovieWriter
+    if ext == ".gif":
+        writer = animation.PillowWriter(fps=fps)  # type: ignore[arg-type]
+    elif ext == ".mp4":
+        if not animation.FFMpegWriter.isAvailable():
+            raise RuntimeError("path: writing .mp4 needs ffmpeg on PATH (apt-get install ffmpeg); use .gif (pillow)")
+        writer = animation.FFMpegWriter(fps=fps)  # type: ignore[arg-type]
+    else:
+        raise ValueError(f"path: '{path}' needs the extension .gif or .mp4")
+    anim.save(path, writer=writer, dpi=dpi)
+    return path
+
+
+def plot_frame_strip(result, times: Sequence[float], scale: float = 1.0, channel: bool = True, points: int = 41,
+                     path=None, title: str = "", share: bool = True):
+    """Frames of the animation side by side (one panel per time, the nearest recorded
+    row), on common axes limits: a still of animate_sliding for documents."""
+    from matplotlib.figure import Figure  # lazy
+
+    from . import shapes
+
+    tab = _sliding_table(result)
+    times = list(times)
+    fig = Figure(figsize=(2.2 * len(times) + 0.6, 2.6), layout="constrained")
+    axes = fig.subplots(1, len(times), sharex=share, sharey=share, squeeze=False)[0]
+    ch = shapes.channel_of(tab)
+    for ax, t in zip(axes, times):
+        i = shapes.row_index(tab, t)
+        drawer = _SlidingFrames(ax, tab, [i], ch, scale, points, channel, True, label=False)
+        drawer(0)
+        ax.set_title(f"t = {tab['t'][i]:.3g} s", fontsize=9)
+        ax.tick_params(labelsize=7)
+        ax.set_aspect("equal", adjustable="box")
+        ax.grid(True, alpha=0.3)
+    xs = [shapes.sliding_shape(tab, shapes.row_index(tab, t), ch, points, scale)[0] for t in times]
+    ys = [shapes.sliding_shape(tab, shapes.row_index(tab, t), ch, points, scale)[1] for t in times]
+    if channel:
+        depth, hw = _channel_style(tab, ch, scale)
+        corners = shapes.channel_outline(ch, depth, hw)
+        xs.append(corners[:, 0])
+        ys.append(corners[:, 1])
+    _fit_height(fig, _limits(axes[0], xs, ys), panels=len(times), extra=0.9)
+    sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
+    if title or sfx:
+        fig.suptitle((title or "sliding beam") + sfx, fontsize=10)
+    return _finish(fig, path)
+
+
+def plot_energy(result, path=None, title: str = ""):
+    """Energy and power history of a sliding run (two panels): kinetic, strain and gravity
+    energy and their sum E; the drive, load and damping powers. The top panel also shows
+    E(0) + the integral of (drive + load - damping power) dt (trapezoidal rule), which
+    equals E(t) when the energy balance holds (drive_power = drive_force V)."""
+    from matplotlib.figure import Figure  # lazy
+
+    tab = _table(result)
+    t = tab["t"]
+    fig = Figure(figsize=(7.0, 5.5), layout="constrained")
+    top, bottom = fig.subplots(2, 1, sharex=True)
+    parts = [c for c in ("kinetic_energy", "strain_energy", "gravity_energy") if c in tab.columns]
+    E = np.zeros_like(t)
+    for part in parts:
+        top.plot(t, tab[part], lw=1.0, label=part.replace("_", " "))
+        E = E + tab[part]
+    top.plot(t, E, "k", lw=1.4, label="E (sum)")
+    powers = [c for c in ("drive_power", "load_power", "damping_power") if c in tab.columns]
+    if powers:
+        net = np.zeros_like(t)
+        for c in powers:
+            net = net + (-tab[c] if c == "damping_power" else tab[c])
+        work = np.concatenate([[0.0], np.cumsum(0.5 * (net[1:] + net[:-1]) * np.diff(t))])
+        top.plot(t, E[0] + work, "--", color="C3", lw=1.0, label="E(0) + work in - dissipated")
+    top.set_ylabel("energy [J]")
+    top.grid(True, alpha=0.3)
+    top.legend(fontsize=8)
+    for c in powers:
+        bottom.plot(t, tab[c], lw=1.0, label=c.replace("_", " "))
+    bottom.set_ylabel("power [W]")
+    bottom.set_xlabel(_label("t"))
+    bottom.grid(True, alpha=0.3)
+    if powers:
+        bottom.legend(fontsize=8)
+    top.set_title(title or "energy and drive power")
+    return _finish(fig, path)

@@ -3,20 +3,28 @@ AnalysisError carries when a run stops early."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import numpy as np
 
 
 class Table:
     """A result table: named columns (numpy arrays) of equal length, as the CLI writes
-    to CSV (`load_factor`, `tip_u1`, `tip_u2`, `tip_theta`, `iterations`, ...)."""
+    to CSV (`load_factor`, `tip_u1`, `tip_u2`, `tip_theta`, `iterations`, ...).
 
-    def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = ""):
+    case_text: the TOML text of the case that produced the run (run_case, SlidingBeam.run
+    and sweeps set it; "" otherwise), source: its name. save(path) writes all of it to
+    .npz or .h5 (slidebeam.load reads it back)."""
+
+    def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = "",
+                 case_text: str = "", source: str = ""):
         self.columns = list(columns)
         self.data = np.asarray(data, dtype=float).reshape(-1, len(self.columns))
         self.completed = bool(completed)
         self.message = message
+        self.case_text = case_text
+        self.source = source
+        self.metadata: Dict[str, object] = {}  # slidebeam.load: version and format of the file
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:
@@ -38,6 +46,21 @@ class Table:
         import pandas as pd  # optional dependency
 
         return pd.DataFrame(self.data, columns=self.columns)
+
+    def case(self) -> dict:
+        """The case dict parsed from case_text (tomllib; {} when there is none)."""
+        if not self.case_text:
+            return {}
+        from .sweep import _toml_loads
+
+        return _toml_loads(self.case_text, self.source or "case")
+
+    def save(self, path) -> str:
+        """Writes columns, data, completed, message, case_text and the slidebeam version
+        to `path`: .npz (numpy, no pickles) or .h5/.hdf5 (h5py). Returns the path."""
+        from .storage import save
+
+        return save(self, path)
 
     def to_csv(self, path: str) -> None:
         """Writes the table as the CLI does (shortest round-trip numbers)."""
@@ -61,10 +84,17 @@ class StaticResult:
     completed: bool = True
     message: str = ""
     extra: dict = field(default_factory=dict)
+    nodes: Optional[np.ndarray] = None  # (nodes, 2) reference coordinates (solve_static sets them)
 
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) history of node `node` (default: the last node): u1, u2, theta."""
         return self.displacements[:, node, :]
+
+    def save(self, path) -> str:
+        """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
+        from .storage import save
+
+        return save(self, path)
 
 
 class AnalysisError(RuntimeError):
@@ -93,10 +123,17 @@ class DynamicResult:
     iterations: np.ndarray
     completed: bool = True
     message: str = ""
+    nodes: Optional[np.ndarray] = None  # (nodes, 2) reference coordinates (solve_dynamic sets them)
 
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) displacement history of node `node` (default: the last node)."""
         return self.displacements[:, node, :]
+
+    def save(self, path) -> str:
+        """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
+        from .storage import save
+
+        return save(self, path)
 
 
 def interrupted(message: str, partial) -> KeyboardInterrupt:

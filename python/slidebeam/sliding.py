@@ -128,6 +128,9 @@ class SlidingBeam:
         else:
             columns, rows, completed, message = _core.run_case_text(text, "sliding")
         table = Table(columns, rows, completed, message)
+        table.case_text, table.source = text, "sliding"  # the case that produced the run (Table.save keeps it)
+        if isinstance(motion, UserMotion):
+            table.source = "sliding (user-defined motion: Python callables replace [motion], which is a placeholder)"
         if not completed:
             raise AnalysisError(message, table)
         return table

@@ -243,8 +243,8 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
         if own:
             ex.shutdown(cancel_futures=True)
     rows, tables = [], []
-    for s, (columns, data, completed, message) in zip(sets, results):
-        table = Table(columns, data if columns else np.zeros((0, 0)), completed, message) if columns else None
+    for i, (s, (columns, data, completed, message)) in enumerate(zip(sets, results)):
+        table = Table(columns, data, completed, message, case_text=texts[i], source=f"{source} [{i}]") if columns else None
         if not completed and errors == "raise":
             raise AnalysisError(f"sweep run {dict(s)}: {message}", table)
         row = dict(s)
