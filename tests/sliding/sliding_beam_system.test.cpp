@@ -198,3 +198,75 @@ TEST_CASE("sliding system: free DOFs known without building the system", "[slidi
   o.far_end_clamped = true;
   CHECK(sliding_free_dofs(o) == 3 * 5 - 3 - 4 - 2);  // 15 DOFs, clamp 3, axial of nodes 1..4, far-end u2, theta
 }
+
+#include "slidebeam/elements/sliding_stretched_beam2d.hpp"
+#include "slidebeam/elements/sliding_ul_beam2d.hpp"
+#include "slidebeam/sliding/sliding_run.hpp"
+
+TEST_CASE("sliding system: a tip moment does the work M dtheta in every formulation", "[sliding][system][moment]") {
+  // The UL element's third DOF is the slope u2' (theta = atan u2'), the stretched one's
+  // L u2': the moment's generalized force is M dtheta/ddof3. (1) UL and stretched are the
+  // same model in other coordinates (T = diag(1, 1, L, ...)), so a beam under a ramped tip
+  // moment must give the same tip rotation history in both (before, the moment was applied
+  // to dof3 directly and the stretched beam felt M/L: 5.2 vs 9.8 cm in forced-spaghetti-moment). (2) Statics at V = 0: the CC cantilever under M is the exact
+  // arc theta = ML/EI (CC: 1e-9 at 8 elements); the UL model agrees at moderate rotation.
+  const BeamSection2D sec = spaghetti_section();
+  SlidingTipLoad load;
+  load.moment = 0.3;  // N m: ML/EI ~ 0.25 rad at L ~ 0.6 m (EI = 0.73 N m^2)
+  load.history.kind = HistoryKind::RampConstant;
+  load.history.t1 = 0.2;
+  double max_theta = 0.0;
+  auto difference = [&](double V) {
+    const AxialMotion motion = AxialMotion::quadratic(0.5, V);
+    SlidingBeamSystem<SlidingULBeam2D> ul(SlidingULBeam2D(sec), motion, SlidingBeamOptions{8}, {load});
+    SlidingBeamSystem<SlidingStretchedBeam2D> st(SlidingStretchedBeam2D(sec), motion, SlidingBeamOptions{8}, {load});
+    TimeIntegrationSettings ts;
+    ts.dt = 1e-3;
+    ts.t_end = 0.6;
+    ts.newton.residual_tolerance = 1e-10;
+    const auto ra = TimeIntegrator(ul, ts).run(Eigen::VectorXd::Zero(ul.size()), Eigen::VectorXd::Zero(ul.size()));
+    const auto rb = TimeIntegrator(st, ts).run(Eigen::VectorXd::Zero(st.size()), Eigen::VectorXd::Zero(st.size()));
+    REQUIRE(ra.completed);
+    REQUIRE(rb.completed);
+    REQUIRE(ra.states.size() == rb.states.size());
+    double d = 0.0;
+    for (std::size_t k = 0; k < ra.states.size(); ++k) {
+      const double ta = ul.outputs(ra.states[k].t, ra.states[k].u, ra.states[k].v, ra.states[k].a).tip_theta;
+      const double tb = st.outputs(rb.states[k].t, rb.states[k].u, rb.states[k].v, rb.states[k].a).tip_theta;
+      max_theta = std::max(max_theta, std::abs(ta));
+      d = std::max(d, std::abs(ta - tb));
+    }
+    return d;
+  };
+  const double d0 = difference(0.0), d1 = difference(0.2);
+  INFO("max tip rotation " << max_theta << " UL - stretched " << d0 << " (V = 0), " << d1 << " (V = 0.2 m/s)");
+  CHECK(max_theta > 0.2);
+  // V = 0: T is constant and the two discretizations coincide: round-off (measured 3e-13).
+  CHECK(d0 <= 1e-10 * max_theta);
+  // Extruding: measured 6.4e-7 at dt = 1e-3 and 7.8e-7 at dt = 5e-4 (2.8e-6 of the
+  // rotation): not the O(dt^2) of the two discretizations; a small difference of the two
+  // generated models at V != 0, open (docs/sliding-beams.md). Before the fix the stretched
+  // beam felt M/L: an O(1) difference.
+  CHECK(d1 <= 1e-5 * max_theta);
+
+  // Statics at V = 0 (constant L = 0.6 m), end moment M: exact tip rotation ML/EI = 0.02.
+  const double L = 0.6, M = 0.02 * sec.EI() / L;
+  SlidingTipLoad pm;
+  pm.moment = M;
+  auto tip_rotation = [&](auto element) {
+    using E = decltype(element);
+    SlidingBeamSystem<E> s(element, AxialMotion::constant(L), SlidingBeamOptions{8});
+    NewtonSettings ns;
+    const Eigen::VectorXd u = static_preload_state(s, 0.0, pm, 4, ns);
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(s.size());
+    return s.outputs(0.0, u, z, z).tip_theta;
+  };
+  const double th_cc = tip_rotation(SlidingCorotationalBeam2D(sec)), th_ul = tip_rotation(SlidingULBeam2D(sec)),
+               th_st = tip_rotation(SlidingStretchedBeam2D(sec));
+  INFO("CC " << th_cc << " UL " << th_ul << " stretched " << th_st << " exact 0.02");
+  CHECK(std::abs(th_cc - 0.02) <= 1e-9);  // CGSM reproduces the arc (docs/verification.md)
+  // The moderate-rotation energy (3.1.64) is exact to O(theta^2): measured 8.0e-4 relative,
+  // 2 theta^2 (its leading error term); bound 1e-3.
+  CHECK(std::abs(th_ul - 0.02) <= 1e-3 * 0.02);
+  CHECK(std::abs(th_st - th_ul) <= 1e-12);
+}

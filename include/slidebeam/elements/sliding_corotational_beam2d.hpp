@@ -132,6 +132,9 @@ class SlidingCorotationalBeam2D {
   const Eigen::Vector2d& gravity() const noexcept { return gravity_; }
   /// Section rotation from the third nodal DOF (the rotation itself).
   static double rotation(const SlidingElementMotion&, double theta) { return theta; }
+  /// d(rotation)/d(dof3) and its second derivative: a tip moment M does the virtual work
+  /// M d(rotation), so its generalized force on the third DOF is M times the first.
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion&, double) { return {1.0, 0.0}; }
 
   /// Residual R = inertia (when dynamic) + dPi/dq - gravity force and K = dR/dq,
   /// C = dR/dqdot, M = dR/dqddot (C, M zero when !dynamic).

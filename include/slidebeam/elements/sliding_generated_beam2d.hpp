@@ -117,6 +117,11 @@ class SlidingGeneratedBeam2D {
   Mat6 mass_matrix(const SlidingElementMotion& m, const Vec6&) const { return mass_matrix(m); }
   /// Section rotation from the third nodal DOF, neglecting the axial strain.
   static double rotation(const SlidingElementMotion& m, double dof3) { return Kernels::rotation(m, dof3); }
+  /// d(rotation)/d(dof3) and d2(rotation)/d(dof3)2: the moment's generalized force is M times
+  /// the first (virtual work M d(rotation)), its tangent -M times the second.
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion& m, double dof3) {
+    return Kernels::rotation_derivatives(m, dof3);
+  }
 
  private:
   void tangent(const SlidingElementMotion& m, const Vec6& q, Mat6& K) const {

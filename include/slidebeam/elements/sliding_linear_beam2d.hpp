@@ -111,6 +111,8 @@ class SlidingLinearBeam2D {
     (void)m;
     return std::atan(slope);
   }
+  /// Linear theory: a tip moment is the generalized force on the slope itself (theta = u2').
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion&, double) { return {1.0, 0.0}; }
 
  private:
   BeamSection2D section_;

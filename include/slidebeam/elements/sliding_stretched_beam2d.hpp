@@ -36,6 +36,11 @@ struct SlidingStretchedKernels {
   static constexpr auto gravity_energy = &sliding_gen::stretched_gravity_energy;
   /// The third nodal DOF is du2/d(eta) = L du2/ds.
   static double rotation(const SlidingElementMotion& m, double slope) { return std::atan(slope / (m.lo * m.count)); }
+  /// theta = atan(dof3 / L): a moment's generalized force is M L / (L^2 + dof3^2), not M.
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion& m, double s) {
+    const double L = m.lo * m.count, d = L * L + s * s;
+    return {L / d, -2.0 * s * L / (d * d)};
+  }
 };
 
 using SlidingStretchedBeam2D = SlidingGeneratedBeam2D<SlidingStretchedKernels>;

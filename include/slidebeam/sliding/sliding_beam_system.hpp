@@ -201,9 +201,18 @@ class SlidingBeamSystem : public ResidualSystem {
         assembler_.scatter(e - 1, Je, *J);
       }
     }
+    const Eigen::Vector3d P = (R || needK) ? tip_load(t) : Eigen::Vector3d::Zero();
+    // The tip moment does the virtual work M d(theta), theta = E::rotation(dof3): its
+    // generalized force is M dtheta/ddof3 (1 for CC; not 1 where dof3 is a slope).
+    const Eigen::Vector2d dth = E::rotation_derivatives(SlidingElementMotion::at(st, n_, n_), full_u_[dofs_.index(n_, 2)]);
+    if (needK && P[2] != 0.0 && dth[1] != 0.0) {
+      const int eq = dofs_.equation(dofs_.index(n_, 2));
+      if (eq >= 0) J->coeffRef(eq, eq) -= c.K * P[2] * dth[1];
+    }
     if (R) {
-      const Eigen::Vector3d P = tip_load(t);
-      for (int d = 0; d < 3; ++d) full_R_[dofs_.index(n_, d)] -= P[d];
+      full_R_[dofs_.index(n_, 0)] -= P[0];
+      full_R_[dofs_.index(n_, 1)] -= P[1];
+      full_R_[dofs_.index(n_, 2)] -= P[2] * dth[0];
       R->resize(dofs_.num_free());
       for (int i = 0; i < dofs_.num_free(); ++i) (*R)[i] = full_R_[dofs_.global_of_equation(i)];
     }
@@ -287,7 +296,9 @@ class SlidingBeamSystem : public ResidualSystem {
     }
     o.drive_power = o.drive_force * st.V;
     const Eigen::Vector3d P = tip_load(t);
-    for (int d = 0; d < 3; ++d) o.load_power += P[d] * full_v_[dofs_.index(n_, d)];
+    const Eigen::Vector2d dth = E::rotation_derivatives(SlidingElementMotion::at(st, n_, n_), full_u_[dofs_.index(n_, 2)]);
+    o.load_power = P[0] * full_v_[dofs_.index(n_, 0)] + P[1] * full_v_[dofs_.index(n_, 1)] +
+                   P[2] * dth[0] * full_v_[dofs_.index(n_, 2)];  // M dtheta/dt
     return o;
   }
 

@@ -67,8 +67,13 @@ class SlidingPreload : public ResidualSystem {
   void evaluate(double lambda, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& c,
                 Vector* R, Matrix* J) override {
     s_.evaluate(t0_, u, v, a, false, c, R, J);
+    // The moment's generalized force M dtheta/ddof3 (sliding_beam_system.hpp), with its tangent.
+    Eigen::Vector2d dth(1.0, 0.0);
+    if (eq_[2] >= 0 && load_.moment != 0.0)
+      dth = E::rotation_derivatives(SlidingElementMotion::at(s_.motion().at(t0_), s_.elements(), s_.elements()), u[eq_[2]]);
+    if (J && c.K != 0.0 && eq_[2] >= 0 && dth[1] != 0.0) J->coeffRef(eq_[2], eq_[2]) -= c.K * lambda * load_.moment * dth[1];
     if (R) {
-      const double P[3] = {load_.f1, load_.f2, load_.moment};
+      const double P[3] = {load_.f1, load_.f2, load_.moment * dth[0]};
       for (int k = 0; k < 3; ++k)
         if (eq_[k] >= 0) (*R)[eq_[k]] -= lambda * P[k];
     }
