@@ -5,6 +5,8 @@
 //    with the error falling like dt^2 (average-acceleration Newmark is second order).
 #include <catch2/catch.hpp>
 
+#include <iomanip>
+
 #include "slidebeam/core/beam_system.hpp"
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
@@ -249,24 +251,34 @@ TEST_CASE("sliding system: a tip moment does the work M dtheta in every formulat
   // beam felt M/L: an O(1) difference.
   CHECK(d1 <= 1e-5 * max_theta);
 
-  // Statics at V = 0 (constant L = 0.6 m), end moment M: exact tip rotation ML/EI = 0.02.
-  const double L = 0.6, M = 0.02 * sec.EI() / L;
-  SlidingTipLoad pm;
-  pm.moment = M;
-  auto tip_rotation = [&](auto element) {
-    using E = decltype(element);
-    SlidingBeamSystem<E> s(element, AxialMotion::constant(L), SlidingBeamOptions{8});
-    NewtonSettings ns;
-    const Eigen::VectorXd u = static_preload_state(s, 0.0, pm, 4, ns);
-    const Eigen::VectorXd z = Eigen::VectorXd::Zero(s.size());
-    return s.outputs(0.0, u, z, z).tip_theta;
-  };
-  const double th_cc = tip_rotation(SlidingCorotationalBeam2D(sec)), th_ul = tip_rotation(SlidingULBeam2D(sec)),
-               th_st = tip_rotation(SlidingStretchedBeam2D(sec));
-  INFO("CC " << th_cc << " UL " << th_ul << " stretched " << th_st << " exact 0.02");
-  CHECK(std::abs(th_cc - 0.02) <= 1e-9);  // CGSM reproduces the arc (docs/verification.md)
-  // The moderate-rotation energy (3.1.64) is exact to O(theta^2): measured 8.0e-4 relative,
-  // 2 theta^2 (its leading error term); bound 1e-3.
-  CHECK(std::abs(th_ul - 0.02) <= 1e-3 * 0.02);
-  CHECK(std::abs(th_st - th_ul) <= 1e-12);
+  // Statics at V = 0 (constant L = 0.6 m), end moment M: the exact arc, tip rotation
+  // ML/EI and tip position (L sin a / a, L (1 - cos a) / a).
+  const double L = 0.6;
+  for (double a : {0.02, 0.2}) {
+    SlidingTipLoad pm;
+    pm.moment = a * sec.EI() / L;
+    auto tip = [&](auto element) {
+      using E = decltype(element);
+      SlidingBeamSystem<E> s(element, AxialMotion::constant(L), SlidingBeamOptions{8});
+      NewtonSettings ns;
+      const Eigen::VectorXd u = static_preload_state(s, 0.0, pm, 4, ns);
+      const Eigen::VectorXd z = Eigen::VectorXd::Zero(s.size());
+      const SlidingOutputs o = s.outputs(0.0, u, z, z);
+      return Eigen::Vector3d(L + o.tip_u1, o.tip_u2, o.tip_theta);
+    };
+    const Eigen::Vector3d exact(L * std::sin(a) / a, L * (1.0 - std::cos(a)) / a, a);
+    const Eigen::Vector3d cc = tip(SlidingCorotationalBeam2D(sec)), ul = tip(SlidingULBeam2D(sec)),
+                          stc = tip(SlidingStretchedBeam2D(sec));
+    const double pos_cc = (cc - exact).head<2>().norm() / L, pos_ul = (ul - exact).head<2>().norm() / L;
+    INFO(std::setprecision(10) << "a " << a << " CC " << cc.transpose() << " UL " << ul.transpose() << " exact "
+                               << exact.transpose() << " position errors/L CC " << pos_cc << " UL " << pos_ul);
+    CHECK(std::abs(cc[2] - a) <= 1e-9 * a);  // CGSM reproduces the arc (docs/verification.md)
+    CHECK(pos_cc <= 1e-6 * a);
+    // UL, moderate-rotation energy (3.1.64) with theta = asin(u2'): measured at 8 elements
+    // 1.2e-5 / 8.0e-5 (rotation, position) at a = 0.2; the energy is exact to O(a^2)
+    // (the atan conjugate gave 7e-3 at a = 0.2: the moment's work was wrong at O(a^2)).
+    CHECK(std::abs(ul[2] - a) <= 2.0 * a * a * a);
+    CHECK(pos_ul <= 2.0 * a * a * a);
+    CHECK((stc - ul).norm() <= 1e-12);
+  }
 }

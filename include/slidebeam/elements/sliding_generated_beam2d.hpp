@@ -11,6 +11,8 @@
 //   R = m qdd + c_eq qd + (k_m + dc2/dt) q + dPi/dq - (f2^T - df1/dt^T) - f_gravity,
 // with the exact Jacobians K = dR/dq, C = dR/dqd = c_eq, M = dR/dqdd = m.
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 
 #include "slidebeam/core/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
@@ -18,6 +20,20 @@
 #include "slidebeam/sliding/sliding_element.hpp"
 
 namespace slidebeam {
+
+/// Section rotation of an inextensible beam from its slope s = du2/ds: with 1 + u1' = cos
+/// theta and u2' = sin theta, theta = asin(s) (not atan(s): an end moment M through
+/// atan(u2') put the tip 5.6e-3 L off the exact arc at ML/EI = 0.2, through asin 8e-5 L,
+/// 16 UL elements). Returns (theta, dtheta/ds, d2theta/ds2); beyond |s| = 0.999 (87.4
+/// degrees, far outside the moderate-rotation theory) continued linearly so that Newton
+/// iterates never see a NaN.
+inline Eigen::Vector3d inextensible_rotation(double s) {
+  constexpr double s_max = 0.999;
+  const double a = std::min(std::abs(s), s_max), c2 = 1.0 - a * a, c = std::sqrt(c2);
+  const double sign = s < 0.0 ? -1.0 : 1.0;
+  if (std::abs(s) <= s_max) return {std::asin(s), 1.0 / c, s / (c2 * c)};
+  return {sign * (std::asin(s_max) + (std::abs(s) - s_max) / c), 1.0 / c, 0.0};
+}
 
 template <class Kernels>
 class SlidingGeneratedBeam2D {

@@ -35,11 +35,14 @@ struct SlidingStretchedKernels {
   static constexpr auto gravity_load = &sliding_gen::stretched_gravity_load;
   static constexpr auto gravity_energy = &sliding_gen::stretched_gravity_energy;
   /// The third nodal DOF is du2/d(eta) = L du2/ds.
-  static double rotation(const SlidingElementMotion& m, double slope) { return std::atan(slope / (m.lo * m.count)); }
-  /// theta = atan(dof3 / L): a moment's generalized force is M L / (L^2 + dof3^2), not M.
-  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion& m, double s) {
-    const double L = m.lo * m.count, d = L * L + s * s;
-    return {L / d, -2.0 * s * L / (d * d)};
+  /// theta = asin(dof3 / L): a moment's generalized force is M / (L cos theta), not M.
+  static double rotation(const SlidingElementMotion& m, double dof3) {
+    return inextensible_rotation(dof3 / (m.lo * m.count))[0];
+  }
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion& m, double dof3) {
+    const double L = m.lo * m.count;
+    const Eigen::Vector3d r = inextensible_rotation(dof3 / L);
+    return {r[1] / L, r[2] / (L * L)};
   }
 };
 

@@ -37,10 +37,10 @@ struct SlidingULKernels {
   static constexpr auto gravity_load = &sliding_gen::ul_gravity_load;
   static constexpr auto gravity_energy = &sliding_gen::ul_gravity_energy;
   /// The third nodal DOF is the slope du2/ds.
-  static double rotation(const SlidingElementMotion&, double slope) { return std::atan(slope); }
-  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion&, double s) {
-    const double d = 1.0 + s * s;
-    return {1.0 / d, -2.0 * s / (d * d)};
+  /// The third nodal DOF is the slope du2/ds: theta = asin(slope) (inextensible).
+  static double rotation(const SlidingElementMotion&, double slope) { return inextensible_rotation(slope)[0]; }
+  static Eigen::Vector2d rotation_derivatives(const SlidingElementMotion&, double slope) {
+    return inextensible_rotation(slope).tail<2>();
   }
 };
 
