@@ -21,7 +21,7 @@ TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io
   INFO(r.message);
   REQUIRE(r.completed);
   const auto& last = r.table.rows.back();
-  REQUIRE(last[0] == 12.0);
+  REQUIRE(last[0] == 3.0);
 
   // The same model, statically: strip the dynamic sections and solve by load control.
   CaseSpec stat = dyn;
@@ -31,15 +31,16 @@ TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io
   const RunOutcome s = run_case(stat);
   REQUIRE(s.completed);
   const auto& st = s.table.rows.back();
-  // Damping zeta = 0.1 at omega_1 = 11.9 rad/s: after 12 s the transient has decayed by
-  // exp(-14) ~ 1e-6 of its ~50 in amplitude.
+  // Dampers of 3 lb s/in at every translational DOF: about 8 % of critical at omega_1 = 103
+  // rad/s, so after 3 s the transient has decayed far below 1e-4 in (measured: the last
+  // 0.6 s change the tip by < 1e-6 in).
   for (int k = 1; k <= 3; ++k) {
     INFO("component " << k << " dynamic " << last[k] << " static " << st[k]);
     CHECK(std::abs(last[k] - st[k]) < 1e-4 * (1 + std::abs(st[k])));
   }
-  // The static answer itself is the elastica (REFERENCES.md, k = 10: v/L = 0.81060902) to the
-  // 8-element CGSM accuracy (5e-4 L from the convergence study).
-  CHECK(std::abs(st[2] / 100.0 - 0.81060902) < 5e-4);
+  // The static answer itself is the elastica (REFERENCES.md, k = 1: v/L = 0.30172077) to the
+  // 8-element CGSM accuracy and the axial stretch P/EA (5e-4 L covers both; measured 4e-5 L).
+  CHECK(std::abs(st[2] / 100.0 - 0.30172077) < 5e-4);
 }
 
 TEST_CASE("dynamic case: energy balance T + U = W_ext - W_damp", "[io][dynamics]") {
@@ -63,8 +64,8 @@ TEST_CASE("dynamic case: energy balance T + U = W_ext - W_damp", "[io][dynamics]
     scale = std::max(scale, std::abs(row[W]));
   }
   WARN("energy balance: worst |T + U - W_ext + W_damp| = " << worst << " of W_ext up to " << scale);
-  // Measured 5.5e-5 of the work done (the nonlinear energy error of the trapezoidal rule is
-  // second order in dt); generalized-alpha with rho_inf = 0.8 gives 2.7e-4 (numerical
-  // dissipation), and under the suddenly applied load it loses 8 % to the axial modes.
+  // Measured 4.5e-7 of the work done with the example's dampers (3 lb s/in per DOF; it was
+  // 5.5e-5 with the earlier, undamped-axially, mass-proportional case): the nonlinear energy
+  // error of the trapezoidal rule is second order in dt.
   CHECK(worst < 2e-4 * scale);
 }

@@ -12,20 +12,20 @@ from slidebeam import _core
 from slidebeam import sweep as sw
 
 BASE = sb.example_text("damped-cantilever")
-GRID = {"damping.alpha": [1.0, 2.38], "loads.0.force": [[0.0, 100.0], [0.0, 300.0]]}
+GRID = {"springs.0.damping": [1.0, 3.0], "loads.0.force": [[0.0, 1.0e4], [0.0, 3.0e4]]}
 OUTPUTS = {"vmax": "max_abs:tip_u2", "v_end": "final:tip_u2", "t_end": "final:t"}
 
 
 def _short(text):
-    assert "t_end = 12.0" in text
-    return text.replace("t_end = 12.0", "t_end = 0.5")
+    assert "t_end = 3.0" in text
+    return text.replace("t_end = 3.0", "t_end = 0.5")
 
 
 def direct(alpha, force):
     # The overrides by plain text editing, independent of sweep.apply_overrides.
-    assert "alpha = 2.38" in BASE and "force = [0.0, 833.33333333333333]" in BASE
-    text = _short(BASE).replace("alpha = 2.38", f"alpha = {alpha!r}")
-    text = text.replace("force = [0.0, 833.33333333333333]", f"force = [{force[0]!r}, {force[1]!r}]")
+    assert "damping = 3.0" in BASE and "force = [0.0, 156250.0]" in BASE
+    text = _short(BASE).replace("damping = 3.0", f"damping = {alpha!r}", 1)  # springs[0] only
+    text = text.replace("force = [0.0, 156250.0]", f"force = [{force[0]!r}, {force[1]!r}]")
     cols, rows, ok, msg = _core.run_case_text(text, "direct")  # what sb.run_case does with a file
     assert ok, msg
     t = sb.Table(cols, rows, ok, msg)
@@ -34,13 +34,13 @@ def direct(alpha, force):
 
 @pytest.fixture(scope="module")
 def expected():
-    return [direct(a, f) for a in GRID["damping.alpha"] for f in GRID["loads.0.force"]]
+    return [direct(a, f) for a in GRID["springs.0.damping"] for f in GRID["loads.0.force"]]
 
 
 def check(res, expected):
     assert len(res) == 4
-    assert [(r["damping.alpha"], r["loads.0.force"]) for r in res] == [
-        (a, f) for a in GRID["damping.alpha"] for f in GRID["loads.0.force"]]
+    assert [(r["springs.0.damping"], r["loads.0.force"]) for r in res] == [
+        (a, f) for a in GRID["springs.0.damping"] for f in GRID["loads.0.force"]]
     for row, exp in zip(res, expected):
         assert row["completed"]
         for k, v in exp.items():
@@ -57,7 +57,7 @@ def test_process_pool_sweep_matches_sequential_runs(expected):
 
 
 def test_explicit_executors_and_list_of_dicts(expected):
-    sets = [{"damping.alpha": a, "loads.0.force": f} for a in GRID["damping.alpha"] for f in GRID["loads.0.force"]]
+    sets = [{"springs.0.damping": a, "loads.0.force": f} for a in GRID["springs.0.damping"] for f in GRID["loads.0.force"]]
     with ProcessPoolExecutor(max_workers=2) as ex:
         check(sw.sweep(_short(BASE), sets, executor=ex, outputs=OUTPUTS), expected)
     with ThreadPoolExecutor(max_workers=2) as ex:  # the native run releases the GIL
