@@ -117,3 +117,17 @@ TEST_CASE("result CSV numbers round-trip exactly", "[io]") {
   for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 6.283185307179586, 1e22, 0.0})
     CHECK(std::strtod(format_number(v).c_str(), nullptr) == v);
 }
+
+TEST_CASE("case file: the UL beam refuses damping and mass options it cannot honour", "[io][validation][ul]") {
+  // ul_beam2d.hpp has one inertia (the consistent mass of the last configuration) and no
+  // Rayleigh damping: such requests were silently ignored before (damping work 0).
+  const std::string base = replace(replace(replace(kGood, "formulation = \"cgsm\"", "formulation = \"ul\""), "increments = 4",
+                                           "type = \"dynamic\"\ndt = 0.01\nt_end = 0.02"),
+                                   "E = 1.0", "E = 1.0\nrho = 1.0");
+  CHECK(error_of(base + "\n[damping]\nalpha = 0.5\n").find("damping.alpha: Rayleigh damping is not available for the updated Lagrangian beam") == 0);
+  CHECK(error_of(base + "\n[damping]\nbeta = 0.5\n").find("damping.beta:") == 0);
+  CHECK(error_of(base + "\n[mass]\nmodel = \"lumped\"\n").find("mass.model: \"lumped\" is not available for the updated Lagrangian beam") == 0);
+  CHECK(error_of(base + "\n[mass]\nrotary_inertia = true\n").find("mass.rotary_inertia:") == 0);
+  CHECK(error_of(base + "\n[mass]\nmodel = \"conventional\"\n").empty());  // what UL does: accepted
+  CHECK(error_of(base).empty());
+}

@@ -302,6 +302,20 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       require_non_negative("damping.alpha", c.dyn.rayleigh_alpha);
       require_non_negative("damping.beta", c.dyn.rayleigh_beta);
     }
+    // The planar UL beam has one inertia model and no Rayleigh damping (ul_beam2d.hpp):
+    // refuse what it would silently ignore.
+    if (c.beam_formulation == BeamFormulation::UpdatedLagrangian) {
+      const char* ul = " is not available for the updated Lagrangian beam (mesh.formulation = \"ul\")";
+      if (c.dyn.rayleigh_alpha > 0.0 || c.dyn.rayleigh_beta > 0.0)
+        throw InputError(c.dyn.rayleigh_alpha > 0.0 ? "damping.alpha" : "damping.beta",
+                         std::string("Rayleigh damping") + ul + "; use [[springs]] with damping on the DOFs");
+      if (const toml::table* mt = top.subtable("mass", false)) {
+        if (mt->contains("model") && c.dyn.mass_model != BeamMassModel::Conventional)
+          throw InputError("mass.model", std::string("\"") + (c.dyn.mass_model == BeamMassModel::Lumped ? "lumped" : "corotational") +
+                                             "\"" + ul + ": it has its consistent mass in the last configuration (\"conventional\")");
+        if (c.dyn.rotary_inertia) throw InputError("mass.rotary_inertia", std::string("rotary inertia") + ul);
+      }
+    }
     if (const toml::table* gt = top.subtable("gravity", false)) {
       const TableReader g(*gt, "gravity", {"acceleration", "history", "t1", "t2", "times", "values"});
       c.dyn.gravity = g.point2("acceleration");
