@@ -5,12 +5,14 @@
 //   bench_end_to_end --n 1000 [--steps 1000] [--dt 0.005] [--reps 5] [--k 3]
 //                    [--mass lumped|conventional|corotational] [--measure cesm|cgsm]
 //                    [--abs-energy 1e-12] [--rel-energy 0] [--cutbacks 0] [--tip tip.csv]
+//                    [--predictor last|acceleration|velocity] [--line-search 0|1] [--rho-inf r] [--res-tol 1e-6]
 // --tip writes the tip history (t, u1, u2, theta, iterations) of the last repetition.
 // Peak memory (ru_maxrss) is per process: run one n per process to read it (run_end_to_end.py does).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "bench_common.hpp"
 
@@ -33,6 +35,12 @@ int main(int argc, char** argv) {
   const double rel_energy = arg_double(argc, argv, "--rel-energy", 0.0);
   const std::string tip_file = arg_string(argc, argv, "--tip", "");
   const int cutbacks = static_cast<int>(arg_long(argc, argv, "--cutbacks", 0));
+  const std::string predictor = arg_string(argc, argv, "--predictor", "last");
+  const bool line_search = arg_long(argc, argv, "--line-search", 0) != 0;
+  const double rho_inf = arg_double(argc, argv, "--rho-inf", -1.0);
+  // Residual-norm guard ||R|| <= res_tol x scale (NewtonSettings::residual_tolerance); 0 switches it
+  // off, leaving the energy test alone (OpenSees EnergyIncr has no such guard).
+  const double res_tol = arg_double(argc, argv, "--res-tol", 1e-6);  // given: generalized-alpha instead of Newmark
 
   std::vector<double> walls, cpus, per_iter;
   long iterations = 0;
@@ -51,6 +59,15 @@ int main(int argc, char** argv) {
     // The relative test is switched off unless asked for (0 would mean "E_k <= 0").
     s.newton.energy_tolerance = rel_energy > 0.0 ? rel_energy : 1e-300;
     s.newton.absolute_energy_tolerance = abs_energy;
+    s.predictor = predictor == "acceleration" ? StepPredictor::ConstantAcceleration
+                  : predictor == "velocity"   ? StepPredictor::ConstantVelocity
+                                              : StepPredictor::LastState;
+    s.newton.line_search = line_search;
+    s.newton.residual_tolerance = res_tol > 0.0 ? res_tol : std::numeric_limits<double>::infinity();
+    if (rho_inf >= 0.0) {
+      s.scheme = TimeScheme::GeneralizedAlpha;
+      s.rho_inf = rho_inf;
+    }
     s.max_cutbacks = cutbacks;  // 0: a failed step ends the run (fixed dt, as OpenSees)
     const bool want_tip = !tip_file.empty() && r == reps - 1;
     s.record_every = want_tip ? 1 : static_cast<int>(steps);  // DynamicResult keeps every recorded state

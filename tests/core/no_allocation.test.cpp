@@ -286,11 +286,11 @@ TEST_CASE("no allocation: Newton iterations after the first, static solve and Ne
   CHECK(lumped.allocations == 0);
 }
 
-// Unsymmetric tangents (SparseLU: the co-rotational and conventional mass models).
-// [!mayfail] until the LU path stops allocating: Eigen's SparseLU::factorize copies the
-// column-permuted matrix and sizes its supernodal workspace on every call (about 16
-// allocations per iteration at n = 40) and has no preordered, in-place entry point.
-TEST_CASE("no allocation: Newton iterations after the first, Newmark steps (LU)", "[core][allocation][!mayfail]") {
+// Unsymmetric tangents (the co-rotational and conventional mass models): the chain's
+// natural numbering is banded, so LinearSolver takes its band LU (fixed storage, no
+// symbolic phase). Eigen's SparseLU, still used for non-banded patterns, allocates about
+// 16 times per factorization (it copies the permuted matrix and sizes its workspace).
+TEST_CASE("no allocation: Newton iterations after the first, Newmark steps (LU)", "[core][allocation]") {
   if (!SLIDEBEAM_ALLOC_COUNTING) {
     WARN("allocation counting is compiled out (sanitizer or non-glibc build)");
     return;
@@ -298,6 +298,6 @@ TEST_CASE("no allocation: Newton iterations after the first, Newmark steps (LU)"
   const Counted corot = count_newmark(40, BeamMassModel::Corotational, 20);
   REQUIRE(corot.completed);
   REQUIRE(corot.iterations > 20);
-  WARN("Newmark, co-rotational mass (LU): " << corot.allocations << " allocations in " << corot.iterations << " iterations");
+  INFO("Newmark, co-rotational mass (band LU): " << corot.allocations << " allocations in " << corot.iterations << " iterations");
   CHECK(corot.allocations == 0);
 }

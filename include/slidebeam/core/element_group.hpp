@@ -6,6 +6,8 @@
 // keeps the hot loop free of virtual calls and allocation.
 #include <Eigen/Core>
 #include <array>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "slidebeam/core/residual_system.hpp"
@@ -13,6 +15,19 @@
 #include "slidebeam/elements/element.hpp"
 
 namespace slidebeam {
+
+namespace detail {
+/// Elements may offer `bool evaluate_combined(in, cK, cC, cM, R, Je*)`: the residual and
+/// cK K + cC C + cM M in one call (returns false when it cannot: then evaluate is used).
+template <class E, class = void>
+struct has_evaluate_combined : std::false_type {};
+template <class E>
+struct has_evaluate_combined<
+    E, std::void_t<decltype(std::declval<const E&>().evaluate_combined(
+           std::declval<const ElementInput<double, E::num_dofs>&>(), 0.0, 0.0, 0.0,
+           std::declval<Eigen::Matrix<double, E::num_dofs, 1>&>(),
+           static_cast<Eigen::Matrix<double, E::num_dofs, E::num_dofs>*>(nullptr)))>> : std::true_type {};
+}  // namespace detail
 
 template <class E>
 class ElementGroup {
@@ -58,6 +73,14 @@ class ElementGroup {
         in.u[i] = u[g[i]];
         in.v[i] = v[g[i]];
         in.a[i] = a[g[i]];
+      }
+      if constexpr (detail::has_evaluate_combined<E>::value) {
+        if (elements_[e].evaluate_combined(in, c.K, c.C, c.M, out.residual, J ? &Je : nullptr)) {
+          if (full_R)
+            for (int i = 0; i < N; ++i) (*full_R)[g[i]] += out.residual[i];
+          if (J) assembler.scatter(first_ + static_cast<int>(e), Je, *J);
+          continue;
+        }
       }
       elements_[e].evaluate(in, out);
       if (full_R)

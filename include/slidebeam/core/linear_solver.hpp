@@ -13,6 +13,16 @@
 // three work vectors of n entries on the stack up to EIGEN_STACK_ALLOCATION_LIMIT
 // (128 KiB: n <= 16384 equations), on the heap beyond.
 //
+// Banded path (both kinds), chosen automatically when the equation numbering is banded
+// (a chain of 2-node beams with 3 DOFs per node in natural order: half-bandwidth 5) and
+// the band storage is at most kBandStorageFactor x the matrix's own: detail::BandLDLT
+// (symmetric, no pivoting, as SimplicialLDLT) and detail::BandLU (partial pivoting within
+// the band, LAPACK dgbtf2/dgbtrs). No symbolic phase, no ordering, no allocation after the
+// first call, O(n b^2) work. Hand-written rather than SUNDIALS' SUNDlsMat_bandGBTRF: the core
+// headers must not depend on libsundials (optional, IDA only), and the fixed-bandwidth
+// kernels below are as fast (docs/performance.md). The factors differ from the sparse path
+// (natural instead of AMD order) only by round-off; set_band(false) selects the sparse path.
+//
 // Singularity: each pivot d_i is tested against the diagonal entry a_ii of P A P^T it
 // was reduced from, |d_i| > 1e-13 |a_ii| (a zero pivot, from cancellation to round-off
 // of its own column, or NaN/Inf). A ratio against max |D| is meaningless for long stiff
@@ -20,12 +30,22 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/Dense>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <memory>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "slidebeam/core/error.hpp"
+
+// GCC vectorizes the band update into 16-byte reloads of values stored as 8-byte scalars
+// one column earlier: every such reload misses store forwarding (measured 47 vs 37 ns per
+// element and factorization at n = 1000). Scalar code for that one kernel.
+#if defined(__GNUC__) && !defined(__clang__)
+#define SLIDEBEAM_NO_VECTORIZE __attribute__((optimize("no-tree-vectorize")))
+#else
+#define SLIDEBEAM_NO_VECTORIZE
+#endif
 
 namespace slidebeam {
 
@@ -44,6 +64,282 @@ class PreorderedLDLT
   /// D by reference (SimplicialLDLT::vectorD() returns a copy: an allocation).
   const Eigen::VectorXd& diagonal() const noexcept { return this->m_diag; }
 };
+
+/// Lower and upper bandwidth of a sparse pattern (max i - j, max j - i over the stored entries).
+inline void bandwidths(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& A, int& lower, int& upper) {
+  lower = upper = 0;
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j)
+    for (Eigen::SparseMatrix<double, Eigen::ColMajor, int>::InnerIterator it(A, j); it; ++it) {
+      lower = std::max(lower, static_cast<int>(it.row() - j));
+      upper = std::max(upper, static_cast<int>(j - it.row()));
+    }
+}
+
+/// Symmetric band LDL^T (no pivoting) of half-bandwidth b. Column-major lower band:
+/// column j holds d_j (a_jj before the factorization) and L(j+1 .. j+b, j), w = b + 1
+/// doubles, with b zero padding columns at the end so that every column updates exactly
+/// b columns (no tail branches). Right-looking: column j is scaled by 1/d_j and its rank-1
+/// update of the next b x b triangle is b(b+1)/2 independent multiply-adds, so the only
+/// dependency chain from column to column is one update and one division (the up-looking
+/// row algorithm of SimplicialLDLT chains every entry of a row; it is ~2x slower here).
+/// B > 0 fixes the bandwidth at compile time.
+class BandLDLT {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  void analyse(const Matrix& A, int b) {
+    n_ = static_cast<int>(A.rows());
+    b_ = b;
+    w_ = b + 1;
+    band_.assign(static_cast<std::size_t>(n_ + b_ + 1) * w_, 0.0);  // b + 1 zero padding columns
+    aii_.assign(static_cast<std::size_t>(n_), 0.0);
+    work_.assign(static_cast<std::size_t>(n_ + b_), 0.0);
+    src_.clear();
+    dst_.clear();
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+      const int begin = A.outerIndexPtr()[j];
+      const int end = A.isCompressed() ? A.outerIndexPtr()[j + 1] : begin + A.innerNonZeroPtr()[j];
+      for (int p = begin; p < end; ++p) {
+        const int i = A.innerIndexPtr()[p];
+        if (i < j) continue;  // lower triangle, as SimplicialLDLT<Lower>
+        src_.push_back(p);
+        dst_.push_back(static_cast<int>(j) * w_ + (i - static_cast<int>(j)));
+      }
+    }
+    // Envelope: row i can fill in from its first stored column on; fill_ = envelope
+    // positions that are not in the pattern (none for a chain of 2-node elements).
+    std::vector<int> first(static_cast<std::size_t>(n_), 0);
+    for (int i = 0; i < n_; ++i) first[static_cast<std::size_t>(i)] = i;
+    std::vector<char> stored(band_.size(), 0);
+    for (int d : dst_) {
+      stored[static_cast<std::size_t>(d)] = 1;
+      const int j = d / w_, i = j + d % w_;
+      first[static_cast<std::size_t>(i)] = std::min(first[static_cast<std::size_t>(i)], j);
+    }
+    fill_.clear();
+    for (int i = 0; i < n_; ++i)
+      for (int j = first[static_cast<std::size_t>(i)]; j < i; ++j)
+        if (!stored[static_cast<std::size_t>(j * w_ + i - j)]) fill_.push_back(j * w_ + i - j);
+    dirty_ = true;
+  }
+  bool factorize(const Matrix& A) {
+    // Only the fill positions inside the envelope are reset: outside it (left of a row's
+    // first entry) a successful factorization leaves exact zeros (0 * finite L). After a
+    // failure (possibly non-finite values anywhere) the whole band is cleared.
+    if (dirty_)
+      std::fill(band_.begin(), band_.end(), 0.0);
+    else
+      for (int p : fill_) band_[static_cast<std::size_t>(p)] = 0.0;
+    const double* a = A.valuePtr();
+    for (std::size_t k = 0; k < src_.size(); ++k) band_[static_cast<std::size_t>(dst_[k])] = a[src_[k]];
+    bool ok;
+    switch (b_) {
+      case 5: ok = run<5>(); break;
+      case 3: ok = run<3>(); break;
+      case 2: ok = run<2>(); break;
+      default: ok = run<0>(); break;
+    }
+    dirty_ = !ok;
+    return ok;
+  }
+  /// x = A^-1 b (x resized to n).
+  template <class Rhs>
+  void solve(const Rhs& rhs, Eigen::VectorXd& x) const {
+    for (int i = 0; i < n_; ++i) work_[static_cast<std::size_t>(i)] = rhs[i];
+    switch (b_) {
+      case 5: solve_run<5>(); break;
+      case 3: solve_run<3>(); break;
+      case 2: solve_run<2>(); break;
+      default: solve_run<0>(); break;
+    }
+    x.resize(n_);
+    for (int i = 0; i < n_; ++i) x[i] = work_[static_cast<std::size_t>(i)];
+  }
+  int size() const noexcept { return n_; }
+
+ private:
+  template <int B>
+  SLIDEBEAM_NO_VECTORIZE bool run() {
+    const int n = n_;
+    double* band = band_.data();
+    for (int i = 0; i < n; ++i) aii_[static_cast<std::size_t>(i)] = band[i * (b_ + 1)];
+    if constexpr (B > 0) {
+      constexpr int w = B + 1;
+      for (int j = 0; j < n; ++j) {
+        double* cj = band + j * w;
+        const double d = cj[0];
+        if (!(std::isfinite(d) && std::abs(d) > 1e-13 * std::abs(aii_[static_cast<std::size_t>(j)]) && d != 0.0)) return false;
+        const double inv = 1.0 / d;
+        double t[B + 1];
+        for (int p = 1; p <= B; ++p) {
+          t[p] = cj[p];
+          cj[p] = t[p] * inv;  // L(j + p, j)
+        }
+        for (int q = 1; q <= B; ++q) {  // a(j+p, j+q) -= t_p L(j+q, j), p >= q
+          double* ck = cj + q * w;
+          const double l = cj[q];
+          for (int p = q; p <= B; ++p) ck[p - q] -= t[p] * l;
+        }
+      }
+      return true;
+    } else {
+      const int b = b_, w = b + 1;
+      for (int j = 0; j < n; ++j) {
+        double* cj = band + j * w;
+        const double d = cj[0];
+        if (!(std::isfinite(d) && std::abs(d) > 1e-13 * std::abs(aii_[static_cast<std::size_t>(j)]) && d != 0.0)) return false;
+        const double inv = 1.0 / d;
+        for (int q = 1; q <= b; ++q) {  // a(j+p, j+q) -= a(j+p, j) L(j+q, j), p >= q
+          double* ck = cj + q * w;
+          const double l = cj[q] * inv;
+          for (int p = q; p <= b; ++p) ck[p - q] -= cj[p] * l;
+        }
+        for (int p = 1; p <= b; ++p) cj[p] *= inv;
+      }
+      return true;
+    }
+  }
+  template <int B>
+  void solve_run() const {
+    const int n = n_;
+    const double* band = band_.data();
+    double* x = work_.data();
+    if constexpr (B > 0) {
+      constexpr int w = B + 1;
+      for (int i = n; i < n + B; ++i) x[i] = 0.0;
+      double y[B];  // window x[j .. j+B-1] of the forward sweep
+      for (int p = 0; p < B; ++p) y[p] = x[p];
+      for (int j = 0; j < n; ++j) {  // L y = b, then y / d
+        const double* cj = band + j * w;
+        const double xj = y[0];
+        x[j] = xj / cj[0];
+        for (int p = 1; p < B; ++p) y[p - 1] = y[p] - cj[p] * xj;
+        y[B - 1] = x[j + B] - cj[B] * xj;
+      }
+      double z[B];  // window x[j+1 .. j+B] of the backward sweep
+      for (int p = 0; p < B; ++p) z[p] = 0.0;
+      for (int j = n - 1; j >= 0; --j) {  // L^T x = z
+        const double* cj = band + j * w;
+        double s = x[j];
+        for (int p = 1; p <= B; ++p) s -= cj[p] * z[p - 1];
+        x[j] = s;
+        for (int p = B - 1; p > 0; --p) z[p] = z[p - 1];
+        z[0] = s;
+      }
+    } else {
+      const int b = b_, w = b + 1;
+      for (int i = n; i < n + b; ++i) x[i] = 0.0;
+      for (int j = 0; j < n; ++j) {  // L y = b (column sweep; the padding absorbs the tail)
+        const double* cj = band + j * w;
+        const double xj = x[j];
+        for (int p = 1; p <= b; ++p) x[j + p] -= cj[p] * xj;
+      }
+      for (int j = 0; j < n; ++j) x[j] /= band[j * w];  // D z = y
+      for (int j = n - 1; j >= 0; --j) {  // L^T x = z
+        const double* cj = band + j * w;
+        double s = x[j];
+        for (int p = 1; p <= b; ++p) s -= cj[p] * x[j + p];  // x[n..] = 0
+        x[j] = s;
+      }
+    }
+  }
+  int n_ = 0, b_ = 0, w_ = 1;
+  std::vector<double> band_, aii_;
+  mutable std::vector<double> work_;
+  std::vector<int> src_, dst_, fill_;
+  bool dirty_ = true;
+};
+
+/// General band LU with partial pivoting (LAPACK dgbtf2 / dgbtrs, unblocked): lower and
+/// upper bandwidths kl, ku; column-major band storage of leading dimension 2 kl + ku + 1,
+/// entry (i, j) at row kv + i - j of column j (kv = kl + ku: room for the fill of the
+/// row interchanges). Pivot test as the dense path: |u_jj| > 1e-13 max_i |a_ij|.
+class BandLU {
+ public:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  void analyse(const Matrix& A, int kl, int ku) {
+    n_ = static_cast<int>(A.rows());
+    kl_ = kl;
+    ku_ = ku;
+    kv_ = kl + ku;
+    ld_ = 2 * kl + ku + 1;
+    ab_.assign(static_cast<std::size_t>(n_) * ld_, 0.0);
+    colmax_.assign(static_cast<std::size_t>(n_), 0.0);
+    ipiv_.assign(static_cast<std::size_t>(n_), 0);
+    src_.clear();
+    dst_.clear();
+    col_.clear();
+    for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+      const int begin = A.outerIndexPtr()[j];
+      const int end = A.isCompressed() ? A.outerIndexPtr()[j + 1] : begin + A.innerNonZeroPtr()[j];
+      for (int p = begin; p < end; ++p) {
+        const int i = A.innerIndexPtr()[p];
+        src_.push_back(p);
+        dst_.push_back(static_cast<int>(j) * ld_ + kv_ + i - static_cast<int>(j));
+        col_.push_back(static_cast<int>(j));
+      }
+    }
+  }
+  bool factorize(const Matrix& A) {
+    std::fill(ab_.begin(), ab_.end(), 0.0);
+    std::fill(colmax_.begin(), colmax_.end(), 0.0);
+    const double* a = A.valuePtr();
+    for (std::size_t k = 0; k < src_.size(); ++k) {
+      const double v = a[src_[k]];
+      ab_[static_cast<std::size_t>(dst_[k])] = v;
+      double& cm = colmax_[static_cast<std::size_t>(col_[k])];
+      cm = std::max(cm, std::abs(v));
+    }
+    const int n = n_, kl = kl_, kv = kv_, ld = ld_;
+    double* ab = ab_.data();
+    auto at = [&](int i, int j) -> double& { return ab[j * ld + kv + i - j]; };
+    int ju = 0;  // last column touched by the interchanges so far
+    for (int j = 0; j < n; ++j) {
+      const int km = std::min(kl, n - 1 - j);
+      int jp = 0;
+      double best = std::abs(at(j, j));
+      for (int p = 1; p <= km; ++p)
+        if (std::abs(at(j + p, j)) > best) {
+          best = std::abs(at(j + p, j));
+          jp = p;
+        }
+      ipiv_[static_cast<std::size_t>(j)] = j + jp;
+      if (!(best > 1e-13 * colmax_[static_cast<std::size_t>(j)]) || !std::isfinite(best)) return false;
+      ju = std::max(ju, std::min(j + ku_ + jp, n - 1));
+      if (jp != 0)
+        for (int c = j; c <= ju; ++c) std::swap(at(j, c), at(j + jp, c));
+      const double inv = 1.0 / at(j, j);
+      for (int p = 1; p <= km; ++p) at(j + p, j) *= inv;
+      for (int c = j + 1; c <= ju; ++c) {
+        const double t = at(j, c);
+        if (t != 0.0)
+          for (int p = 1; p <= km; ++p) at(j + p, c) -= at(j + p, j) * t;
+      }
+    }
+    return true;
+  }
+  void solve_in_place(double* x) const {
+    const int n = n_, kl = kl_, kv = kv_, ld = ld_;
+    const double* ab = ab_.data();
+    auto at = [&](int i, int j) { return ab[j * ld + kv + i - j]; };
+    for (int j = 0; j < n - 1; ++j) {  // L y = P x
+      const int l = ipiv_[static_cast<std::size_t>(j)];
+      if (l != j) std::swap(x[l], x[j]);
+      const int km = std::min(kl, n - 1 - j);
+      for (int p = 1; p <= km; ++p) x[j + p] -= at(j + p, j) * x[j];
+    }
+    for (int j = n - 1; j >= 0; --j) {  // U x = y, U of bandwidth kl + ku
+      x[j] /= at(j, j);
+      const double xj = x[j];
+      for (int i = std::max(0, j - kv); i < j; ++i) x[i] -= at(i, j) * xj;
+    }
+  }
+  int size() const noexcept { return n_; }
+
+ private:
+  int n_ = 0, kl_ = 0, ku_ = 0, kv_ = 0, ld_ = 1;
+  std::vector<double> ab_, colmax_;
+  std::vector<int> ipiv_, src_, dst_, col_;
+};
 }  // namespace detail
 
 class LinearSolver {
@@ -58,8 +354,13 @@ class LinearSolver {
   /// (the pattern never changes; a changed size or nonzero count redoes it). Returns
   /// false when the matrix is singular.
   bool factorize(const Matrix& A) {
-    if (kind_ == LinearSolverKind::SymmetricLDLT) {
-      if (!analysed_ || A.rows() != n_ || A.nonZeros() != nnz_) analyse_symmetric(A);
+    if (!analysed_ || A.rows() != n_ || A.nonZeros() != nnz_) choose_path(A);
+    if (path_ == Path::BandLDLT) {
+      ok_ = band_ldlt_.factorize(A);
+    } else if (path_ == Path::BandLU) {
+      ok_ = band_lu_.factorize(A);
+    } else if (kind_ == LinearSolverKind::SymmetricLDLT) {
+      if (!symmetric_analysed_) analyse_symmetric(A);
       const double* a = A.valuePtr();
       double* ap = ap_.valuePtr();
       for (std::size_t k = 0; k < map_.size(); ++k) ap[k] = a[map_[k]];
@@ -95,7 +396,10 @@ class LinearSolver {
       }
       n_ = n;
     } else {
-      if (!analysed_) lu_.analyzePattern(A);
+      if (!lu_analysed_) {
+        lu_.analyzePattern(A);
+        lu_analysed_ = true;
+      }
       lu_.factorize(A);
       ok_ = lu_.info() == Eigen::Success;
     }
@@ -107,7 +411,14 @@ class LinearSolver {
 
   template <class Rhs, class Sol>
   void solve(const Rhs& b, Sol& x) const {
-    if (kind_ == LinearSolverKind::SymmetricLDLT) {
+    if (path_ == Path::BandLDLT || path_ == Path::BandLU) {
+      if (path_ == Path::BandLDLT) {
+        band_ldlt_.solve(b, x);
+      } else {
+        x = b;
+        band_lu_.solve_in_place(x.data());
+      }
+    } else if (kind_ == LinearSolverKind::SymmetricLDLT) {
       // x = P^T L^-T D^-1 L^-1 P b, through member work vectors (no temporaries).
       bp_ = b;
       for (Eigen::Index i = 0; i < n_; ++i) xp_[perm_[i]] = bp_[i];  // xp = P b
@@ -123,10 +434,55 @@ class LinearSolver {
     }
   }
 
+  /// Allow (default) or forbid the banded factorizations (false: Eigen's sparse LDL^T / LU
+  /// as before, e.g. for bitwise comparison). Takes effect at the next factorize.
+  void set_band(bool allow) {
+    allow_band_ = allow;
+    analysed_ = false;
+  }
+  /// Which factorization the last factorize used: "band-ldlt", "band-lu", "sparse-ldlt",
+  /// "dense-lu", "sparse-lu" (empty before the first call).
+  const char* method() const noexcept {
+    switch (path_) {
+      case Path::BandLDLT: return "band-ldlt";
+      case Path::BandLU: return "band-lu";
+      case Path::Sparse: return kind_ == LinearSolverKind::SymmetricLDLT ? "sparse-ldlt" : (n_ <= kDenseLimit ? "dense-lu" : "sparse-lu");
+      default: return "";
+    }
+  }
+
  private:
-  void analyse_symmetric(const Matrix& A) {
+  enum class Path { None, BandLDLT, BandLU, Sparse };
+  /// Band storage at most this multiple of the matrix's nonzeros (and a bandwidth that
+  /// keeps the O(n b^2) work small): otherwise the fill-reducing sparse path.
+  static constexpr double kBandStorageFactor = 4.0;
+  static constexpr int kMaxBand = 64;
+
+  void choose_path(const Matrix& A) {
     n_ = A.rows();
     nnz_ = A.nonZeros();
+    symmetric_analysed_ = lu_analysed_ = false;
+    path_ = Path::Sparse;
+    if (allow_band_ && n_ > 0) {
+      int kl = 0, ku = 0;
+      detail::bandwidths(A, kl, ku);
+      const double nnz = static_cast<double>(std::max<Eigen::Index>(nnz_, 1));
+      if (kind_ == LinearSolverKind::SymmetricLDLT) {
+        const int b = std::max(kl, ku);  // symmetric pattern: kl == ku
+        if (b <= kMaxBand && double(n_) * (b + 1) <= kBandStorageFactor * nnz) {
+          band_ldlt_.analyse(A, b);
+          path_ = Path::BandLDLT;
+        }
+      } else if (n_ > kDenseLimit && kl <= kMaxBand && ku <= kMaxBand &&
+                 double(n_) * (2 * kl + ku + 1) <= kBandStorageFactor * nnz) {
+        band_lu_.analyse(A, kl, ku);
+        path_ = Path::BandLU;
+      }
+    }
+  }
+
+  void analyse_symmetric(const Matrix& A) {
+    symmetric_analysed_ = true;
     // The ordering exactly as SimplicialLDLT<Lower, AMD> computes it (inverse permutation
     // from AMD on the full symmetric pattern).
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Pinv, P;
@@ -173,6 +529,11 @@ class LinearSolver {
 
   LinearSolverKind kind_;
   bool analysed_ = false;
+  bool allow_band_ = true;
+  bool symmetric_analysed_ = false, lu_analysed_ = false;
+  Path path_ = Path::None;
+  detail::BandLDLT band_ldlt_;
+  detail::BandLU band_lu_;
   bool ok_ = false;
   // Symmetric path.
   Eigen::Index n_ = 0, nnz_ = -1;

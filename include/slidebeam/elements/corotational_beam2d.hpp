@@ -22,6 +22,7 @@
 // 1/cos and tan terms (k_t5 of (2.1.105)) cancel out of the exact derivative.
 #include <Eigen/Core>
 #include <cmath>
+#include <type_traits>
 
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d_inertia.hpp"
@@ -89,7 +90,8 @@ class CorotationalBeam2D {
     const S phi = atan2(dy, dx);
     auto wrap = [](const S& x) -> S {
       if constexpr (std::is_arithmetic<S>::value) {
-        return std::remainder(x, two_pi);
+        // |x| <= pi: remainder(x, 2 pi) is x itself (quotient 0, ties to even), skip libm.
+        return std::abs(x) <= 0.5 * two_pi ? x : std::remainder(x, two_pi);
       } else {
         S r = x;
         r.value() = std::remainder(x.value(), two_pi);
@@ -153,9 +155,48 @@ class CorotationalBeam2D {
     D(2, 1) += 2.0 * EI / lo;
   }
 
+  /// g = dU/d(u_bar, theta1, theta2) and the symmetric D of local_energy, without U
+  /// (the same expressions, double only).
+  void local_gradient(const CorotationalLocalState<double>& st, double& g0, double& g1, double& g2, double& D00,
+                      double& D01, double& D02, double& D11, double& D12, double& D22) const {
+    const double EA = section_.EA(), EI = section_.EI(), lo = lo_;
+    const double m1 = EI / lo * (4.0 * st.theta1 + 2.0 * st.theta2);  // (2.1.75)
+    const double m2 = EI / lo * (2.0 * st.theta1 + 4.0 * st.theta2);
+    if (measure_ == StrainMeasure::Engineering) {
+      g0 = EA * st.u_bar / lo;  // (2.1.49)
+      g1 = m1;
+      g2 = m2;
+      D00 = EA / lo;
+      D01 = D02 = D11 = D22 = D12 = 0.0;
+    } else {
+      const double e = st.u_bar / lo;  // (2.1.111)-(2.1.114)
+      const double h1 = (4.0 * st.theta1 - st.theta2) / 30.0;
+      const double h2 = (4.0 * st.theta2 - st.theta1) / 30.0;
+      const double eps = e + 0.5 * e * e + (st.theta1 * h1 + st.theta2 * h2) * 0.5;
+      const double P = EA * eps;
+      const double de = 1.0 + e;
+      g0 = P * de;
+      g1 = P * lo * h1 + m1;
+      g2 = P * lo * h2 + m2;
+      D00 = EA / lo * de * de + P / lo;
+      D01 = EA * de * h1;
+      D02 = EA * de * h2;
+      D11 = EA * lo * h1 * h1 + P * lo * (4.0 / 30.0);
+      D22 = EA * lo * h2 * h2 + P * lo * (4.0 / 30.0);
+      D12 = EA * lo * h1 * h2 - P * lo * (1.0 / 30.0);
+    }
+    D11 += 4.0 * EI / lo;
+    D22 += 4.0 * EI / lo;
+    D12 += 2.0 * EI / lo;
+  }
+
   /// Internal force f = dU/dq and (optionally) the consistent tangent K = d2U/dq2.
   template <class S>
   void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
+    if constexpr (std::is_same<S, double>::value) {
+      internal_force_scaled(q, f, K, 1.0);
+      return;
+    }
     const CorotationalLocalState<S> st = local_state(q);
     S U;
     Eigen::Matrix<S, 3, 1> g;
@@ -179,6 +220,75 @@ class CorotationalBeam2D {
       K->noalias() += (g[0] * inv_lc) * (z * z.transpose());             // P k_t2
       K->noalias() += ((g[1] + g[2]) * inv_lc * inv_lc) * (r * z.transpose() + z * r.transpose());  // M k_t3,4
     }
+  }
+
+  /// internal_force for doubles in reduced coordinates: f, K depend on q only through
+  /// y = (w2 - w1, theta_a, theta_b) (the rows r, z of (2.1.59), (2.1.86) are [-e, 0, e, 0]
+  /// patterns), so K = T^T Kr T with the 4 x 4 Kr and T the signed selection q -> y. Same
+  /// formulas as the generic path (B^T D B + P k_t2 + M k_t3,4), ~5x fewer operations; the
+  /// result agrees to round-off. Writes cK K (cK = 1: K itself) when K is non-null.
+  void internal_force_scaled(const Vec<double>& q, Vec<double>& f, Mat<double>* K, double cK) const {
+    const CorotationalLocalState<double> st = local_state(q);
+    double g0, g1, g2, D00, D01, D02, D11, D12, D22;
+    local_gradient(st, g0, g1, g2, D00, D01, D02, D11, D12, D22);
+    const double c = st.c, s = st.s, il = 1.0 / st.lc;
+    const double bx = s * il, by = -c * il;  // rows 1, 2 of B on w2 - w1: -z/lc (2.1.71)
+    const double gm = g1 + g2;
+    const double fx = c * g0 + bx * gm, fy = s * g0 + by * gm;  // f on w2 - w1 (2.1.73), (2.1.76)
+    f << -fx, -fy, g1, fx, fy, g2;
+    if (!K) return;
+    // Kr = Br^T D Br + g0/lc zeta zeta^T + gm/lc^2 (rho zeta^T + zeta rho^T),
+    // rho = (c, s) = r on w2 - w1, zeta = (-s, c) = z on w2 - w1.
+    const double Dm = D01 + D02, Dt = D11 + 2.0 * D12 + D22;
+    const double kp = g0 * il, km = gm * il * il;
+    const double zx = -s, zy = c;
+    const double kxx = D00 * c * c + 2.0 * Dm * c * bx + Dt * bx * bx + kp * zx * zx + 2.0 * km * c * zx;
+    const double kyy = D00 * s * s + 2.0 * Dm * s * by + Dt * by * by + kp * zy * zy + 2.0 * km * s * zy;
+    const double kxy = D00 * c * s + Dm * (c * by + bx * s) + Dt * bx * by + kp * zx * zy + km * (c * zy + zx * s);
+    const double kx1 = D01 * c + (D11 + D12) * bx, ky1 = D01 * s + (D11 + D12) * by;
+    const double kx2 = D02 * c + (D12 + D22) * bx, ky2 = D02 * s + (D12 + D22) * by;
+    Mat<double>& k = *K;
+    const double xx = cK * kxx, xy = cK * kxy, yy = cK * kyy, x1 = cK * kx1, y1 = cK * ky1, x2 = cK * kx2,
+                 y2 = cK * ky2, t11 = cK * D11, t12 = cK * D12, t22 = cK * D22;
+    // K(a, b) = sign_a sign_b Kr(y_a, y_b): node 1 translations enter y with sign -1.
+    k << xx, xy, -x1, -xx, -xy, -x2,  //
+        xy, yy, -y1, -xy, -yy, -y2,   //
+        -x1, -y1, t11, x1, y1, t12,   //
+        -xx, -xy, x1, xx, xy, x2,     //
+        -xy, -yy, y1, xy, yy, y2,     //
+        -x2, -y2, t12, x2, y2, t22;
+  }
+
+  /// Residual and the combined Jacobian Je = cK K + cC C + cM M in one call, for the
+  /// element groups (no separate K, C, M matrices). Handles the lumped and massless
+  /// elements without stiffness-proportional damping; returns false otherwise (the caller
+  /// then uses evaluate). Same values as evaluate followed by the combination.
+  bool evaluate_combined(const ElementInput<double, 6>& in, double cK, double cC, double cM, Vec<double>& R,
+                         Mat<double>* Je) const {
+    const bool inertia = in.request.inertia && section_.rho > 0.0;
+    if (beta_ > 0.0 || (inertia && mass_model_ != BeamMassModel::Lumped)) return false;
+    if (Je && in.request.K) {
+      internal_force_scaled(in.u, R, Je, cK);
+    } else {
+      internal_force_scaled(in.u, R, nullptr, 1.0);
+      if (Je) Je->setZero();
+    }
+    if (!inertia) return true;
+    const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
+    const double lo = lo_;
+    const double m = 0.5 * rhoA * lo;
+    const double J = rhoA * lo * lo * lo / 78.0 + 0.5 * rhoI * lo;
+    const double diag[6] = {m, m, J, m, m, J};
+    for (int i = 0; i < 6; ++i) R[i] += diag[i] * in.a[i];
+    if (alpha_ > 0.0)
+      for (int i = 0; i < 6; ++i) R[i] += alpha_ * (diag[i] * in.v[i]);
+    if (Je) {
+      if (in.request.C && alpha_ > 0.0)
+        for (int i = 0; i < 6; ++i) (*Je)(i, i) += cC * (alpha_ * diag[i]);
+      if (in.request.M)
+        for (int i = 0; i < 6; ++i) (*Je)(i, i) += cM * diag[i];
+    }
+    return true;
   }
 
   template <class S>

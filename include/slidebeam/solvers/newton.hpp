@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -33,6 +34,15 @@ struct NewtonSettings {
   double increment_tolerance = 1e-13;       ///< ||dx|| / max(||x||, 1): converged at round-off
   int max_iterations = 30;                  ///< per increment / time step
   double divergence_factor = 1e12;          ///< ||R|| above this times the scale: diverged
+  /// Energy line search (off by default: then the iteration is plain Newton, bitwise as
+  /// before). Triggered only when a full step increases ||R||: then the step length a in
+  /// (0, 1] is sought by regula falsi (Illinois) on s(a) = dx . R(x + a dx), the slope of
+  /// the potential along dx (R is the gradient of the step's incremental potential for
+  /// conservative systems), until |s(a)| <= line_search_tolerance |s(0)| (Crisfield 1991,
+  /// section 9.3; OpenSees NewtonLineSearch). Each trial costs one residual evaluation.
+  bool line_search = false;
+  double line_search_tolerance = 0.8;
+  int line_search_max_trials = 8;
 };
 
 struct NewtonReport {
@@ -45,8 +55,43 @@ struct NewtonReport {
 };
 
 struct NewtonWorkspace {
-  Eigen::VectorXd R, dx;
+  Eigen::VectorXd R, dx, x0;
 };
+
+namespace detail {
+/// Step length along ws.dx from ws.x0 (see NewtonSettings::line_search). On entry ws.R is
+/// the residual at a = 1 (x = x0 + dx); x is used as scratch. Returns a in (0, 1].
+template <class Evaluate>
+double line_search_step(Evaluate& evaluate, Eigen::VectorXd& x, NewtonWorkspace& ws, double s0, const NewtonSettings& st) {
+  double s1 = ws.dx.dot(ws.R);
+  if (!std::isfinite(s1)) s1 = std::numeric_limits<double>::max();
+  if (std::abs(s1) <= st.line_search_tolerance * std::abs(s0) || s1 < 0.0) return 1.0;  // still descending at a = 1
+  // Bracket [0, 1]: s(0) < 0 < s(1). Illinois regula falsi.
+  double alo = 0.0, slo = s0, ahi = 1.0, shi = s1, a = 1.0;
+  int side = 0;
+  for (int trial = 0; trial < st.line_search_max_trials; ++trial) {
+    a = alo - slo * (ahi - alo) / (shi - slo);
+    a = std::min(std::max(a, alo + 0.01 * (ahi - alo)), ahi - 0.01 * (ahi - alo));
+    x = ws.x0 + a * ws.dx;
+    evaluate(x, &ws.R, nullptr);
+    double sa = ws.dx.dot(ws.R);
+    if (!std::isfinite(sa)) sa = std::numeric_limits<double>::max();
+    if (std::abs(sa) <= st.line_search_tolerance * std::abs(s0)) return a;
+    if (sa > 0.0) {
+      ahi = a;
+      shi = sa;
+      if (side == 1) slo *= 0.5;
+      side = 1;
+    } else {
+      alo = a;
+      slo = sa;
+      if (side == -1) shi *= 0.5;
+      side = -1;
+    }
+  }
+  return a;
+}
+}  // namespace detail
 
 /// Solves R(x) = 0 starting from x. `evaluate(x, R*, J*)` fills the residual and, when J
 /// is non-null, the Jacobian (values in place); R is always requested, together with J
@@ -103,11 +148,23 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const double E = std::abs(ws.dx.dot(ws.R));
     if (k == 1) rep.first_energy = E;
     rep.energy = E;
+    const double previous_norm = rep.residual_norm;
+    const double s0 = settings.line_search ? ws.dx.dot(ws.R) : 0.0;  // slope at a = 0 (< 0: descent)
+    if (settings.line_search) ws.x0 = x;
     x += ws.dx;
     // The next iteration of full Newton re-forms J at this x: evaluate both in one pass.
     const bool next_needs_J = settings.method == NewtonMethod::Full && k < settings.max_iterations;
     evaluate(x, &ws.R, next_needs_J ? &J : nullptr);
     rep.residual_norm = ws.R.norm();
+    if (settings.line_search && !(rep.residual_norm <= previous_norm) && s0 < 0.0) {
+      const double a = detail::line_search_step(evaluate, x, ws, s0, settings);
+      if (a != 1.0) {  // a = 1: no trial was evaluated, R (and J) at x0 + dx are current
+        x = ws.x0 + a * ws.dx;
+        ws.dx *= a;  // the step actually taken (round-off test below)
+        evaluate(x, &ws.R, next_needs_J ? &J : nullptr);
+        rep.residual_norm = ws.R.norm();
+      }
+    }
 
     rep.iterations = k;
     if (!std::isfinite(rep.residual_norm) || !std::isfinite(E)) {

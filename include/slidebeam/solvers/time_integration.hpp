@@ -29,6 +29,13 @@ namespace slidebeam {
 
 enum class TimeScheme { Newmark, GeneralizedAlpha };
 
+/// First Newton iterate of a time step (the displacement increment du).
+enum class StepPredictor {
+  LastState,             ///< du = 0: the last equilibrium state (dissertation; OpenSees' Newmark)
+  ConstantAcceleration,  ///< du = dt v_n + dt^2/2 a_n: a_{n+1} = a_n, v_{n+1} = v_n + dt a_n
+  ConstantVelocity       ///< du = dt v_n
+};
+
 struct TimeIntegrationSettings {
   TimeScheme scheme = TimeScheme::Newmark;
   double beta = 0.25;       ///< Newmark beta (the dissertation's alpha); 1/4: average acceleration
@@ -38,6 +45,7 @@ struct TimeIntegrationSettings {
   double t_end = 0.0;       ///< end time
   double t_start = 0.0;
   NewtonSettings newton{};  ///< full or modified (tangent kept from the start of the step)
+  StepPredictor predictor = StepPredictor::LastState;
   int max_cutbacks = 4;     ///< halvings of a failing step before the run stops
   int record_every = 1;     ///< report every k-th step to the observer (the last is always reported)
   bool store_states = true; ///< keep the recorded states in DynamicResult (false: the observer takes them)
@@ -196,9 +204,14 @@ class TimeIntegrator {
     const int n = sys_.size();
     const double b = beta_, g = gamma_, am = am_, af = af_;
     const double t_alpha = cur.t + (1 - af) * h;
-    Vector du = Vector::Zero(n);
-    // Predictor du = dt v_n + dt^2/2 a_n would be another choice; du = 0 is the
-    // dissertation's (last equilibrium state as the first iterate).
+    // du = 0 is the dissertation's predictor (last equilibrium state as the first iterate).
+    Vector du;
+    if (s_.predictor == StepPredictor::ConstantAcceleration)
+      du = h * cur.v + (0.5 * h * h) * cur.a;
+    else if (s_.predictor == StepPredictor::ConstantVelocity)
+      du = h * cur.v;
+    else
+      du = Vector::Zero(n);
     ua_.resize(n);
     va_.resize(n);
     aa_.resize(n);
