@@ -256,26 +256,31 @@ class SlidingCorotationalBeam2D {
     return B.transpose() * Kl * B;
   }
 
-  /// The explicit lo(t) part of the local deformation rates, as a damping force:
-  /// Bᵀ K_l (∂d/∂lo) lo_dot, d = (u_bar, thbar_a, thbar_b). The element length grows with
-  /// the deployment while the DOFs are held at the moving mesh points, so
-  /// d(d)/dt = B qdot + (∂d/∂lo) lo_dot; with B qdot alone a stationary bent (or rigidly
-  /// turned) shape carried through a moving mesh would be "stretched" at
-  /// (1 - cos phi) lo_dot and damped with beta EA / lo (measured: CC strain energy 33 J
-  /// against UL 0.005 J in a fast extrusion with beta = 3e-3 s). From dx = lo + q4 - q1:
-  /// ∂l/∂lo = c, ∂u_bar/∂lo = c - 1 = -dy^2 / (l (l + dx)), ∂thbar/∂lo = -∂phi/∂lo = s / l.
-  /// The total stiffness-damping force is beta (stiffness_damping_matrix qdot + this).
+  /// The explicit lo(t) part of the local STRETCHING rate, as a damping force:
+  /// Bᵀ K_l (∂ū/∂lo lo_dot, 0, 0). The element length grows with the deployment while the
+  /// DOFs are held at the moving mesh points, so dū/dt = B₁ qdot + (∂ū/∂lo) lo_dot; with
+  /// B₁ qdot alone a turned, unstretched chord carried through the moving mesh was
+  /// "stretched" at (1 - cos phi) lo_dot and damped with beta EA / lo (measured: CC strain
+  /// energy 33 J against UL 0.005 J in a fast extrusion with beta = 3e-3 s). From
+  /// dx = lo + q4 - q1: ∂l/∂lo = c, ∂ū/∂lo = c - 1 = -dy^2 / (l (l + dx)).
+  /// The rotation rates keep B qdot (no ∂thbar/∂lo = s/l term): that term is FIRST order in
+  /// the deflection and would part CC from the linear element's beta K0 qdot at small
+  /// amplitude (measured 5.1e-4 of a 1 mm response), while the axial term is second order
+  /// and vanishes in the linear limit. The total stiffness-damping force is
+  /// beta (stiffness_damping_matrix qdot + this).
   Vec6 stiffness_damping_rate_offset(const SlidingElementMotion& m, const Vec6& q) const {
     const double dx = m.lo + q[3] - q[0], dy = q[4] - q[1];
     const double l = std::sqrt(dx * dx + dy * dy), c = dx / l, s = dy / l;
-    Eigen::Matrix<double, 3, 6> B;
-    B << -c, -s, 0.0, c, s, 0.0, -s / l, c / l, 1.0, s / l, -c / l, 0.0, -s / l, c / l, 0.0, s / l, -c / l, 1.0;
-    const double EA = section_.EA(), EI = section_.EI(), lo = m.lo;
-    const Eigen::Vector3d d_lo(-dy * dy / (l * (l + dx)), s / l, s / l);
-    const Eigen::Vector3d rate = d_lo * m.lo_dot;
-    const Eigen::Vector3d force(EA / lo * rate[0], EI / lo * (4.0 * rate[1] + 2.0 * rate[2]),
-                                EI / lo * (2.0 * rate[1] + 4.0 * rate[2]));
-    return B.transpose() * force;
+    const double axial_force = section_.EA() / m.lo * (-dy * dy / (l * (l + dx))) * m.lo_dot;
+    Vec6 f;
+    f << -c * axial_force, -s * axial_force, 0.0, c * axial_force, s * axial_force, 0.0;  // B₁ᵀ N
+    return f;
+  }
+  /// The axial stretching rate the damping sees: B₁ qdot + (∂ū/∂lo) lo_dot (for tests).
+  double stiffness_damping_stretch_rate(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd) const {
+    const double dx = m.lo + q[3] - q[0], dy = q[4] - q[1];
+    const double l = std::sqrt(dx * dx + dy * dy), c = dx / l, s = dy / l;
+    return c * (qd[3] - qd[0]) + s * (qd[4] - qd[1]) - dy * dy / (l * (l + dx)) * m.lo_dot;
   }
 
   double strain_energy(const SlidingElementMotion& m, const Vec6& q) const {
