@@ -52,3 +52,31 @@ TEST_CASE("UL in the planar system: a full-circle end moment is beyond UL (shown
   CHECK(std::hypot(cc[0], cc[1]) < 1e-10);
   CHECK(std::hypot(ul[0], ul[1]) > 0.05);
 }
+
+TEST_CASE("UL in the planar system: Rayleigh damping and rotary inertia are refused, not ignored", "[ul][validation]") {
+  // ul_beam2d.hpp has no Rayleigh damping and one mass model (found: [damping] was silently
+  // ignored by UL beams, docs/examples-dynamics.md); the co-rotational beam accepts both.
+  BeamSection2D s;
+  s.E = 1.0;
+  s.A = 1e4;
+  s.I = 1.0;
+  s.rho = 1.0;
+  for (auto f : {BeamFormulation::UpdatedLagrangian, BeamFormulation::Corotational}) {
+    Model2D m;
+    const auto ids = m.add_straight_beam({0, 0}, {1, 0}, 4, s, StrainMeasure::GreenLagrange, f);
+    m.clamp(ids.front());
+    m.set_rayleigh_damping(0.1, 0.0);
+    if (f == BeamFormulation::UpdatedLagrangian)
+      CHECK_THROWS_WITH(BeamSystem2D(m), Catch::Contains("damping: Rayleigh damping is not available for updated Lagrangian"));
+    else
+      CHECK_NOTHROW(BeamSystem2D(m));
+    Model2D r;
+    const auto jr = r.add_straight_beam({0, 0}, {1, 0}, 4, s, StrainMeasure::GreenLagrange, f);
+    r.clamp(jr.front());
+    r.set_mass_model(BeamMassModel::Conventional, true);
+    if (f == BeamFormulation::UpdatedLagrangian)
+      CHECK_THROWS_WITH(BeamSystem2D(r), Catch::Contains("mass.rotary_inertia"));
+    else
+      CHECK_NOTHROW(BeamSystem2D(r));
+  }
+}

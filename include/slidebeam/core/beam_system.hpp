@@ -44,6 +44,11 @@ class BeamSystem2D : public ResidualSystem {
         g[3 + d] = dofs_.index(b.node2, d);
       }
       if (b.formulation == BeamFormulation::UpdatedLagrangian) {
+        // The UL beam has neither Rayleigh damping nor another mass model: refuse, not ignore.
+        if (model_.rayleigh_alpha() > 0.0 || model_.rayleigh_beta() > 0.0)
+          throw InputError("damping", "Rayleigh damping is not available for updated Lagrangian beams; use springs with damping");
+        if (model_.rotary_inertia())
+          throw InputError("mass.rotary_inertia", "rotary inertia is not available for updated Lagrangian beams");
         ul_beams_.add(UpdatedLagrangianBeam2D(X[b.node1], X[b.node2], b.section), g);
         continue;
       }
