@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Memory-safety check: builds the C++ tests and the CLI with AddressSanitizer and
-# UndefinedBehaviorSanitizer (-DSLIDEBEAM_SANITIZE=ON) in build-asan/ and runs ctest there.
+# Memory-safety check: builds the whole C++ test suite (every tests/**/*.test.cpp, the CLI
+# and the ctest CLI checks) with AddressSanitizer and UndefinedBehaviorSanitizer in
+# build-asan/ (-DSLIDEBEAM_SANITIZE=ON: -fsanitize=address,undefined -fno-omit-frame-pointer
+# -fno-sanitize-recover=all, i.e. every UBSan check is fatal; Debug, -O1 -g) and runs ctest there.
 # Exits non-zero if any test fails or any sanitizer report (ASan, LeakSanitizer, UBSan)
 # is written -- including reports from tests that are expected to fail (WILL_FAIL), which
 # ctest alone would count as passing.
 #
 #   tools/sanitize.sh                 # configure + build + ctest
 #   JOBS=1 tools/sanitize.sh          # build/ctest parallelism (default: nproc)
+#   JOBS=1 nice -n 10 tools/sanitize.sh > /tmp/asan.log 2>&1 &   # on a shared machine
 #   tools/sanitize.sh -R io           # extra arguments go to ctest (here: only io tests)
 #
 # Environment: BUILD_DIR (default build-asan), OPT_FLAGS (default "-O1 -g": assertions on,
@@ -25,7 +28,7 @@ if [ -f "$BUILD_DIR/CMakeCache.txt" ]; then GEN=(); fi  # keep the generator an 
 cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${OPT_FLAGS:--O1 -g}" \
   -DSLIDEBEAM_SANITIZE=ON -DSLIDEBEAM_BUILD_TESTS=ON -DSLIDEBEAM_BUILD_APPS=ON -DSLIDEBEAM_BUILD_BENCHMARKS=OFF \
   ${SLIDEBEAM_CMAKE_ARGS:-} >/dev/null
-cmake --build "$BUILD_DIR" -j"$JOBS" --target slidebeam_tests slidebeam_cli_exe
+cmake --build "$BUILD_DIR" -j"$JOBS"   # all targets: slidebeam_tests, the CLI
 
 # Every sanitizer report goes to a file (one per process) under $LOGS as well as being
 # fatal to that process; any file there afterwards fails the script.

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Memory check with valgrind memcheck: runs a fast subset of the C++ tests (element
-# kernels, case files, axial motion laws, the end-moment analyses, time integrators;
-# about 0.3 s natively, well under a minute under valgrind) from an existing build, then
-# the CLI on a built-in example and on an invalid case. Any memcheck error or definite /
+# Memory check with valgrind memcheck: runs a subset of the C++ tests (element kernels,
+# case files, axial motion laws, sliding beams, the end-moment analyses, time integrators;
+# tens of minutes under valgrind on a loaded machine) from an existing build, then
+# the CLI on one case of every model -- a static frame (built-in example), a frame dynamic
+# case (mass, damping, gravity, point masses, springs, trusses, initial conditions), a 3D
+# frame ([frame3d]), a finite-element sliding beam ([sliding]) and a Galerkin modal model
+# ([galerkin]); a few steps each -- and on an invalid case. Any memcheck error or definite /
 # indirect leak makes valgrind exit 1 (--error-exitcode=1) and the script fail.
 #
 #   cmake --build build && tools/valgrind.sh
@@ -22,16 +25,21 @@ VG=(valgrind --tool=memcheck --error-exitcode=1 --leak-check=full --show-leak-ki
 status=0
 
 echo "== valgrind: $TEST_EXE $TESTS"
-"${VG[@]}" "$TEST_EXE" "$TESTS" || { echo "tools/valgrind.sh: test subset FAILED (exit $?)" >&2; status=1; }
+# tests/core/no_allocation.test.cpp replaces the global operator new/delete by malloc/free for
+# the whole test executable; memcheck intercepts that operator new but not the inlined free and
+# reports every std::string as "Mismatched free() / delete": not checked for this binary only.
+"${VG[@]}" --show-mismatched-frees=no "$TEST_EXE" "$TESTS" || { echo "tools/valgrind.sh: test subset FAILED (exit $?)" >&2; status=1; }
 
 if [ -x "$CLI_EXE" ]; then
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
   echo "== valgrind: $CLI_EXE run --example end-moment"
   "${VG[@]}" "$CLI_EXE" run --example end-moment -q -o "$tmp/em.csv" || { echo "tools/valgrind.sh: CLI run FAILED (exit $?)" >&2; status=1; }
-  # the sliding-beam models: a few steps of a [sliding] case using every table, and a
-  # [galerkin] case (fuzz seeds, each well under a second natively)
-  for seed in fuzz/seeds/sliding-cc-cesm-channel-loads.toml fuzz/seeds/galerkin-clamped-constant-damping.toml; do
+  # every other model, a few steps or increments each (fuzz seeds, each well under a second
+  # natively): frame dynamics with every dynamics table, a [frame3d] arc + leg, a [sliding]
+  # case using every table, a [galerkin] case
+  for seed in fuzz/seeds/frame-dynamic-all-tables.toml fuzz/seeds/frame3d-arc-multimesh-pin.toml \
+              fuzz/seeds/sliding-cc-cesm-channel-loads.toml fuzz/seeds/galerkin-clamped-constant-damping.toml; do
     echo "== valgrind: $CLI_EXE run $seed"
     "${VG[@]}" "$CLI_EXE" run "$seed" -q -o "$tmp/seed.csv" || { echo "tools/valgrind.sh: CLI run $seed FAILED (exit $?)" >&2; status=1; }
   done

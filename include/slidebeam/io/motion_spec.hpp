@@ -91,7 +91,16 @@ inline MotionSpec parse_motion(const toml::table& t, const std::string& path = "
   }
   const std::string kfield = path + ".kind";
   const toml::node* kn = t.get("kind");
-  if (!kn) throw InputError(kfield, "is required: one of " + join(names));
+  if (!kn) {
+    for (const auto& [key, node] : t) {  // a misspelt kind: name it rather than report kind missing
+      (void)node;
+      const std::string k(key.str());
+      const std::string dym = did_you_mean(k, {"kind"});
+      if (!dym.empty() && std::find(every_key.begin(), every_key.end(), k) == every_key.end())
+        throw InputError(path + "." + k, "unknown key" + dym + "; kind is required: one of " + join(names));
+    }
+    throw InputError(kfield, "is required: one of " + join(names));
+  }
   const auto ks = kn->value_exact<std::string>();
   if (!ks) throw InputError(kfield, "must be a string, got " + TableReader::describe(*kn));
   std::string kind;
