@@ -215,7 +215,8 @@ TEST_CASE("sliding case: the initial static deflection", "[sliding][io]") {
   require_error(replace(kFull, "tip_deflection = 0.01", "tip_deflection = -0.4255"), "initial.tip_deflection", "got -0.425");
   require_error(replace(kFull, "tip_deflection = 0.01", "tip_load = [0.0, 1.0]"), "initial.tip_load", "must be [f1, f2, moment]");
   require_error(replace(kFull, "tip_deflection = 0.01", "tip_load = [0.0, \"1\", 0.0]"), "initial.tip_load", "entries must be numbers");
-  require_error(replace(kFull, "increments = 4", "increments = 0"), "initial.increments", "must be >= 1, got 0");
+  require_error(replace(kFull, "increments = 4", "increments = 0"), "initial.increments", "must be in 1..100000, got 0");
+  require_error(replace(kFull, "increments = 4", "increments = 1000000000"), "initial.increments", "must be in 1..100000, got 1000000000");
   require_error(replace(kFull, "velocity = \"mesh\"", "velocity = \"mass\""), "initial.velocity", "'mass' is not allowed");
   // the clamped far end fixes u2 and theta at the tip: a preload or transverse tip load would vanish
   const std::string clamped = replace(kFull, "far_end = \"free\"", "far_end = \"clamped\"");

@@ -175,8 +175,11 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     c.run.initial.velocity = r.choice("velocity", {"mesh", "material"}, std::string("mesh")) == "mesh" ? InitialVelocity::Mesh
                                                                                                      : InitialVelocity::Material;
     c.run.initial.preload_increments = r.integer("increments", 10);
-    if (c.run.initial.preload_increments < 1)
-      throw InputError("initial.increments", "must be >= 1, got " + std::to_string(c.run.initial.preload_increments));
+    // Upper bound: each increment is a Newton solve, and the secant search for a target
+    // tip_deflection repeats the preload, so 10^9 would run for hours before the first step.
+    if (c.run.initial.preload_increments < 1 || c.run.initial.preload_increments > 100000)
+      throw InputError("initial.increments",
+                       "must be in 1..100000, got " + std::to_string(c.run.initial.preload_increments));
   }
   {
     const TableReader a(*top.subtable("analysis", true), "analysis",
