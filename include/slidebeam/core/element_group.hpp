@@ -66,6 +66,7 @@ class ElementGroup {
     in.request.M = J && dynamic && c.M != 0.0;
     in.request.inertia = dynamic;
     ElementOutput<double, N> out;
+    out.set_zero();  // once per call: elements fill only what is requested (silences -Wmaybe-uninitialized)
     Eigen::Matrix<double, N, N> Je;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       const Dofs& g = dofs_[e];
