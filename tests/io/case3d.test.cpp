@@ -99,7 +99,11 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
   CHECK(rz <= M_PI);
   // Robust to rounding: nodes from sin/cos instead of the parser's rotation differ by ~1e-14;
   // with an uncapped Newton (200 iterations) that decided the branch (measured tip uz 32.17
-  // instead of 53.51). With the example's cap and cutbacks both give the same path.
+  // instead of 53.51). With the example's cap and cutbacks both stay on the same branch, but
+  // the path is still round-off sensitive because the UL 3D tangent is indefinite on it
+  // (docs/updated-lagrangian.md): with the band solver's natural-order round-off the two tips
+  // differ by 2.6e-4 relative (53.5075 vs 53.4934); before, by < 1e-6. Bound 1e-3: the same
+  // branch (the other one is 40 % away), both within 1 % of the published value.
   CaseSpec p = c;
   for (int i = 0; i <= 8; ++i) {
     const double ph = M_PI / 4 * i / 8;
@@ -107,7 +111,10 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
   }
   const RunOutcome rp = run_case(p);
   REQUIRE(rp.completed);
-  CHECK(std::abs(col(rp, "tip_u3", rp.table.rows.size() - 1) - uz) < 1e-6 * uz);
+  const double uz_p = col(rp, "tip_u3", rp.table.rows.size() - 1);
+  WARN("bend45 with sin/cos nodes: tip uz " << uz_p << " (parser's nodes " << uz << ")");
+  CHECK(std::abs(uz_p - uz) < 1e-3 * uz);
+  CHECK(std::abs(uz_p - 53.4) / 53.4 < 0.01);
 }
 
 TEST_CASE("frame3d case: a straight cantilever loaded in two planes = the planar UL case in each plane", "[ul3d][io]") {
