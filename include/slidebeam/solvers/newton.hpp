@@ -181,7 +181,10 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const bool energy_ok = E <= settings.energy_tolerance * rep.first_energy ||
                            (settings.absolute_energy_tolerance > 0.0 && E <= settings.absolute_energy_tolerance) ||
                            rep.first_energy == 0.0;
-    const bool at_roundoff = k > 1 && ws.dx.norm() <= settings.increment_tolerance * state_norm(x);
+    // A norm that overflowed to inf is divergence, not round-off (inf <= tol * inf held:
+    // a Newton run on atan(x) from x0 = 3 "converged" at x = -3.8e292, newton_options.test.cpp).
+    const double dx_norm = ws.dx.norm();
+    const bool at_roundoff = k > 1 && std::isfinite(dx_norm) && dx_norm <= settings.increment_tolerance * state_norm(x);
     if ((energy_ok && rep.residual_norm <= guard) || at_roundoff) {
       rep.converged = true;
       return rep;

@@ -1,0 +1,103 @@
+// The opt-in Newton options (benchmarks/bench_end_to_end --line-search, --predictor):
+//  * energy line search (NewtonSettings::line_search): R(x) = atan(x) from x0 = 3. Plain
+//    Newton diverges for |x0| > 1.3917 (the root of 2x = (1 + x^2) atan x: each step
+//    overshoots further); R is the gradient of the convex x atan x - ln(1 + x^2)/2, so the
+//    line search on s(a) = dx . R(x0 + a dx) must bring it to the exact root x = 0;
+//  * step predictors (TimeIntegrationSettings::predictor) change the first iterate only:
+//    the converged Duffing history is the same equations' solution (to the Newton tolerance).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "slidebeam/solvers/newton.hpp"
+#include "slidebeam/solvers/time_integration.hpp"
+
+using namespace slidebeam;
+
+namespace {
+
+NewtonReport solve_atan(double x0, bool line_search, double& x_end) {
+  ResidualSystem::Matrix J(1, 1);
+  J.insert(0, 0) = 1.0;
+  J.makeCompressed();
+  LinearSolver solver;
+  NewtonSettings s;
+  s.line_search = line_search;
+  s.max_iterations = 40;
+  NewtonWorkspace ws;
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(1, x0);
+  auto evaluate = [](const Eigen::VectorXd& y, Eigen::VectorXd* R, ResidualSystem::Matrix* Jm) {
+    if (R) {
+      R->resize(1);
+      (*R)[0] = std::atan(y[0]);
+    }
+    if (Jm) Jm->valuePtr()[0] = 1.0 / (1.0 + y[0] * y[0]);
+  };
+  const NewtonReport r = newton_solve(evaluate, x, J, solver, s, 1.0, ws);
+  x_end = x[0];
+  return r;
+}
+
+// R = m a + c v + k u + k3 u^3 - f0 cos(w t), one DOF (as in time_integration.test.cpp).
+class Duffing : public ResidualSystem {
+ public:
+  double m = 2.0, c = 0.1, k = 8.0, k3 = 5.0, f0 = 3.0, w = 1.3;
+  int size() const override { return 1; }
+  bool symmetric() const override { return true; }
+  Matrix make_jacobian() const override {
+    Matrix J(1, 1);
+    J.insert(0, 0) = 0.0;
+    J.makeCompressed();
+    return J;
+  }
+  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
+                Matrix* J) override {
+    if (R) {
+      R->resize(1);
+      (*R)[0] = m * a[0] + c * v[0] + k * u[0] + k3 * u[0] * u[0] * u[0] - f0 * std::cos(w * t);
+    }
+    if (J) J->valuePtr()[0] = cf.K * (k + 3 * k3 * u[0] * u[0]) + cf.C * c + cf.M * m;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("newton: the energy line search rescues a diverging full Newton (atan)", "[newton][line-search]") {
+  double x_plain = 0.0, x_ls = 0.0;
+  const NewtonReport plain = solve_atan(3.0, false, x_plain);
+  const NewtonReport ls = solve_atan(3.0, true, x_ls);
+  INFO("plain: " << plain.reason << " x = " << x_plain << "; line search: " << ls.iterations << " iterations, x = " << x_ls);
+  CHECK_FALSE(plain.converged);  // it once "converged" at x = -3.8e292: ||dx|| <= tol ||x|| with both norms inf
+  CHECK(plain.reason.find("diverged") != std::string::npos);
+  REQUIRE(ls.converged);
+  CHECK(std::abs(x_ls) < 1e-10);
+  // Inside the convergence region the line search never triggers: identical iterates.
+  double a = 0.0, b = 0.0;
+  const NewtonReport pa = solve_atan(1.0, false, a), pb = solve_atan(1.0, true, b);
+  REQUIRE(pa.converged);
+  REQUIRE(pb.converged);
+  CHECK(a == b);
+  CHECK(pa.iterations == pb.iterations);
+}
+
+TEST_CASE("time integration: step predictors change the first iterate, not the solution", "[dynamics][integrator]") {
+  Duffing osc;
+  TimeIntegrationSettings s;
+  s.dt = 0.01;
+  s.t_end = 10.0;
+  s.newton.residual_tolerance = 1e-10;
+  const DynamicResult ref = TimeIntegrator(osc, s).run(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+  REQUIRE(ref.completed);
+  for (StepPredictor p : {StepPredictor::ConstantAcceleration, StepPredictor::ConstantVelocity}) {
+    s.predictor = p;
+    const DynamicResult r = TimeIntegrator(osc, s).run(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+    REQUIRE(r.completed);
+    REQUIRE(r.states.size() == ref.states.size());
+    double d = 0.0;
+    for (std::size_t k = 0; k < r.states.size(); ++k) d = std::max(d, std::abs(r.states[k].u[0] - ref.states[k].u[0]));
+    INFO("predictor " << static_cast<int>(p) << " max difference " << d << ", iterations " << r.total_iterations
+                      << " vs " << ref.total_iterations);
+    CHECK(d < 1e-9);
+    // A smooth history: extrapolating from the last step starts closer than du = 0.
+    CHECK(r.total_iterations <= ref.total_iterations);
+  }
+}
