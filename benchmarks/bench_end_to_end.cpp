@@ -6,6 +6,9 @@
 //                    [--mass lumped|conventional|corotational] [--measure cesm|cgsm]
 //                    [--abs-energy 1e-12] [--rel-energy 0] [--cutbacks 0] [--tip tip.csv]
 //                    [--predictor last|acceleration|velocity] [--line-search 0|1] [--rho-inf r] [--res-tol 1e-6]
+//                    [--energy-residual current|updated]
+// --energy-residual updated: the energy test multiplies dx_k with R(x_k + dx_k), as OpenSees'
+// EnergyIncr (NewtonSettings::energy_residual); current (default): with R(x_k).
 // --tip writes the tip history (t, u1, u2, theta, iterations) of the last repetition.
 // Peak memory (ru_maxrss) is per process: run one n per process to read it (run_end_to_end.py does).
 #include <cmath>
@@ -38,6 +41,11 @@ int main(int argc, char** argv) {
   const std::string predictor = arg_string(argc, argv, "--predictor", "last");
   const bool line_search = arg_long(argc, argv, "--line-search", 0) != 0;
   const double rho_inf = arg_double(argc, argv, "--rho-inf", -1.0);
+  const std::string energy_residual = arg_string(argc, argv, "--energy-residual", "current");
+  if (energy_residual != "current" && energy_residual != "updated") {
+    std::cerr << "--energy-residual must be current or updated, got '" << energy_residual << "'\n";
+    return 2;
+  }
   // Residual-norm guard ||R|| <= res_tol x scale (NewtonSettings::residual_tolerance); 0 switches it
   // off, leaving the energy test alone (OpenSees EnergyIncr has no such guard).
   const double res_tol = arg_double(argc, argv, "--res-tol", 1e-6);  // given: generalized-alpha instead of Newmark
@@ -59,6 +67,7 @@ int main(int argc, char** argv) {
     // The relative test is switched off unless asked for (0 would mean "E_k <= 0").
     s.newton.energy_tolerance = rel_energy > 0.0 ? rel_energy : 1e-300;
     s.newton.absolute_energy_tolerance = abs_energy;
+    s.newton.energy_residual = energy_residual == "updated" ? EnergyResidual::Updated : EnergyResidual::Current;
     s.predictor = predictor == "acceleration" ? StepPredictor::ConstantAcceleration
                   : predictor == "velocity"   ? StepPredictor::ConstantVelocity
                                               : StepPredictor::LastState;
@@ -94,9 +103,9 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d last(res.states.back().u[tip_eq[0]], res.states.back().u[tip_eq[1]], res.states.back().u[tip_eq[2]]);
     std::printf(
         "{\"benchmark\":\"end_to_end\",\"rep\":%d,\"n\":%d,\"mass\":\"%s\",\"measure\":\"%s\",\"steps\":%ld,\"dt\":%g,"
-        "\"k\":%g,\"completed\":%s,\"wall_s\":%.6f,\"cpu_s\":%.6f,\"setup_s\":%.6f,\"iterations\":%ld,"
+        "\"k\":%g,\"energy_residual\":\"%s\",\"completed\":%s,\"wall_s\":%.6f,\"cpu_s\":%.6f,\"setup_s\":%.6f,\"iterations\":%ld,"
         "\"iterations_per_step\":%.4f,\"ns_per_element_iteration\":%.2f,\"tip\":[%.10g,%.10g,%.10g]}\n",
-        r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, res.completed ? "true" : "false", wall, cpu,
+        r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, energy_residual.c_str(), res.completed ? "true" : "false", wall, cpu,
         setup_wall, res.total_iterations, double(res.total_iterations) / double(std::max(1L, res.steps)), per_iter.back(),
         last[0], last[1], last[2]);
     std::fflush(stdout);

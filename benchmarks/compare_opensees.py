@@ -21,9 +21,14 @@ Model match (docs/performance.md "Peer comparison"):
     this amplitude: a model difference, not a solver error.
   * start: OpenSees' Newmark starts from a0 = 0; slidebeam's load is 0 at t = 0 and P for
     t > 0, so its consistent a0 is 0 too. Both predict du = 0 at each step.
-  * convergence: OpenSees EnergyIncr tests 0.5 |dx . R| < tol; slidebeam's absolute energy
-    test is |dx . R| <= tol', tol' = 2 tol (the same criterion; slidebeam also guards
-    ||R|| <= 1e-6 x the step's force scale).
+  * convergence: OpenSees' EnergyIncr tests 0.5 |dx_k . R(x_k + dx_k)| < tol: the increment
+    times the unbalance formed AFTER the update (CTestEnergyIncr reads the system's B after
+    formUnbalance; OpenSeesPy 3.7.1.2 prints iteration 1 as 0.5 |dx| |R(x + dx)|), with no
+    residual-norm guard. By default (--slidebeam-test same) slidebeam runs the same test:
+    `--energy-residual updated --res-tol 0 --abs-energy 2 tol`; its iteration counts then equal
+    OpenSees' (2.786, 2.970, 3.070 per step at n = 10, 100, 1000). --slidebeam-test default
+    times slidebeam's own, stricter default test instead (|dx_k . R(x_k)| <= 2 tol and
+    ||R|| <= 1e-6 x the step's force scale: about one iteration more per step).
 
 Prints JSON lines; exit code 0 also when skipped (a line with "skipped": true says why).
   python3 benchmarks/compare_opensees.py --exe build/benchmarks/bench_end_to_end [--n 10,100,1000]
@@ -122,9 +127,14 @@ def run_opensees(ops, n, k, mass, system, steps, dt, tol, record=True):
     return {"wall_s": w1 - w0, "cpu_s": c1 - c0, "iterations": iters, "tip": tip}
 
 
-def run_slidebeam(exe, n, k, mass, steps, dt, tol, reps, tip_file):
+def slidebeam_test_flags(test):
+    """bench_end_to_end flags of the convergence test (see the module docstring)."""
+    return ["--energy-residual", "updated", "--res-tol", "0"] if test == "same" else []
+
+
+def run_slidebeam(exe, n, k, mass, steps, dt, tol, reps, tip_file, test="same"):
     cmd = [exe, "--n", str(n), "--k", str(k), "--mass", mass, "--measure", "cesm", "--steps", str(steps), "--dt", str(dt),
-           "--abs-energy", str(2 * tol), "--reps", str(reps), "--tip", tip_file]
+           "--abs-energy", str(2 * tol), "--reps", str(reps), "--tip", tip_file] + slidebeam_test_flags(test)
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed: {r.stderr.strip()}")
@@ -166,6 +176,8 @@ def main():
     ap.add_argument("--agree", type=float, default=1e-6, help="max relative tip deviation for 'agree'")
     ap.add_argument("--no-install", action="store_true")
     ap.add_argument("--skip-consistent", action="store_true")
+    ap.add_argument("--slidebeam-test", choices=("same", "default"), default="same",
+                    help="same: slidebeam runs OpenSees' EnergyIncr test; default: slidebeam's own stricter test")
     args = ap.parse_args()
     ns = [int(x) for x in args.n.split(",")]
 
@@ -178,7 +190,8 @@ def main():
         return 0
     version = opensees_version()
     emit(benchmark="compare_opensees", context=True, opensees_version=version, python=sys.version.split()[0], k=args.k,
-         steps=args.steps, dt=args.dt, opensees_tol=args.tol, slidebeam_abs_energy=2 * args.tol)
+         steps=args.steps, dt=args.dt, opensees_tol=args.tol, slidebeam_abs_energy=2 * args.tol,
+         slidebeam_test=args.slidebeam_test, slidebeam_test_flags=slidebeam_test_flags(args.slidebeam_test))
 
     # Its fastest linear system for this problem (symmetric banded tangent): time the candidates
     # on a short run at the middle size and keep the fastest that solves.
@@ -201,7 +214,8 @@ def main():
         for n in ns:
             tip_file = os.path.join(tmp, f"tip{n}.csv")
             os_runs = [run_opensees(ops, n, args.k, "lumped", best, args.steps, args.dt, args.tol) for _ in range(args.reps)]
-            sb_runs, sb_tip = run_slidebeam(args.exe, n, args.k, "lumped", args.steps, args.dt, args.tol, args.reps, tip_file)
+            sb_runs, sb_tip = run_slidebeam(args.exe, n, args.k, "lumped", args.steps, args.dt, args.tol, args.reps, tip_file,
+                                           args.slidebeam_test)
             agr = agreement(os_runs[-1]["tip"], sb_tip)
             worst = max(agr.get(c, math.inf) for c in ("u1", "u2", "theta"))
             agree = worst <= args.agree

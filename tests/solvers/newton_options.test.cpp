@@ -7,6 +7,7 @@
 //    the converged Duffing history is the same equations' solution (to the Newton tolerance).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "slidebeam/solvers/newton.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -99,5 +100,58 @@ TEST_CASE("time integration: step predictors change the first iterate, not the s
     CHECK(d < 1e-9);
     // A smooth history: extrapolating from the last step starts closer than du = 0.
     CHECK(r.total_iterations <= ref.total_iterations);
+  }
+}
+
+// NewtonSettings::energy_residual. Reference: a plain Newton loop written out here for
+// R(x) = x^3 - 8 from x0 = 5 (an independent implementation of the two stopping rules):
+// Current stops at the first k with |dx_k R(x_k)| <= tol, Updated (OpenSees EnergyIncr)
+// at the first k with |dx_k R(x_k + dx_k)| <= tol; both return x_{k+1}.
+TEST_CASE("Newton energy test on the updated residual stops where a hand-written loop says", "[newton]") {
+  const double tol = 1e-12;
+  int k_current = 0, k_updated = 0;
+  double x_current = 0.0, x_updated = 0.0;
+  {
+    double x = 5.0;
+    for (int k = 1; k <= 30; ++k) {
+      const double r = x * x * x - 8.0, dx = -r / (3.0 * x * x);
+      const double x_next = x + dx, r_next = x_next * x_next * x_next - 8.0;
+      if (k_current == 0 && std::abs(dx * r) <= tol) k_current = k, x_current = x_next;
+      if (k_updated == 0 && std::abs(dx * r_next) <= tol) k_updated = k, x_updated = x_next;
+      x = x_next;
+    }
+  }
+  REQUIRE(k_updated == k_current - 1);  // the look-ahead saves one iteration here
+  for (const auto which : {EnergyResidual::Current, EnergyResidual::Updated}) {
+    ResidualSystem::Matrix J(1, 1);
+    J.insert(0, 0) = 1.0;
+    J.makeCompressed();
+    LinearSolver solver;
+    NewtonSettings s;
+    s.energy_tolerance = 1e-300;  // only the absolute test
+    s.absolute_energy_tolerance = tol;
+    s.residual_tolerance = std::numeric_limits<double>::infinity();  // no norm guard (OpenSees has none)
+    s.increment_tolerance = 0.0;
+    s.energy_residual = which;
+    NewtonWorkspace ws;
+    Eigen::VectorXd x = Eigen::VectorXd::Constant(1, 5.0);
+    auto evaluate = [](const Eigen::VectorXd& y, Eigen::VectorXd* R, ResidualSystem::Matrix* Jm) {
+      if (R) {
+        R->resize(1);
+        (*R)[0] = y[0] * y[0] * y[0] - 8.0;
+      }
+      if (Jm) Jm->valuePtr()[0] = 3.0 * y[0] * y[0];
+    };
+    // An infinite residual tolerance switches the guard off; it must not declare the start
+    // state (R = 117) to be in equilibrium (it did: 0 iterations).
+    const NewtonReport r = newton_solve(evaluate, x, J, solver, s, 1.0, ws);
+    REQUIRE(r.converged);
+    if (which == EnergyResidual::Current) {
+      CHECK(r.iterations == k_current);
+      CHECK(x[0] == x_current);
+    } else {
+      CHECK(r.iterations == k_updated);
+      CHECK(x[0] == x_updated);
+    }
   }
 }

@@ -219,8 +219,11 @@ class BandLDLT {
       for (int p = 0; p < B; ++p) z[p] = 0.0;
       for (int j = n - 1; j >= 0; --j) {  // L^T x = z
         const double* cj = band + j * w;
+        // The terms of older x first: only the last one waits for x[j + 1] (one
+        // multiply-add per equation on the dependency chain instead of B).
         double s = x[j];
-        for (int p = 1; p <= B; ++p) s -= cj[p] * z[p - 1];
+        for (int p = B; p >= 2; --p) s -= cj[p] * z[p - 1];
+        s -= cj[1] * z[0];
         x[j] = s;
         for (int p = B - 1; p > 0; --p) z[p] = z[p - 1];
         z[0] = s;

@@ -77,8 +77,9 @@ class CorotationalBeam2D {
     const S ux = q[3] - q[0], uy = q[4] - q[1];  // u21 (2.1.42)
     const S dx = x21_.x() + ux, dy = x21_.y() + uy;
     st.lc = sqrt(dx * dx + dy * dy);
-    st.c = dx / st.lc;  // e1 (2.1.56)
-    st.s = dy / st.lc;
+    const S inv_lc = 1.0 / st.lc;  // one division on the sqrt's dependency chain, not two
+    st.c = dx * inv_lc;  // e1 (2.1.56)
+    st.s = dy * inv_lc;
     // Belytschko-Hsieh round-off-safe extension (2.1.44).
     st.u_bar = ((2.0 * x21_.x() + ux) * ux + (2.0 * x21_.y() + uy) * uy) / (st.lc + lo_);
     // Local rotation = angle from the chord e1 to the section normal a1 (2.1.53)-(2.1.55):

@@ -21,6 +21,19 @@
 
 namespace slidebeam {
 
+/// Which residual the energy test (2.1.35) multiplies the increment dx_k with.
+enum class EnergyResidual {
+  /// R(x_k), the residual dx_k was solved from (-dx_k . R_k = dx_k^T J dx_k: the energy
+  /// error of the iterate before the update). Conservative: the accepted x_{k+1} is one
+  /// Newton step better than the test says.
+  Current,
+  /// R(x_k + dx_k), the residual at the updated state, as OpenSees' EnergyIncr test
+  /// (CTestEnergyIncr multiplies the solution vector with the unbalance formed after the
+  /// update; checked with OpenSeesPy 3.7.1.2: iteration 1 reports 0.5 |dx| |R(x + dx)|).
+  /// Near quadratic convergence this is about |dx_k|^3: typically one iteration fewer.
+  Updated
+};
+
 enum class NewtonMethod {
   Full,     ///< tangent re-formed and factorized every iteration (quadratic convergence)
   Modified  ///< tangent of the start state (last converged) kept for the whole increment
@@ -30,6 +43,7 @@ struct NewtonSettings {
   NewtonMethod method = NewtonMethod::Full;
   double energy_tolerance = 1e-14;          ///< relative residual energy, E_k / E_1
   double absolute_energy_tolerance = 0.0;   ///< absolute residual energy (0: off), e.g. 1e-6 lb-in
+  EnergyResidual energy_residual = EnergyResidual::Current;  ///< which R the energy test uses
   double residual_tolerance = 1e-6;         ///< ||R|| relative to the load scale
   double increment_tolerance = 1e-13;       ///< ||dx|| / max(||x||, 1): converged at round-off
   int max_iterations = 30;                  ///< per increment / time step
@@ -120,7 +134,10 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   // scale is known, so that small physical forces are never mistaken for equilibrium.
   const bool have_scale = scale > 0.0 && std::isfinite(scale);
   if (!have_scale) scale = 0.0;
-  if (rep.residual_norm == 0.0 || (have_scale && rep.residual_norm <= 1e-3 * settings.residual_tolerance * scale)) {
+  // (An infinite residual_tolerance switches the guard off; it must not make every start
+  // state "in equilibrium".)
+  if (rep.residual_norm == 0.0 || (have_scale && std::isfinite(settings.residual_tolerance) &&
+                                   rep.residual_norm <= 1e-3 * settings.residual_tolerance * scale)) {
     rep.converged = true;  // already in equilibrium
     return rep;
   }
@@ -145,9 +162,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
       }
     }
     solver.solve(-ws.R, ws.dx);
-    const double E = std::abs(ws.dx.dot(ws.R));
-    if (k == 1) rep.first_energy = E;
-    rep.energy = E;
+    double E = std::abs(ws.dx.dot(ws.R));
     const double previous_norm = rep.residual_norm;
     const double s0 = settings.line_search ? ws.dx.dot(ws.R) : 0.0;  // slope at a = 0 (< 0: descent)
     if (settings.line_search) ws.x0 = x;
@@ -166,6 +181,9 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
       }
     }
 
+    if (settings.energy_residual == EnergyResidual::Updated) E = std::abs(ws.dx.dot(ws.R));  // R(x + dx)
+    if (k == 1) rep.first_energy = E;
+    rep.energy = E;
     rep.iterations = k;
     if (!std::isfinite(rep.residual_norm) || !std::isfinite(E)) {
       rep.reason = "the residual became NaN or Inf at iteration " + std::to_string(k);
