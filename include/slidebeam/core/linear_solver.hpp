@@ -119,6 +119,20 @@ class BandLDLT {
     for (int i = 0; i < n_; ++i)
       for (int j = first[static_cast<std::size_t>(i)]; j < i; ++j)
         if (!stored[static_cast<std::size_t>(j * w_ + i - j)]) fill_.push_back(j * w_ + i - j);
+    // The copy A -> band as contiguous runs (a CSC column's lower part is contiguous in
+    // both; full-length columns continue into the next): a chain of 2-node beams copies in
+    // a few long block moves instead of one indexed load and store per entry.
+    runs_.clear();
+    for (std::size_t k = 0; k < src_.size(); ++k) {
+      if (!runs_.empty()) {
+        Run& r = runs_.back();
+        if (src_[k] == r.src + r.len && dst_[k] == r.dst + r.len) {
+          ++r.len;
+          continue;
+        }
+      }
+      runs_.push_back({src_[k], dst_[k], 1});
+    }
     dirty_ = true;
   }
   bool factorize(const Matrix& A) {
@@ -130,7 +144,8 @@ class BandLDLT {
     else
       for (int p : fill_) band_[static_cast<std::size_t>(p)] = 0.0;
     const double* a = A.valuePtr();
-    for (std::size_t k = 0; k < src_.size(); ++k) band_[static_cast<std::size_t>(dst_[k])] = a[src_[k]];
+    double* band = band_.data();
+    for (const Run& r : runs_) std::copy_n(a + r.src, r.len, band + r.dst);
     bool ok;
     switch (b_) {
       case 5: ok = run<5>(); break;
@@ -248,7 +263,11 @@ class BandLDLT {
   int n_ = 0, b_ = 0, w_ = 1;
   std::vector<double> band_, aii_;
   mutable std::vector<double> work_;
+  struct Run {
+    int src, dst, len;
+  };
   std::vector<int> src_, dst_, fill_;
+  std::vector<Run> runs_;
   bool dirty_ = true;
 };
 
