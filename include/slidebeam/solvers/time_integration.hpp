@@ -221,11 +221,20 @@ class TimeIntegrator {
     };
     Vector a1(n), v1(n);
     const JacobianCoefficients c{1 - af, (1 - af) * g / (b * h), (1 - am) / (b * h * h)};
+    // The states at t_alpha in one pass over the vectors (the same operations, in the same
+    // order, as `kinematics` followed by the three alpha blends; one pass instead of five
+    // matters once the vectors leave the cache, n >~ 4000 elements).
+    const double ch = h * h * (0.5 - b), cb = b * h * h, cg = 1 - g, cf = 1 - af, cm = 1 - am;
     auto evaluate = [&](const Vector& d, Vector* R, ResidualSystem::Matrix* Jm) {
-      kinematics(d, a1, v1);
-      ua_ = cur.u + (1 - af) * d;
-      va_ = (1 - af) * v1 + af * cur.v;
-      aa_ = (1 - am) * a1 + am * cur.a;
+      const double *pd = d.data(), *pu = cur.u.data(), *pv = cur.v.data(), *pa = cur.a.data();
+      double *qu = ua_.data(), *qv = va_.data(), *qa = aa_.data();
+      for (int i = 0; i < n; ++i) {
+        const double ai = (pd[i] - h * pv[i] - ch * pa[i]) / cb;  // (2.2.3)-(2.2.5)
+        const double vi = pv[i] + h * (cg * pa[i] + g * ai);
+        qu[i] = pu[i] + cf * pd[i];
+        qv[i] = cf * vi + af * pv[i];
+        qa[i] = cm * ai + am * pa[i];
+      }
       sys_.evaluate(t_alpha, ua_, va_, aa_, true, c, R, Jm);
     };
     double scale = load_scale ? load_scale(t_alpha) : 0.0;
