@@ -188,17 +188,18 @@ class BeamSystem2D : public ResidualSystem {
       scatter_free(v, full_v_);
       scatter_free(a, full_a_);
     }
-    if (J) SparseAssembler::set_zero(*J);
+    // J is not zeroed: all groups are assembled below in the assembler's element order
+    // (first indices 0, then increasing), so the first contribution to each entry assigns.
     Vector* fullR = nullptr;
     if (R) {
       full_R_.setZero();
       fullR = &full_R_;
     }
-    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
-    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
-    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
-    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
-    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_);
+    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
+    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
+    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
+    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
+    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
     if (R) {
       full_F_.setZero(dofs_.num_total());
       add_external(t, full_F_);

@@ -56,9 +56,17 @@ class ElementGroup {
   void set_first_index(int first) noexcept { first_ = first; }
 
   /// Adds the group's residual into `full_R` (full-length) and its Jacobian into `J`.
+  /// `ordered`: J was not zeroed and every group of the assembler is assembled, in element
+  /// index order (SparseAssembler::scatter_ordered: first contributions assign).
   void assemble(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a, bool dynamic,
                 const JacobianCoefficients& c, Eigen::VectorXd* full_R, ResidualSystem::Matrix* J,
-                const SparseAssembler& assembler) const {
+                const SparseAssembler& assembler, bool ordered = false) const {
+    auto scatter = [&](int e, const Eigen::Matrix<double, N, N>& Ke) {
+      if (ordered)
+        assembler.scatter_ordered(e, Ke, *J);
+      else
+        assembler.scatter(e, Ke, *J);
+    };
     ElementInput<double, N> in;
     in.t = t;
     in.request.K = J && c.K != 0.0;
@@ -79,7 +87,7 @@ class ElementGroup {
         if (elements_[e].evaluate_combined(in, c.K, c.C, c.M, out.residual, J ? &Je : nullptr)) {
           if (full_R)
             for (int i = 0; i < N; ++i) (*full_R)[g[i]] += out.residual[i];
-          if (J) assembler.scatter(first_ + static_cast<int>(e), Je, *J);
+          if (J) scatter(first_ + static_cast<int>(e), Je);
           continue;
         }
       }
@@ -93,7 +101,7 @@ class ElementGroup {
           Je.setZero();
         if (in.request.C) Je.noalias() += c.C * out.C;
         if (in.request.M) Je.noalias() += c.M * out.M;
-        assembler.scatter(first_ + static_cast<int>(e), Je, *J);
+        scatter(first_ + static_cast<int>(e), Je);
       }
     }
   }

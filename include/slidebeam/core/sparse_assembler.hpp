@@ -62,6 +62,15 @@ class SparseAssembler {
         }
       offsets_.push_back(static_cast<int>(positions_.size()));
     }
+    // The same positions for scatter_ordered: the first contribution to each entry in
+    // element order (e = 0, 1, ...) is marked (encoded -2 - pos) to assign instead of add.
+    ordered_positions_ = positions_;
+    std::vector<char> touched(static_cast<std::size_t>(nnz_), 0);
+    for (int& p : ordered_positions_)
+      if (p >= 0 && !touched[static_cast<std::size_t>(p)]) {
+        touched[static_cast<std::size_t>(p)] = 1;
+        p = -2 - p;
+      }
   }
 
   int num_equations() const noexcept { return n_; }
@@ -81,6 +90,25 @@ class SparseAssembler {
         if (*pos >= 0) values[*pos] += Ke(i, j);
   }
 
+  /// As scatter, for a complete assembly that visits every element once in index order
+  /// (e = 0, 1, ..., the order the positions were built in) without zeroing A first: the
+  /// first contribution to each entry assigns, the later ones add. Saves the pass that
+  /// zeroes the values (4 MB per Newton iteration at 16000 beam elements).
+  template <class ElementMatrix>
+  void scatter_ordered(int e, const ElementMatrix& Ke, Matrix& A) const noexcept {
+    const int* pos = ordered_positions_.data() + offsets_[e];
+    double* values = A.valuePtr();
+    const int m = static_cast<int>(Ke.rows());
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i, ++pos) {
+        const int p = *pos;
+        if (p >= 0)
+          values[p] += Ke(i, j);
+        else if (p <= -2)
+          values[-2 - p] = Ke(i, j);
+      }
+  }
+
   static void set_zero(Matrix& A) noexcept { std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.0); }
 
  private:
@@ -89,6 +117,7 @@ class SparseAssembler {
   Matrix pattern_;
   std::vector<int> offsets_;
   std::vector<int> positions_;
+  std::vector<int> ordered_positions_;  ///< positions_ with first touches encoded -2 - pos
 };
 
 }  // namespace slidebeam

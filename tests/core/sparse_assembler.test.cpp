@@ -1,0 +1,45 @@
+// SparseAssembler::scatter_ordered (a complete assembly in element order without zeroing)
+// against the reference it replaces: zero the values, then add every element matrix
+// (scatter). Independent of the element kernels: random element matrices on a mesh with
+// shared, prescribed (-1) and repeated-element DOFs; the stale values are NaN, so any entry
+// the ordered pass fails to assign shows.
+#include <catch2/catch.hpp>
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "slidebeam/core/sparse_assembler.hpp"
+
+using slidebeam::SparseAssembler;
+
+TEST_CASE("Ordered scatter (first contribution assigns) equals zeroing and adding", "[assembler]") {
+  // A chain of 3-DOF nodes with a clamped first node, 2-DOF trusses across two nodes, and
+  // 1- and 3-DOF elements on single nodes (ground springs, point masses).
+  const int nodes = 7;
+  auto eq = [](int node, int dof) { return node == 0 ? -1 : 3 * (node - 1) + dof; };
+  std::vector<std::vector<int>> elements;
+  for (int k = 0; k + 1 < nodes; ++k)
+    elements.push_back({eq(k, 0), eq(k, 1), eq(k, 2), eq(k + 1, 0), eq(k + 1, 1), eq(k + 1, 2)});
+  elements.push_back({eq(1, 0), eq(1, 1), eq(4, 0), eq(4, 1)});
+  elements.push_back({eq(0, 0), eq(0, 1), eq(6, 0), eq(6, 1)});
+  elements.push_back({eq(3, 2)});
+  elements.push_back({eq(3, 2)});  // two springs on one DOF
+  elements.push_back({eq(5, 0), eq(5, 1), eq(5, 2)});
+  const SparseAssembler as(3 * (nodes - 1), elements);
+
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<Eigen::MatrixXd> Ke;
+  for (const auto& e : elements) Ke.push_back(Eigen::MatrixXd::NullaryExpr(e.size(), e.size(), [&]() { return U(gen); }));
+
+  SparseAssembler::Matrix ref = as.make_matrix(), ordered = as.make_matrix();
+  SparseAssembler::set_zero(ref);
+  for (std::size_t e = 0; e < elements.size(); ++e) as.scatter(static_cast<int>(e), Ke[e], ref);
+  for (int pass = 0; pass < 2; ++pass) {  // twice: the second pass starts from the first's values
+    if (pass == 0) std::fill(ordered.valuePtr(), ordered.valuePtr() + ordered.nonZeros(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t e = 0; e < elements.size(); ++e) as.scatter_ordered(static_cast<int>(e), Ke[e], ordered);
+    REQUIRE(ordered.nonZeros() == ref.nonZeros());
+    for (Eigen::Index k = 0; k < ref.nonZeros(); ++k) CHECK(ordered.valuePtr()[k] == ref.valuePtr()[k]);  // bitwise: 0 + x = x
+  }
+}
