@@ -5,7 +5,8 @@
 // deflection 0.01 m released at t = 0 (preload f2 found by a secant iteration, as
 // io/sliding_case.hpp does), Newmark average acceleration, full Newton (default tolerances).
 // JSON lines on stdout:
-//   "sliding_kernel"      element evaluations per second: R + K + C + M, and R only (dynamic)
+//   "sliding_kernel"      element evaluations per second: R + K + C + M, and R only (dynamic);
+//                         the per-step outputs (energies + drive force) fused and separate
 //   "sliding_run"         one line per (n, repetition): wall / CPU time, time per step,
 //                         iterations per step, ns per element per iteration, tip at t_end,
 //                         max |tip deflection| over the last 2 s
@@ -58,7 +59,10 @@ void kernel_benchmark(double seconds, int reps) {
   q << -0.002, 0.01, 0.15, -0.004, 0.02, 0.25;
   qd << 0.003, -0.05, 0.2, 0.01, 0.04, -0.15;
   qdd << -0.2, 0.3, 1.0, 0.1, -0.4, 0.7;
-  for (int variant = 0; variant < 2; ++variant) {
+  // 0: R + K + C + M, 1: R, 2: the per-step outputs (energies() in one pass), 3: the same
+  // outputs by the separate Lagrangian functions (hyper-dual drive force).
+  const char* names[4] = {"R+K+C+M", "R", "outputs", "outputs_separate"};
+  for (int variant = 0; variant < 4; ++variant) {
     const bool full = variant == 0;
     std::vector<double> rates;
     for (int r = 0; r < reps; ++r) {
@@ -70,7 +74,14 @@ void kernel_benchmark(double seconds, int reps) {
       while (c1 - c0 < seconds) {
         for (int k = 0; k < 1000; ++k) {
           keep(q);
-          e.evaluate(m, q, qd, qdd, true, R, full ? &K : nullptr, full ? &C : nullptr, full ? &M : nullptr);
+          if (variant <= 1) {
+            e.evaluate(m, q, qd, qdd, true, R, full ? &K : nullptr, full ? &C : nullptr, full ? &M : nullptr);
+          } else if (variant == 2) {
+            const SlidingElementEnergies en = e.energies(m, q, qd, qdd);
+            R[0] = en.kinetic + en.strain + en.gravity + en.drive_force;
+          } else {
+            R[0] = e.kinetic_energy(m, q, qd) + e.strain_energy(m, q) + e.gravity_energy(m, q) + e.drive_force(m, q, qd, qdd);
+          }
           keep(R);
           keep(K);
           keep(C);
@@ -84,12 +95,12 @@ void kernel_benchmark(double seconds, int reps) {
       std::printf(
           "{\"benchmark\":\"sliding_kernel\",\"what\":\"%s\",\"rep\":%d,\"evaluations\":%ld,\"cpu_s\":%.6f,\"wall_s\":%.6f,"
           "\"evaluations_per_cpu_second\":%.1f,\"ns_per_evaluation_cpu\":%.2f}\n",
-          full ? "R+K+C+M" : "R", r, count, c1 - c0, w1 - w0, rates.back(), 1e9 / rates.back());
+          names[variant], r, count, c1 - c0, w1 - w0, rates.back(), 1e9 / rates.back());
       std::fflush(stdout);
     }
     std::printf("{\"benchmark\":\"sliding_kernel_summary\",\"what\":\"%s\",\"reps\":%d,\"evaluations_per_cpu_second_median\":%.1f,"
                 "\"ns_per_evaluation_cpu_median\":%.2f}\n",
-                full ? "R+K+C+M" : "R", reps, median(rates), 1e9 / median(rates));
+                names[variant], reps, median(rates), 1e9 / median(rates));
     std::fflush(stdout);
   }
 }

@@ -6,8 +6,10 @@
 //  * the residual equals Lagrange's equations of the element Lagrangian evaluated by a different
 //    path (hyper-dual differentiation of lagrangian_parts, Gauss quadrature of |Dr/Dt|^2);
 //  * energy identity of a two-element chain: d/dt(T + Pi) = F V + (rigid part) for any smooth
-//    trajectory (time derivative by 4th-order central differences).
+//    trajectory (time derivative by 4th-order central differences);
+//  * the fused closed-form outputs energies() equal the hyper-dual Lagrangian path over random states.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 
@@ -231,5 +233,48 @@ TEST_CASE("sliding CC element: a turned chord carried through a moving mesh is n
     const Vec6 bend = Kbend * qd;
     const double axial_bend = c * (bend[3] - bend[0]) + s * (bend[4] - bend[1]);
     CHECK(std::abs(axial - axial_bend) <= 1e-9 * test_section().E * test_section().A / m.lo * m.lo_dot);
+  }
+}
+
+TEST_CASE("sliding CC element: fused energies() equal the hyper-dual Lagrangian outputs", "[sliding][corotational]") {
+  // Independent path: kinetic_energy / strain_energy / gravity_energy are the Gauss quadrature
+  // of |Dr/Dt|^2 and energy_of in lagrangian_parts, drive_force its hyper-dual derivatives
+  // d/dt(dLag/dV) - dLag/dL; energies() uses the primitive-space closed forms (its comment).
+  // Random states: chords turned up to ~60 degrees (one backwards, dx < 0), local rotations
+  // up to ~0.6, extruding and retracting, both strain measures, with gravity.
+  const BeamSection2D sec = test_section();
+  const SlidingCorotationalBeam2D gl(sec, StrainMeasure::GreenLagrange, Eigen::Vector2d(-2.0, -9.81));
+  const SlidingCorotationalBeam2D eng(sec, StrainMeasure::Engineering, Eigen::Vector2d(3.0, 1.0));
+  std::srand(11);
+  auto U = [] { return 2.0 * std::rand() / double(RAND_MAX) - 1.0; };
+  const double rhoA = sec.rho * sec.A;
+  for (int t = 0; t < 200; ++t) {
+    const int n = 1 + t % 5, i = 1 + (t / 5) % n;
+    const AxialState st{0.3 + 0.5 * (U() + 1.0), 0.8 * U(), 2.0 * U(), 0.0};
+    const SlidingElementMotion m = SlidingElementMotion::at(st, i, n);
+    Vec6 q, qd, qdd;
+    for (int k = 0; k < 6; ++k) {
+      q[k] = 0.3 * m.lo * U();
+      qd[k] = 0.5 * U();
+      qdd[k] = 5.0 * U();
+    }
+    q[2] = q[5] = 0.0;
+    q[2] += 0.6 * U();
+    q[5] += 0.6 * U();
+    if (t == 7) q[3] = -1.5 * m.lo;  // chord pointing backwards: dx < 0
+    const SlidingCorotationalBeam2D& e = (t % 2) ? eng : gl;
+    const SlidingElementEnergies en = e.energies(m, q, qd, qdd);
+    const double T = e.kinetic_energy(m, q, qd), Pi = e.strain_energy(m, q), Vg = e.gravity_energy(m, q);
+    const double F = e.drive_force(m, q, qd, qdd);
+    // Scales: energies relative to themselves; the force against the size of its terms
+    // (kinetic / length, elastic force EA strain ~ Pi / lo, gravity weight, inertia mu |qdd|).
+    const double Fscale = std::abs(T) / m.lo + std::abs(Pi) / m.lo + rhoA * m.lo * (11.0 + qdd.norm()) + std::abs(F);
+    INFO("t = " << t << " T " << T << " / " << en.kinetic << ", Pi " << Pi << " / " << en.strain << ", Vg " << Vg << " / "
+                << en.gravity << ", F " << F << " / " << en.drive_force);
+    CHECK(std::abs(en.kinetic - T) <= 1e-13 * std::abs(T) + 1e-300);
+    CHECK(std::abs(en.strain - Pi) <= 1e-12 * std::abs(Pi) + 1e-300);
+    // (measured over 2000 such states: T 2e-15, Pi 0, Vg 6e-14 (a sum of signed terms), F 1.3e-14 of Fscale)
+    CHECK(std::abs(en.gravity - Vg) <= 1e-12 * std::abs(Vg) + 1e-300);
+    CHECK(std::abs(en.drive_force - F) <= 1e-12 * Fscale);
   }
 }

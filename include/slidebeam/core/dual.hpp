@@ -11,8 +11,13 @@
 // Every operation inlined even at -O2 (a call per 12-wide update costs more than the update).
 #if defined(__GNUC__)
 #define SLIDEBEAM_DUAL_INLINE inline __attribute__((always_inline))
+// For a kernel built on Dual: inline everything it calls. GCC keeps Eigen's 8-wide gradient
+// constructors (Matrix from a.d * b.v + b.d * a.v) out of line otherwise: 23 % of a
+// sliding-beam run was those calls (docs/performance-sliding.md, session 4).
+#define SLIDEBEAM_FLATTEN __attribute__((flatten))
 #else
 #define SLIDEBEAM_DUAL_INLINE inline
+#define SLIDEBEAM_FLATTEN
 #endif
 
 namespace slidebeam {

@@ -36,7 +36,8 @@
 // rates; see inertia_jacobians); M = A^T m A exactly; the elastic tangent is the
 // exact consistent tangent of CorotationalBeam2D. The drive force (the generalized force on
 // the prescribed coordinate L) is d/dt(dLag/dV) - dLag/dL of the element Lagrangian, by one
-// hyper-dual evaluation each (core/hyper_dual.hpp).
+// hyper-dual evaluation each (core/hyper_dual.hpp; drive_force), or in closed form from the
+// primitives together with the energies (energies(), used for the per-step outputs).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -319,6 +320,82 @@ class SlidingCorotationalBeam2D {
     return ddt_dLdV - dLdL;
   }
 
+  /// kinetic_energy, strain_energy, gravity_energy and drive_force in one pass, in closed
+  /// form from the double primitives (equal to those to round-off; they cost 5 Lagrangian
+  /// evaluations, two of them hyper-dual). With T = T(P, Pdot, L, V) written as
+  ///     T = 1/2 c L [Pdot.G Pdot + 2 w Pdot.Bh P + w^2 P.Sh P],  c = rhoA / n, w = V / L,
+  ///     B = w Bh, Bh = k B0 - B1,  S = w^2 Sh, Sh = k^2 S0 - 2k S1 + S2  (k = n - i + 1),
+  /// and P = P(q, L), Pdot = A qdot + P_L V (P_L = dP/dL at fixed q), the chain rule gives
+  /// d/dt(dT/dV) - dT/dL = P_L . f_P + d/dt(dT/dV|_P) - dT/dL|_P (the terms through P_L cancel
+  /// since d(P_L)/dt = dPdot/dL), f_P = m Pddot + c_eq Pdot + k_eq P the primitive inertia
+  /// force of inertia_force ((5.2.36)-(5.2.38)), and
+  ///     d/dt(dT/dV|_P) = c [Pddot.Bh P + Pdot.Bh Pdot + w_dot P.Sh P + 2 w Pdot.Sh P],
+  ///     dT/dL|_P = c/2 [Pdot.G Pdot - w^2 P.Sh P].
+  /// dPi/dL and dVg/dL at fixed q are the explicit lo-derivatives of energy_of ((2.1.44),
+  /// (2.1.111)) and of the gravity potential (1/n d/dlo).
+  SlidingElementEnergies energies(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd) const {
+    const auto& I = detail::SlidingCorotationalIntegrals::get();
+    Primitives<double> p;
+    primitives<double>(m, q, qd, &qdd, p);
+    const double n = static_cast<double>(m.count), j = static_cast<double>(m.index - 1);
+    const double k = static_cast<double>(m.count - m.index + 1);
+    const double rhoA = section_.rho * section_.A, cn = rhoA / n, lo = m.lo, mu = rhoA * lo;
+    const double w = -m.b, w_dot = -m.b_dot;
+    const Eigen::Matrix4d Bh = k * I.B0 - I.B1, Sh = (k * k) * I.S0 - (2.0 * k) * I.S1 + I.S2;
+    Eigen::Matrix4d mass, c_eq, k_eq;
+    inertia_coefficients(m, mass, c_eq, k_eq);
+    // P_L = dP/dL at fixed q (= Pdot at qdot = 0, V = 1): dphi/dL = -s / (l n).
+    const double tl = p.s / p.l;  // d(thbar)/dlo = -dphi/dlo
+    const double e1[2] = {p.c, p.s}, e2[2] = {-p.s, p.c};
+    Eigen::Matrix<double, 4, 2> PL;
+    PL(0, 0) = j / n;
+    PL(0, 1) = 0.0;
+    PL(1, 0) = 1.0 / n;
+    PL(1, 1) = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      PL(2, c) = ((p.tha + lo * tl) * e2[c] + lo * p.tha * tl * e1[c]) / n;
+      PL(3, c) = ((p.thb + lo * tl) * e2[c] + lo * p.thb * tl * e1[c]) / n;
+    }
+    double gdd = 0.0, bdp = 0.0, sp = 0.0, bddp = 0.0, bdd = 0.0, sdp = 0.0, fl = 0.0, wgp = 0.0, wgl = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      const Eigen::Vector4d P = p.P.col(c), Pd = p.Pd.col(c), Pdd = p.Pdd.col(c);
+      const Eigen::Vector4d GPd = I.G * Pd, BP = Bh * P, SP = Sh * P;
+      gdd += Pd.dot(GPd);
+      bdp += Pd.dot(BP);
+      sp += P.dot(SP);
+      bddp += Pdd.dot(BP);
+      bdd += Pd.dot(Bh * Pd);
+      sdp += Pd.dot(SP);
+      fl += PL.col(c).dot(mass * Pdd + c_eq * Pd + k_eq * P);
+      wgp += gravity_[c] * I.W.dot(P);
+      wgl += gravity_[c] * I.W.dot(PL.col(c));
+    }
+    SlidingElementEnergies out;
+    out.kinetic = 0.5 * mu * (gdd + 2.0 * w * bdp + w * w * sp);
+    out.gravity = -mu * wgp;
+    const double drive_T = fl + cn * (bddp + bdd + w_dot * sp + 2.0 * w * sdp) - 0.5 * cn * (gdd - w * w * sp);
+    const double dVg_dL = -cn * wgp - mu * wgl;
+    // Strain energy: u_bar = l - lo (written as in lagrangian_parts), d(u_bar)/dlo = c - 1.
+    const double ux = q[3] - q[0], uy = q[4] - q[1], dx = lo + ux, dy = uy;
+    const double u_bar = ((2.0 * lo + ux) * ux + uy * uy) / (p.l + lo);
+    const double ub_lo = dx > 0.0 ? -dy * dy / (p.l * (p.l + dx)) : p.c - 1.0;  // no cancellation
+    const double t1 = p.tha, t2 = p.thb, EA = section_.EA(), EI = section_.EI();
+    out.strain = CorotationalBeam2D::energy_of(u_bar, t1, t2, lo, EA, EI, measure_);
+    const double Qb = 2.0 * t1 * t1 + 2.0 * t1 * t2 + 2.0 * t2 * t2;  // Ub = EI / lo Qb
+    const double dUb_dlo = -EI * Qb / (lo * lo) + EI / lo * 6.0 * (t1 + t2) * tl;
+    double dPi_dlo = 0.0;
+    if (measure_ == StrainMeasure::Engineering) {
+      dPi_dlo = EA * u_bar * ub_lo / lo - 0.5 * EA * u_bar * u_bar / (lo * lo) + dUb_dlo;
+    } else {
+      const double e = u_bar / lo;
+      const double eps = e + 0.5 * e * e + (t1 * (4.0 * t1 - t2) + t2 * (4.0 * t2 - t1)) / 60.0;
+      const double eps_lo = (1.0 + e) * (ub_lo / lo - u_bar / (lo * lo)) + 6.0 * (t1 + t2) * tl / 60.0;
+      dPi_dlo = 0.5 * EA * eps * eps + EA * lo * eps * eps_lo + dUb_dlo;
+    }
+    out.drive_force = drive_T + dPi_dlo / n + dVg_dL;
+    return out;
+  }
+
   /// [T, Pi, gravity potential] of the element as functions of (q, qdot, L, V): the mesh
   /// (s_k = k L/n, lo = L/n), its rates and the flow rate g are rebuilt from L and V.
   template <class S, class Q>
@@ -491,7 +568,7 @@ class SlidingCorotationalBeam2D {
   /// through both the frame and f_P in one pass, and the direct P_0 terms (f_P linear in P_0,
   /// P_0 dot with the coefficients k_eq(:,0), c_eq(:,0)) are added as A^T times constants.
   /// The value part repeats inertia_force<double>'s operations, so R is unchanged.
-  void inertia_jacobians(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd, bool gravity,
+  SLIDEBEAM_FLATTEN void inertia_jacobians(const SlidingElementMotion& m, const Vec6& q, const Vec6& qd, const Vec6& qdd, bool gravity,
                          Vec6& R, Mat6* K, Mat6* C, Mat6* M) const {
     using D8 = Dual<8>;
     Eigen::Matrix<D8, 6, 1> qa, qda, qdda;

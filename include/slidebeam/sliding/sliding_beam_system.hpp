@@ -284,10 +284,18 @@ class SlidingBeamSystem : public ResidualSystem {
       gather(e, full_v_, qd);
       gather(e, full_a_, qdd);
       const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
-      o.kinetic += element_.kinetic_energy(m, q, qd);
-      o.strain += element_.strain_energy(m, q);
-      o.gravity += element_.gravity_energy(m, q);
-      o.drive_force += element_.drive_force(m, q, qd, qdd);
+      if constexpr (HasEnergies<E>::value) {
+        const SlidingElementEnergies en = element_.energies(m, q, qd, qdd);  // one pass, closed forms
+        o.kinetic += en.kinetic;
+        o.strain += en.strain;
+        o.gravity += en.gravity;
+        o.drive_force += en.drive_force;
+      } else {
+        o.kinetic += element_.kinetic_energy(m, q, qd);
+        o.strain += element_.strain_energy(m, q);
+        o.gravity += element_.gravity_energy(m, q);
+        o.drive_force += element_.drive_force(m, q, qd, qdd);
+      }
       if (alpha > 0.0 || beta > 0.0) {
         Vec6 fd = damping_matrix(m, q, alpha, beta) * qd;
         if (beta > 0.0) add_damping_rate_offset(m, q, beta, fd);
@@ -318,6 +326,14 @@ class SlidingBeamSystem : public ResidualSystem {
   struct HasRateOffset<T, std::void_t<decltype(std::declval<const T&>().stiffness_damping_rate_offset(
                               std::declval<const SlidingElementMotion&>(), std::declval<const Vec6&>()))>>
       : std::true_type {};
+  /// Elements with a fused energies(m, q, qdot, qddot) (kinetic, strain, gravity, drive
+  /// force in one pass) use it for the outputs; others the four separate functions.
+  template <class T, class = void>
+  struct HasEnergies : std::false_type {};
+  template <class T>
+  struct HasEnergies<T, std::void_t<decltype(std::declval<const T&>().energies(
+                            std::declval<const SlidingElementMotion&>(), std::declval<const Vec6&>(),
+                            std::declval<const Vec6&>(), std::declval<const Vec6&>()))>> : std::true_type {};
   void add_damping_rate_offset(const SlidingElementMotion& m, const Vec6& q, double beta, Vec6& f) const {
     if constexpr (HasRateOffset<E>::value) f.noalias() += beta * element_.stiffness_damping_rate_offset(m, q);
   }

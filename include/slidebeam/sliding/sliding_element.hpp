@@ -25,6 +25,12 @@
 
 namespace slidebeam {
 
+/// An element's per-step outputs in one pass: kinetic co-energy T (5.2.46), strain energy,
+/// gravity potential and its share of the drive force along J1 (sliding_beam_system.hpp).
+struct SlidingElementEnergies {
+  double kinetic = 0.0, strain = 0.0, gravity = 0.0, drive_force = 0.0;
+};
+
 /// The prescribed motion as seen by one variable-domain element.
 struct SlidingElementMotion {
   int index = 1;          ///< element number i, 1 = at the exit, n = at the tip
