@@ -495,7 +495,7 @@ class LinearSolver {
           band_ldlt_.analyse(A, b);
           path_ = Path::BandLDLT;
         }
-      } else if (n_ > kDenseLimit && kl <= kMaxBand && ku <= kMaxBand &&
+      } else if (n_ > kBandLuMin && (n_ > kDenseLimit || 2 * (kl + ku + 1) <= n_) && kl <= kMaxBand && ku <= kMaxBand &&
                  double(n_) * (2 * kl + ku + 1) <= kBandStorageFactor * nnz) {
         band_lu_.analyse(A, kl, ku);
         path_ = Path::BandLU;
@@ -568,6 +568,11 @@ class LinearSolver {
   Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu_;
   // Dense path of the unsymmetric solver (n <= kDenseLimit).
   static constexpr Eigen::Index kDenseLimit = 60;
+  // Narrow-banded unsymmetric systems (bandwidth at most half the size) above this size
+  // take the band LU even below kDenseLimit (dense modal matrices keep the dense LU):
+  // sliding beam, 16 elements (48 equations): 104 -> 73 us per step; the fixed beam with
+  // the co-rotational mass 84 -> 47 us (helper measurement, session 4, same iterations).
+  static constexpr Eigen::Index kBandLuMin = 12;
   Eigen::MatrixXd dense_;
   Eigen::VectorXd colmax_;
   std::unique_ptr<Eigen::PartialPivLU<Eigen::MatrixXd>> dense_lu_;
