@@ -6,6 +6,7 @@
 
 #include "slidebeam/core/load_history.hpp"
 #include "slidebeam/core/model.hpp"
+#include "slidebeam/io/newton_keys.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -105,6 +106,7 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
   s.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
   s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
   s.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
+  s.newton.energy_residual = read_energy_residual(a);
   require_non_negative("analysis.absolute_energy_tolerance", s.newton.absolute_energy_tolerance);
   s.newton.residual_tolerance = a.number("residual_tolerance", s.newton.residual_tolerance);
   require_positive("analysis.energy_tolerance", s.newton.energy_tolerance);

@@ -257,23 +257,24 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
     const toml::table* at = top.subtable("analysis", true);
     const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
-                                                           "max_cutbacks", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
+                                                           "max_cutbacks", "energy_residual", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
                                                            "rtol", "atol", "max_order"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
       const TableReader a(*at, "analysis", {"type", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
                                             "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks",
-                                            "rtol", "atol", "max_order"});
+                                            "energy_residual", "rtol", "atol", "max_order"});
       read_dynamic_analysis(a, c.dyn.settings, &c.dyn.ida);
     } else {
       const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
-                                            "residual_tolerance", "max_iterations", "max_cutbacks"});
+                                            "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual"});
       c.analysis.increments = a.integer("increments", 10);
       c.analysis.final_load_factor = a.number("load_factor", 1.0);
       c.analysis.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
       c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
       c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
+      c.analysis.newton.energy_residual = read_energy_residual(a);
       require_non_negative("analysis.absolute_energy_tolerance", c.analysis.newton.absolute_energy_tolerance);
       c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
       const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;

@@ -184,8 +184,8 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   {
     const TableReader a(*top.subtable("analysis", true), "analysis",
                         {"t_start", "t_end", "dt", "integrator", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
-                         "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks", "rtol", "atol",
-                         "max_order"});
+                         "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "rtol",
+                         "atol", "max_order"});
     c.run.time.t_start = a.number("t_start", 0.0);
     read_dynamic_analysis(a, c.run.time, &c.ida);
     for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
