@@ -4,6 +4,7 @@
 #
 #   bench_end_to_end  Newmark + Newton cantilever (plain C++, no dependency)
 #   bench_sliding     sliding-beam kernel and reverse-spaghetti run (plain C++)
+#   bench_galerkin    Galerkin modal model of the reverse spaghetti, N = 4 ... 16 (case layer, toml++)
 #   bench_kernels     element kernels (Google Benchmark)
 #   bench_assembly    assembly of K, C, M and R, n = 10 ... 1e5 (Google Benchmark)
 #
@@ -17,6 +18,13 @@ target_compile_options(bench_end_to_end PRIVATE -Wall -Wextra)
 add_executable(bench_sliding bench_sliding.cpp)
 target_link_libraries(bench_sliding PRIVATE slidebeam::slidebeam)
 target_compile_options(bench_sliding PRIVATE -Wall -Wextra)
+
+if(TARGET slidebeam::io)  # needs toml++ (the case layer)
+  add_executable(bench_galerkin bench_galerkin.cpp)
+  target_link_libraries(bench_galerkin PRIVATE slidebeam::io)
+  target_compile_definitions(bench_galerkin PRIVATE SLIDEBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(bench_galerkin PRIVATE -Wall -Wextra)
+endif()
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
