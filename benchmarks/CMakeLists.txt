@@ -37,3 +37,19 @@ else()
   message(STATUS "slidebeam: Google Benchmark not found (Debian: libbenchmark-dev): "
                  "skipping bench_kernels and bench_assembly; bench_end_to_end is still built")
 endif()
+
+# Smoke runs (ctest -L benchmark): each executable runs a tiny case to completion and prints
+# its JSON summary, so a benchmark that stops building or running shows in the test suite.
+# Times are not looked at.
+if(SLIDEBEAM_BUILD_TESTS)
+  add_test(NAME bench_end_to_end_smoke COMMAND bench_end_to_end --n 10 --steps 20 --reps 1)
+  set_tests_properties(bench_end_to_end_smoke PROPERTIES LABELS benchmark
+                       PASS_REGULAR_EXPRESSION "\"benchmark\":\"end_to_end_summary\".*\"completed\":true")
+  add_test(NAME bench_sliding_smoke COMMAND bench_sliding --mode run --n 4 --t-end 0.05 --reps 1)
+  set_tests_properties(bench_sliding_smoke PROPERTIES LABELS benchmark PASS_REGULAR_EXPRESSION "\"benchmark\":\"sliding_run_summary\".*\"completed\":true")
+  if(TARGET bench_galerkin)
+    add_test(NAME bench_galerkin_smoke COMMAND bench_galerkin --modes 2,3 --reps 1)
+    set_tests_properties(bench_galerkin_smoke PROPERTIES LABELS benchmark
+                         PASS_REGULAR_EXPRESSION "\"benchmark\":\"galerkin_summary\".*\"completed\":true")
+  endif()
+endif()
