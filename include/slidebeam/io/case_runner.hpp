@@ -2,6 +2,7 @@
 // Runs a parsed case and produces its result table. Rows are handed to `on_row` as soon
 // as a state has converged (the CLI writes them to the CSV immediately).
 #include <functional>
+#include <sstream>
 #include <string>
 
 #include "slidebeam/core/beam_system.hpp"
@@ -53,9 +54,9 @@ inline Eigen::VectorXd initial_vector(const BeamSystem2D& system, const std::vec
 
 /// Dynamic run: time history with energies and the work of external and damping forces,
 /// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
-inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                   const std::function<void(const std::vector<double>&)>& on_row) {
-  RunOutcome out;
+/// Fills `out` as it goes, so that the rows survive an AnalysisError (see run_case).
+inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std::function<void(const std::vector<std::string>&)>& on_header,
+                                  const std::function<void(const std::vector<double>&)>& on_row) {
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);
   BeamSystem2D system(build_model(c));
@@ -119,59 +120,86 @@ inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(c
   out.completed = r.completed;
   out.interrupted = r.interrupted;
   out.message = r.message;
+}
+
+inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header,
+                                   const std::function<void(const std::vector<double>&)>& on_row) {
+  RunOutcome out;
+  run_dynamic_case_into(c, out, on_header, on_row);
   return out;
 }
 
+namespace detail {
+// A solver or element that throws AnalysisError (a singular mass matrix, an element that
+// inverts on commit) ends the run like a failed step: a message naming where, and the
+// rows streamed so far (CLI exit 3, Python AnalysisError with .partial), not an internal error.
+inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
+  std::ostringstream os;
+  os.precision(10);
+  os << e.what();
+  const auto& rows = out.table.rows;
+  if (rows.empty())
+    os << "; no state kept";
+  else if (!out.table.columns.empty() && out.table.columns[0] == "t")
+    os << "; results up to t = " << rows.back()[0] << " kept";
+  else
+    os << "; " << rows.size() - 1 << " converged states kept, the last at load factor " << rows.back()[0];
+  out.completed = false;
+  out.interrupted = false;
+  out.message = os.str();
+}
+// Copies a model runner's status (completed, interrupted, message) into the outcome.
+template <class Status>
+RunOutcome& finished(RunOutcome& out, const Status& st) {
+  out.completed = st.completed;
+  out.interrupted = st.interrupted;
+  out.message = st.message;
+  return out;
+}
+}  // namespace detail
+
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
                            const std::function<void(const std::vector<double>&)>& on_row = {}) {
-  if (c.model == CaseModel::Galerkin) {
-    RunOutcome out;
-    const GalerkinRunStatus st = run_galerkin_case(c.galerkin, out.table, on_header, on_row);
-    out.completed = st.completed;
-    out.interrupted = st.interrupted;
-    out.message = st.message;
-    return out;
-  }
-  if (c.model == CaseModel::Sliding) {
-    RunOutcome out;
-    const SlidingRunStatus st = run_sliding_case(c.sliding, out.table, on_header, on_row);
-    out.completed = st.completed;
-    out.interrupted = st.interrupted;
-    out.message = st.message;
-    return out;
-  }
-  if (c.model == CaseModel::Frame3D) {
-    RunOutcome out;
-    const Frame3DRunStatus st = run_frame3d_case(c.frame3d, out.table, on_header, on_row);
-    out.completed = st.completed;
-    out.interrupted = st.interrupted;
-    out.message = st.message;
-    return out;
-  }
-  if (c.dynamic) return run_dynamic_case(c, on_header, on_row);
   RunOutcome out;
-  out.table.columns = result_columns(c);
-  if (on_header) on_header(out.table.columns);
-  const Model2D model = build_model(c);
-  BeamSystem2D system(model);
-  const DofMap& dofs = system.dofs();
-  double load_norm = 0.0;
-  for (const auto& l : c.loads) load_norm += l.fx * l.fx + l.fy * l.fy + l.moment * l.moment;
-  load_norm = std::sqrt(load_norm);
-  Eigen::VectorXd full;
-  auto record = [&](const StaticStep& s) {
-    full = system.expand(s.u);
-    std::vector<double> row = {s.load_factor, full[dofs.index(c.tip_node, U1)], full[dofs.index(c.tip_node, U2)],
-                               full[dofs.index(c.tip_node, THETA)], static_cast<double>(s.iterations)};
-    for (int n : c.record_nodes)
-      for (int d = 0; d < 3; ++d) row.push_back(full[dofs.index(n, d)]);
-    out.table.rows.push_back(row);
-    if (on_row) on_row(row);
-  };
-  const StaticResult res = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
-  out.completed = res.completed;
-  out.interrupted = res.interrupted;
-  out.message = res.message;
+  try {
+    if (c.model == CaseModel::Galerkin) {
+      return detail::finished(out, run_galerkin_case(c.galerkin, out.table, on_header, on_row));
+    }
+    if (c.model == CaseModel::Sliding) {
+      return detail::finished(out, run_sliding_case(c.sliding, out.table, on_header, on_row));
+    }
+    if (c.model == CaseModel::Frame3D) {
+      return detail::finished(out, run_frame3d_case(c.frame3d, out.table, on_header, on_row));
+    }
+    if (c.dynamic) {
+      run_dynamic_case_into(c, out, on_header, on_row);
+      return out;
+    }
+    out.table.columns = result_columns(c);
+    if (on_header) on_header(out.table.columns);
+    const Model2D model = build_model(c);
+    BeamSystem2D system(model);
+    const DofMap& dofs = system.dofs();
+    double load_norm = 0.0;
+    for (const auto& l : c.loads) load_norm += l.fx * l.fx + l.fy * l.fy + l.moment * l.moment;
+    load_norm = std::sqrt(load_norm);
+    Eigen::VectorXd full;
+    auto record = [&](const StaticStep& s) {
+      full = system.expand(s.u);
+      std::vector<double> row = {s.load_factor, full[dofs.index(c.tip_node, U1)], full[dofs.index(c.tip_node, U2)],
+                                 full[dofs.index(c.tip_node, THETA)], static_cast<double>(s.iterations)};
+      for (int n : c.record_nodes)
+        for (int d = 0; d < 3; ++d) row.push_back(full[dofs.index(n, d)]);
+      out.table.rows.push_back(row);
+      if (on_row) on_row(row);
+    };
+    const StaticResult res = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
+    out.completed = res.completed;
+    out.interrupted = res.interrupted;
+    out.message = res.message;
+  } catch (const AnalysisError& e) {
+    detail::stopped_by(out, e);
+  }
   return out;
 }
 

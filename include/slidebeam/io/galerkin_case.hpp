@@ -306,6 +306,14 @@ inline GalerkinRunStatus run_galerkin_case(const GalerkinCase& c, ResultTable& t
           y, s, [&](double tau, const Eigen::VectorXd& yy) { record(tau, yy.head(n), yy.tail(n)); });
       st.completed = rep.completed;
       st.message = rep.message;
+      if (!rep.completed) {
+        // The RK core reports tau (4.1.24): name the physical time of the last kept row too.
+        std::ostringstream os;
+        os.precision(10);
+        os << "Galerkin run stopped; results up to t = " << t_last << " s kept (integrator, in the nondimensional time tau = " << cs
+           << " t: " << rep.message << ")";
+        st.message = os.str();
+      }
     } catch (const detail::GalerkinCancelled&) {
       return interrupted();
     }

@@ -162,7 +162,7 @@ class TimeIntegrator {
           if (s_.max_cutbacks > 0) os << " after " << cut << " step halvings";
           os << "; " << res.steps << " steps computed, results up to t = " << cur.t << " kept";
           res.message = os.str();
-          if (s_.record_every > 1 && res.states.back().t != cur.t) record(res, cur, observer);
+          if (res.states.back().t != cur.t) record(res, cur, observer);  // the last converged (sub-)step, on the output grid or not
           return res;
         }
         ++cut;
