@@ -109,6 +109,22 @@ py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, 
   return a;
 }
 
+// Runs a parsed case with the GIL released, polling Ctrl-C at every converged row;
+// returns (columns, rows, completed, message, interrupted) (Python raises
+// KeyboardInterrupt with the rows as .partial when interrupted).
+py::tuple run_case_polling(const io::CaseSpec& c) {
+  io::RunOutcome r;
+  InterruptPoller poller;
+  clear_cancel();
+  {
+    py::gil_scoped_release release;
+    r = io::run_case(c, {}, [&](const std::vector<double>&) { poller.poll(); });
+  }
+  clear_cancel();
+  return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message,
+                        r.interrupted || poller.interrupted);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -328,12 +344,7 @@ PYBIND11_MODULE(_core, m) {
       "run_case_text",
       [](const std::string& text, const std::string& source) {
         const io::CaseSpec c = io::parse_case(text, source);
-        io::RunOutcome r;
-        {
-          py::gil_scoped_release release;
-          r = io::run_case(c);
-        }
-        return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message);
+        return run_case_polling(c);
       },
       py::arg("text"), py::arg("source") = "case");
   m.def(
@@ -351,12 +362,7 @@ PYBIND11_MODULE(_core, m) {
         std::optional<double> LB;
         if (c.sliding.options.total_length > 0.0) LB = c.sliding.options.total_length;
         io::validate_motion(c.sliding.motion, c.sliding.run.time.t_start, c.sliding.run.time.t_end, 1e-3 * L0, LB);
-        io::RunOutcome r;
-        {
-          py::gil_scoped_release release;
-          r = io::run_case(c);
-        }
-        return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message);
+        return run_case_polling(c);
       },
       py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"));
   m.def(

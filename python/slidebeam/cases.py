@@ -33,10 +33,13 @@ def run_case(case: Union[str, os.PathLike, dict]) -> Table:
     a TOML case file) and returns the table the CLI writes to CSV.
 
     Raises InputError for invalid input and AnalysisError (with `.partial`, the rows
-    computed so far) when the analysis stops early."""
+    computed so far) when the analysis stops early; Ctrl-C raises KeyboardInterrupt with
+    `.partial`."""
     text, source = _case_text(case)
-    columns, rows, completed, message = _core.run_case_text(text, source)
+    columns, rows, completed, message, stopped = _core.run_case_text(text, source)
     table = Table(columns, rows, completed, message, case_text=text, source=source)
+    if stopped:
+        raise interrupted(message, table)
     if not completed:
         raise AnalysisError(message, table)
     return table

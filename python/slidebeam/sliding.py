@@ -10,7 +10,7 @@ from typing import Callable, Dict, Optional, Sequence, Union
 
 from . import _core
 from ._toml import dumps
-from .results import AnalysisError, Table
+from .results import AnalysisError, Table, interrupted
 
 
 @dataclass
@@ -121,16 +121,19 @@ class SlidingBeam:
         t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,
         strain_energy, gravity_energy, drive_force, drive_power, load_power, damping_power,
         iterations). Raises InputError for bad input and AnalysisError (with `.partial`)
-        when the run stops early."""
+        when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
         text = dumps(self.case(motion, t_end, dt, **kwargs))
         if isinstance(motion, UserMotion):
-            columns, rows, completed, message = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V, motion.dV)
+            columns, rows, completed, message, stopped = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V,
+                                                                                      motion.dV)
         else:
-            columns, rows, completed, message = _core.run_case_text(text, "sliding")
+            columns, rows, completed, message, stopped = _core.run_case_text(text, "sliding")
         table = Table(columns, rows, completed, message)
         table.case_text, table.source = text, "sliding"  # the case that produced the run (Table.save keeps it)
         if isinstance(motion, UserMotion):
             table.source = "sliding (user-defined motion: Python callables replace [motion], which is a placeholder)"
+        if stopped:
+            raise interrupted(message, table)
         if not completed:
             raise AnalysisError(message, table)
         return table

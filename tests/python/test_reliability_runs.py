@@ -164,8 +164,6 @@ INTERRUPT_SCRIPT = textwrap.dedent("""
 """)
 
 
-@pytest.mark.xfail(strict=True, reason="bindings/module.cpp run_case_text polls no signals: Ctrl-C waits for the whole run "
-                                        "and loses the rows (report of task R, issue #9)")
 @pytest.mark.parametrize("kind", ["frame-static", "sliding", "galerkin-rk45"])
 def test_ctrl_c_in_run_case_raises_keyboard_interrupt_promptly_with_partial(kind, tmp_path):
     script = tmp_path / "interrupt.py"
