@@ -179,9 +179,9 @@ class BandLDLT {
     for (int i = 0; i < n; ++i) aii_[static_cast<std::size_t>(i)] = band[i * (b_ + 1)];
     if constexpr (B > 0) {
       constexpr int w = B + 1;
+      double d = n > 0 ? band[0] : 0.0;  // the pivot, carried in a register
       for (int j = 0; j < n; ++j) {
         double* cj = band + j * w;
-        const double d = cj[0];
         if (!(std::isfinite(d) && std::abs(d) > 1e-13 * std::abs(aii_[static_cast<std::size_t>(j)]) && d != 0.0)) return false;
         const double inv = 1.0 / d;
         double t[B + 1];
@@ -189,11 +189,17 @@ class BandLDLT {
           t[p] = cj[p];
           cj[p] = t[p] * inv;  // L(j + p, j)
         }
+        // The next pivot a(j+1, j+1) - t_1^2 / d_j: t_1^2 and a(j+1, j+1) (final but for this
+        // column's update) are ready before 1/d_j, so the column-to-column dependency chain is
+        // one division and one multiply-add (no multiply, no store-to-load round trip).
+        const double d_next = cj[w] - (t[1] * t[1]) * inv;
         for (int q = 1; q <= B; ++q) {  // a(j+p, j+q) -= t_p L(j+q, j), p >= q
           double* ck = cj + q * w;
           const double l = cj[q];
           for (int p = q; p <= B; ++p) ck[p - q] -= t[p] * l;
         }
+        cj[w] = d_next;  // D(j + 1) when column j + 1 comes
+        d = d_next;
       }
       return true;
     } else {
