@@ -55,16 +55,6 @@ def skip(reason):
     return 0
 
 
-def read_tip_csv(path):
-    rows = []
-    with open(path) as f:
-        c = next(f).strip().split(",").index("tip_deflection")
-        for s in f:
-            p = s.split(",")
-            rows.append((float(p[0]), float(p[c])))
-    return rows
-
-
 def pairs(s, cast):
     res = []
     for item in s.split(","):
@@ -83,7 +73,7 @@ def run_slidebeam(exe, n, dt, t_end, reps, keep_csv=None):
             raise RuntimeError("bench_sliding failed: " + r.stderr.strip())
         lines = [json.loads(x) for x in r.stdout.splitlines() if x.startswith("{")]
         runs = [x for x in lines if x["benchmark"] == "sliding_run"]
-        rows = read_tip_csv(prefix + "_%d.csv" % n)
+        rows = es.read_tip_csv(prefix + "_%d.csv" % n)
         if keep_csv:
             os.replace(prefix + "_%d.csv" % n, keep_csv)
     return runs, rows
@@ -138,7 +128,7 @@ def main():
     save = lambda name: os.path.join(args.save_dir, name) if args.save_dir else None
     load = os.getloadavg()
     if args.ref:
-        ref = read_tip_csv(args.ref)
+        ref = es.read_tip_csv(args.ref)
         out({"skipped": False, "what": "reference", "file": args.ref, "exudyn_version": exu.__version__,
              "loadavg": load})
     else:
@@ -147,7 +137,7 @@ def main():
              "cpu_s": runs[-1]["cpu_s"], "exudyn_version": exu.__version__, "loadavg": load})
     ref = [r for r in ref if r[0] <= args.t_end + 1e-9]
     if args.galerkin:
-        g = read_tip_csv(args.galerkin)
+        g = es.read_tip_csv(args.galerkin)
         out({"what": "reference_check", "against": "galerkin", "file": args.galerkin, **es.errors(g, ref, args.t_end)})
 
     results = []

@@ -17,16 +17,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import exudyn_spaghetti as es  # noqa: E402
 
 
-def read_tip_csv(path):
-    rows = []
-    with open(path) as f:
-        c = next(f).strip().split(",").index("tip_deflection")
-        for s in f:
-            p = s.split(",")
-            rows.append((float(p[0]), float(p[c])))
-    return rows
-
-
 def floats(s):
     return [float(x) for x in s.split(",")]
 
@@ -52,7 +42,7 @@ def main():
     except Exception as e:  # noqa: BLE001
         print(json.dumps({"benchmark": "exudyn_convergence", "skipped": True, "reason": "exudyn not importable: %s" % e}))
         return 0
-    ref = [r for r in read_tip_csv(args.ref) if r[0] <= args.t_end + 1e-9]
+    ref = [r for r in es.read_tip_csv(args.ref) if r[0] <= args.t_end + 1e-9]
     for h in args.h:
         for dt in args.dt:
             for rho in args.rho_inf:

@@ -278,3 +278,14 @@ def errors(rows, ref, t_end):
     last = lambda rr: max(abs(y) for t, y in rr if t >= t_end - 2.0 - 1e-9)
     a, ar = last(rows), last(ref)
     return {"e_hist": dev / amp, "e_hist_1s": dev1 / amp, "e_amp": (a - ar) / ar, "amp_last2": a}
+
+
+def read_tip_csv(path):
+    """(t, tip_deflection) rows of a slidebeam CSV (the CLI's or bench_sliding --tip)."""
+    rows = []
+    with open(path) as f:
+        c = next(f).strip().split(",").index("tip_deflection")
+        for s in f:
+            p = s.split(",")
+            rows.append((float(p[0]), float(p[c])))
+    return rows
