@@ -174,6 +174,16 @@ class BeamSystem2D : public ResidualSystem {
     const auto& g = ul_beams_.dofs();
     for (std::size_t e = 0; e < ul_beams_.size(); ++e) ul_beams_.elements()[e].commit(gather6(g[e], full_u_));
   }
+  /// The Jacobian is a function of u alone unless an element has a state-dependent mass
+  /// (co-rotational conventional/consistent masses: M(u) and gyroscopic C(u, v)), stiffness
+  /// damping (beta K(u) v) or a committed reference (updated Lagrangian); trusses, lumped
+  /// masses, point masses and springs have constant M and C.
+  bool jacobian_depends_on_u_only() const override {
+    if (ul_beams_.size() > 0) return false;
+    for (const auto& b : beams_.elements())
+      if (b.rayleigh_beta() > 0.0 || (b.section().rho > 0.0 && b.mass_model() != BeamMassModel::Lumped)) return false;
+    return true;
+  }
   /// True when the system carries path state (updated Lagrangian elements): use a new
   /// system (or reset()) for a new analysis.
   bool path_dependent() const noexcept { return ul_beams_.size() > 0; }

@@ -33,6 +33,10 @@ class ResidualSystem {
   virtual bool symmetric_dynamic() const { return symmetric(); }
   /// A zero matrix with the system's fixed pattern.
   virtual Matrix make_jacobian() const = 0;
+  /// True when the combined Jacobian cK K + cC C + cM M depends on u alone (not on v, a, t
+  /// or committed state) for fixed coefficients: a Newmark stepper may then start a step
+  /// with the Jacobian of the accepted state of the previous step instead of re-forming it.
+  virtual bool jacobian_depends_on_u_only() const { return false; }
   /// Residual (when R != nullptr) and combined Jacobian (when J != nullptr, values
   /// overwritten in place, pattern unchanged). `dynamic` adds inertia and damping.
   virtual void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,

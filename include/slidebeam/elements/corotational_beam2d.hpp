@@ -344,6 +344,8 @@ class CorotationalBeam2D {
   }
 
   BeamMassModel mass_model() const noexcept { return mass_model_; }
+  double rayleigh_alpha() const noexcept { return alpha_; }
+  double rayleigh_beta() const noexcept { return beta_; }
 
   /// Rayleigh damping C = alpha M + beta K_m. The stiffness part acts on the rate of the
   /// local deformations only (B v, (2.1.71)), so rigid-body motion is not damped and the

@@ -65,11 +65,15 @@ struct NewtonReport {
   double energy = 0.0;         ///< last residual energy |dx . R|
   double first_energy = 0.0;   ///< residual energy of iteration 1
   double residual_norm = 0.0;  ///< ||R|| at the returned state
+  bool jacobian_current = false;  ///< J holds the Jacobian at the returned state
   std::string reason;          ///< why it failed, empty on success
 };
 
 struct NewtonWorkspace {
   Eigen::VectorXd R, dx, x0;
+  /// Set by the caller when J already holds the Jacobian at the start state (then the
+  /// first evaluation forms R only); newton_solve clears it.
+  bool start_jacobian_current = false;
 };
 
 namespace detail {
@@ -123,7 +127,8 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   ws.dx.resize(n);
   // R and J in one element pass: the first iteration always needs J at the start state
   // (wasted only when that state is already in equilibrium).
-  evaluate(x, &ws.R, &J);
+  evaluate(x, &ws.R, ws.start_jacobian_current ? nullptr : &J);
+  ws.start_jacobian_current = false;
   rep.residual_norm = ws.R.norm();
   if (!std::isfinite(rep.residual_norm)) {
     rep.reason = "the residual is not finite (NaN or Inf) at the start state";
@@ -139,6 +144,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   if (rep.residual_norm == 0.0 || (have_scale && std::isfinite(settings.residual_tolerance) &&
                                    rep.residual_norm <= 1e-3 * settings.residual_tolerance * scale)) {
     rep.converged = true;  // already in equilibrium
+    rep.jacobian_current = true;
     return rep;
   }
   const double start_residual = rep.residual_norm;
@@ -205,6 +211,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const bool at_roundoff = k > 1 && std::isfinite(dx_norm) && dx_norm <= settings.increment_tolerance * state_norm(x);
     if ((energy_ok && rep.residual_norm <= guard) || at_roundoff) {
       rep.converged = true;
+      rep.jacobian_current = next_needs_J;  // J was formed with R at this x
       return rep;
     }
   }

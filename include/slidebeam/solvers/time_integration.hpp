@@ -107,6 +107,7 @@ class TimeIntegrator {
       beta_ = s_.beta;
     }
     J_ = sys_.make_jacobian();
+    reuse_jacobian_ = sys_.jacobian_depends_on_u_only();
   }
 
   /// Consistent initial acceleration: M a0 = -R(t0, u0, v0, 0).
@@ -126,6 +127,7 @@ class TimeIntegrator {
   DynamicResult run(const Vector& u0, const Vector& v0, const std::function<void(const DynamicState&)>& observer = {},
                     const std::function<double(double)>& load_scale = {}) {
     DynamicResult res;
+    jacobian_current_ = false;  // J_ may hold another run's state
     DynamicState cur;
     cur.t = s_.t_start;
     cur.u = u0;
@@ -240,8 +242,15 @@ class TimeIntegrator {
     double scale = load_scale ? load_scale(t_alpha) : 0.0;
     if (!(scale > 0.0)) scale = 1.0;
     const double un = cur.u.norm();
+    // Newmark from du = 0 starts at u_n, the state the previous step accepted: when the
+    // Jacobian depends on u alone and h is unchanged, J_ (formed there with the last R)
+    // is this step's first Jacobian bitwise; only R is evaluated.
+    ws_.start_jacobian_current = jacobian_current_ && h == jacobian_h_ && af == 0.0 && am == 0.0 &&
+                                 s_.predictor == StepPredictor::LastState && reuse_jacobian_;
     const NewtonReport rep =
         newton_solve(evaluate, du, J_, solver_, s_.newton, scale, ws_, [&](const Vector& d) { return un + d.norm(); });
+    jacobian_current_ = rep.converged && rep.jacobian_current;
+    jacobian_h_ = h;
     if (!rep.converged) {
       reason = rep.reason;
       return false;
@@ -265,6 +274,9 @@ class TimeIntegrator {
   LinearSolver solver_;
   ResidualSystem::Matrix J_;
   NewtonWorkspace ws_;
+  bool reuse_jacobian_ = false;    ///< the system's Jacobian depends on u alone
+  bool jacobian_current_ = false;  ///< J_ is the Jacobian at the last accepted state
+  double jacobian_h_ = 0.0;        ///< the step J_ was formed with
   Vector ua_, va_, aa_;
 };
 
