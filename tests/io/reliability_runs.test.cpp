@@ -14,6 +14,7 @@
 #include <regex>
 #include <string>
 
+#include "solvers/scalar_system.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/modal/galerkin_run.hpp"
@@ -270,19 +271,11 @@ namespace {
 
 // R = m a + k u - f(t): one DOF. Statics (t = the load factor, f = t): u = t / k exactly.
 // Beyond t_bad the tangent is zero (singular) or the residual NaN, as asked.
-class BadAfter : public ResidualSystem {
+class BadAfter : public testing::ScalarSystem {
  public:
   double m = 2.0, k = 8.0, t_bad = std::numeric_limits<double>::infinity();
   bool nan = false;   // NaN residual instead of a singular tangent
   bool forced = true; // f(t) = t (statics); false: free vibration (dynamics)
-  int size() const override { return 1; }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override {
-    Matrix J(1, 1);
-    J.insert(0, 0) = 0.0;
-    J.makeCompressed();
-    return J;
-  }
   void evaluate(double t, const Vector& u, const Vector&, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
                 Matrix* J) override {
     const bool bad = t > t_bad;
@@ -374,17 +367,9 @@ namespace {
 
 // m a + k u = 0 (m = 2, k = 8: u = cos 2t from u0 = 1); after t_singular the Jacobian is
 // zero, so IDA's Newton matrix [[cj, -1], [0, 0]] is singular.
-class SingularAfter : public ResidualSystem {
+class SingularAfter : public testing::ScalarSystem {
  public:
   double t_singular = std::numeric_limits<double>::infinity();
-  int size() const override { return 1; }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override {
-    Matrix J(1, 1);
-    J.insert(0, 0) = 0.0;
-    J.makeCompressed();
-    return J;
-  }
   void evaluate(double t, const Vector& u, const Vector&, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
                 Matrix* J) override {
     if (R) {

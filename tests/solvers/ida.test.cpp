@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solvers/scalar_system.hpp"
 #include "slidebeam/core/beam_system.hpp"
 #include "slidebeam/solvers/ida.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -21,20 +22,12 @@ using namespace slidebeam;
 namespace {
 
 // R = m a + c v + k u - f0 cos(w t), one DOF; optionally NaN or an exception after t_bad.
-class IdaOscillator : public ResidualSystem {
+class IdaOscillator : public testing::ScalarSystem {
  public:
   double m = 2.0, c = 0.0, k = 8.0, f0 = 0.0, w = 0.0;
   double t_nan = std::numeric_limits<double>::infinity();
   double t_throw = std::numeric_limits<double>::infinity();
   int commits = 0;
-  int size() const override { return 1; }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override {
-    Matrix J(1, 1);
-    J.insert(0, 0) = 0.0;
-    J.makeCompressed();
-    return J;
-  }
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
                 Matrix* J) override {
     if (t > t_throw) throw AnalysisError("element 7 inverted (test)");

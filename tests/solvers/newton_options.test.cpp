@@ -11,6 +11,7 @@
 
 #include "slidebeam/solvers/newton.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#include "solvers/scalar_system.hpp"
 
 using namespace slidebeam;
 
@@ -38,27 +39,15 @@ NewtonReport solve_atan(double x0, bool line_search, double& x_end) {
   return r;
 }
 
-// R = m a + c v + k u + k3 u^3 - f0 cos(w t), one DOF (as in time_integration.test.cpp).
-class Duffing : public ResidualSystem {
- public:
-  double m = 2.0, c = 0.1, k = 8.0, k3 = 5.0, f0 = 3.0, w = 1.3;
-  int size() const override { return 1; }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override {
-    Matrix J(1, 1);
-    J.insert(0, 0) = 0.0;
-    J.makeCompressed();
-    return J;
-  }
-  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
-                Matrix* J) override {
-    if (R) {
-      R->resize(1);
-      (*R)[0] = m * a[0] + c * v[0] + k * u[0] + k3 * u[0] * u[0] * u[0] - f0 * std::cos(w * t);
-    }
-    if (J) J->valuePtr()[0] = cf.K * (k + 3 * k3 * u[0] * u[0]) + cf.C * c + cf.M * m;
-  }
-};
+// The forced Duffing oscillator m = 2, c = 0.1, k = 8, k3 = 5, f0 = 3, w = 1.3.
+testing::Oscillator duffing() {
+  testing::Oscillator o;
+  o.c = 0.1;
+  o.k3 = 5.0;
+  o.f0 = 3.0;
+  o.w = 1.3;
+  return o;
+}
 
 }  // namespace
 
@@ -81,7 +70,7 @@ TEST_CASE("newton: the energy line search rescues a diverging full Newton (atan)
 }
 
 TEST_CASE("time integration: step predictors change the first iterate, not the solution", "[dynamics][integrator]") {
-  Duffing osc;
+  testing::Oscillator osc = duffing();
   TimeIntegrationSettings s;
   s.dt = 0.01;
   s.t_end = 10.0;

@@ -7,32 +7,13 @@
 #include <cmath>
 
 #include "slidebeam/solvers/time_integration.hpp"
+#include "solvers/scalar_system.hpp"
 
 using namespace slidebeam;
 
 namespace {
 
-// R = m a + c v + k u + k3 u^3 - f0 cos(w t), one DOF.
-class Oscillator : public ResidualSystem {
- public:
-  double m = 2.0, c = 0.0, k = 8.0, k3 = 0.0, f0 = 0.0, w = 0.0;
-  int size() const override { return 1; }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override {
-    Matrix J(1, 1);
-    J.insert(0, 0) = 0.0;
-    J.makeCompressed();
-    return J;
-  }
-  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
-                Matrix* J) override {
-    if (R) {
-      R->resize(1);
-      (*R)[0] = m * a[0] + c * v[0] + k * u[0] + k3 * u[0] * u[0] * u[0] - f0 * std::cos(w * t);
-    }
-    if (J) J->valuePtr()[0] = cf.K * (k + 3 * k3 * u[0] * u[0]) + cf.C * c + cf.M * m;
-  }
-};
+using testing::Oscillator;  // R = m a + c v + k u + k3 u^3 - f0 cos(w t), one DOF (solvers/scalar_system.hpp)
 
 double run_error(TimeScheme scheme, double dt, double rho = 1.0) {
   Oscillator osc;  // omega = 2, free vibration from u0 = 1: u = cos(2 t)
