@@ -49,8 +49,14 @@ int main(int argc, char** argv) {
     std::vector<double> walls, cpus;
     Row row{n, 0, 0, 0, 0, 0};
     for (int r = 0; r < reps; ++r) {
-      const CaseSpec c = parse_case_with_overrides(
-          text, path, {parse_override("galerkin.modes=" + std::to_string(n)), parse_override("galerkin.model=\"" + model + "\"")});
+      CaseSpec c;
+      try {
+        c = parse_case_with_overrides(
+            text, path, {parse_override("galerkin.modes=" + std::to_string(n)), parse_override("galerkin.model=\"" + model + "\"")});
+      } catch (const std::exception& e) {  // e.g. --modes 0 or 40: the case layer's InputError names the field
+        std::cerr << "N = " << n << ": " << e.what() << "\n";
+        return 2;
+      }
       const double w0 = wall_seconds(), c0 = cpu_seconds();
       const RunOutcome res = run_case(c);
       walls.push_back(wall_seconds() - w0);
