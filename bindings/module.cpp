@@ -101,6 +101,15 @@ struct InterruptPoller {
   }
 };
 
+// The energy test's keyword arguments, checked as the case file's [analysis] keys are.
+void set_energy_test(NewtonSettings& n, double absolute_energy_tolerance, const std::string& energy_residual) {
+  require_non_negative("absolute_energy_tolerance", absolute_energy_tolerance);
+  if (energy_residual != "current" && energy_residual != "updated")
+    throw InputError("energy_residual", "'" + energy_residual + "' is not allowed; choose 'current' or 'updated'");
+  n.absolute_energy_tolerance = absolute_energy_tolerance;
+  n.energy_residual = energy_residual == "updated" ? EnergyResidual::Updated : EnergyResidual::Current;
+}
+
 py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, std::size_t ncols) {
   py::array_t<double> a({rows.size(), ncols});
   auto m = a.mutable_unchecked<2>();
@@ -199,7 +208,8 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "solve_static",
       [](const Model2D& model, int increments, double load_factor, const std::string& newton, double energy_tolerance,
-         double residual_tolerance, int max_iterations, int max_cutbacks) {
+         double residual_tolerance, int max_iterations, int max_cutbacks, double absolute_energy_tolerance,
+         const std::string& energy_residual) {
         StaticSettings s;
         s.increments = increments;
         s.final_load_factor = load_factor;
@@ -208,6 +218,7 @@ PYBIND11_MODULE(_core, m) {
         s.newton.method = newton == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
         s.newton.energy_tolerance = energy_tolerance;
         s.newton.residual_tolerance = residual_tolerance;
+        set_energy_test(s.newton, absolute_energy_tolerance, energy_residual);
         s.newton.max_iterations = max_iterations > 0 ? max_iterations : (newton == "full" ? 30 : 1000);
         s.max_cutbacks = max_cutbacks;
         validate(s);
@@ -246,13 +257,15 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("model"), py::arg("increments") = 10, py::arg("load_factor") = 1.0, py::arg("newton") = "full",
       py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
-      py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 0);
+      py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 0, py::arg("absolute_energy_tolerance") = 0.0,
+      py::arg("energy_residual") = "current");
 
   m.def(
       "solve_dynamic",
       [](const Model2D& model, double dt, double t_end, const std::string& integrator, double rho_inf, double beta, double gamma,
          const std::string& newton, double energy_tolerance, double residual_tolerance, int max_iterations, int max_cutbacks,
-         int record_every, const py::object& u0_obj, const py::object& v0_obj) {
+         int record_every, const py::object& u0_obj, const py::object& v0_obj, double absolute_energy_tolerance,
+         const std::string& energy_residual) {
         TimeIntegrationSettings s;
         if (integrator != "newmark" && integrator != "generalized-alpha")
           throw InputError("integrator", "'" + integrator + "' is not allowed; choose 'newmark' or 'generalized-alpha'");
@@ -266,6 +279,7 @@ PYBIND11_MODULE(_core, m) {
         s.newton.method = newton == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
         s.newton.energy_tolerance = energy_tolerance;
         s.newton.residual_tolerance = residual_tolerance;
+        set_energy_test(s.newton, absolute_energy_tolerance, energy_residual);
         s.newton.max_iterations = max_iterations > 0 ? max_iterations : (newton == "full" ? 30 : 1000);
         s.max_cutbacks = max_cutbacks;
         s.record_every = record_every;
@@ -338,7 +352,7 @@ PYBIND11_MODULE(_core, m) {
       py::arg("beta") = 0.25, py::arg("gamma") = 0.5, py::arg("newton") = "full",
       py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
       py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 4, py::arg("record_every") = 1, py::arg("u0") = py::none(),
-      py::arg("v0") = py::none());
+      py::arg("v0") = py::none(), py::arg("absolute_energy_tolerance") = 0.0, py::arg("energy_residual") = "current");
 
   m.def(
       "run_case_text",

@@ -94,7 +94,7 @@ class Model:
     def clamp(self, node: int) -> None:
         """Fixes all three DOFs of a node."""
     def add_load(self, node: int, fx: float = 0.0, fy: float = 0.0, moment: float = 0.0, history: _History = None) -> None:
-        """Adds a nodal load; history: None (constant / load factor), a dict {'kind': ...} or a callable f(t)."""
+        """Adds a nodal load; history: None (proportional to t: the load factor in statics, a ramp F t in dynamics), a dict {'kind': ...} or a callable f(t)."""
     def add_point_mass(self, node: int, mass: float, rotary_inertia: float = 0.0) -> None:
         """Adds a point mass (and rotary inertia) at a node."""
     def add_spring(self, node: int, dof: _Dof, stiffness: float, damping: float = 0.0) -> None:
@@ -119,13 +119,15 @@ class Model:
 
 def solve_static(model: Model, increments: int = 10, load_factor: float = 1.0, newton: str = 'full',
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-06, max_iterations: int = 0,
-                 max_cutbacks: int = 0) -> _StaticOutput:
+                 max_cutbacks: int = 0, absolute_energy_tolerance: float = 0.0,
+                 energy_residual: str = 'current') -> _StaticOutput:
     """Load-control Newton-Raphson; the converged states as arrays (use slidebeam.solve_static)."""
 
 def solve_dynamic(model: Model, dt: float, t_end: float, integrator: str = 'newmark', rho_inf: float = 1.0,
                   beta: float = 0.25, gamma: float = 0.5, newton: str = 'full', energy_tolerance: float = 1e-14,
                   residual_tolerance: float = 1e-06, max_iterations: int = 0, max_cutbacks: int = 4, record_every: int = 1,
-                  u0: _Point | None = None, v0: _Point | None = None) -> _DynamicOutput:
+                  u0: _Point | None = None, v0: _Point | None = None, absolute_energy_tolerance: float = 0.0,
+                  energy_residual: str = 'current') -> _DynamicOutput:
     """Newmark or generalized-alpha time integration; the recorded states (use slidebeam.solve_dynamic)."""
 
 def run_case_text(text: str, source: str = 'case') -> _RunOutput:

@@ -74,16 +74,20 @@ def example_text(name: str) -> str:
 
 def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-6, max_iterations: int = 0,
-                 max_cutbacks: int = 0) -> StaticResult:
+                 max_cutbacks: int = 0, absolute_energy_tolerance: float = 0.0,
+                 energy_residual: str = "current") -> StaticResult:
     """Load-control static analysis with full or modified Newton-Raphson.
 
     The loads of `model` are multiplied by the load factor, raised in `increments` equal
     steps to `load_factor`. Convergence: relative residual energy `energy_tolerance`
-    plus a residual-norm guard `residual_tolerance` (relative to the load). A failing
+    plus a residual-norm guard `residual_tolerance` (relative to the load), or an absolute
+    residual energy below `absolute_energy_tolerance` (0: off). `energy_residual`: the
+    energy test multiplies the increment with the residual it was solved from ("current")
+    or with the residual after the update ("updated", as OpenSees' EnergyIncr). A failing
     increment is halved up to `max_cutbacks` times; then AnalysisError is raised with
     the converged states in `.partial`."""
     r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
-                           max_cutbacks)
+                           max_cutbacks, absolute_energy_tolerance, energy_residual)
     result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"],
                           nodes=np.asarray(model.nodes))
     if r["interrupted"]:
@@ -96,18 +100,21 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
 def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str = "newmark", rho_inf: float = 1.0,
                   beta: float = 0.25, gamma: float = 0.5, newton: str = "full", energy_tolerance: float = 1e-14,
                   residual_tolerance: float = 1e-6, max_iterations: int = 0, max_cutbacks: int = 4, record_every: int = 1,
-                  u0=None, v0=None) -> DynamicResult:
+                  u0=None, v0=None, absolute_energy_tolerance: float = 0.0,
+                  energy_residual: str = "current") -> DynamicResult:
     """Implicit time integration of the model from rest (or from `u0`, `v0`, arrays of
     shape (nodes, 3)) to `t_end` [s] with step `dt` [s].
 
     integrator: "newmark" (beta, gamma; default average acceleration, the trapezoidal rule)
     or "generalized-alpha" (Chung & Hulbert, spectral radius `rho_inf` in [0, 1]). Newton:
     "full" or "modified" (tangent kept from the start of the step), residual-energy
-    convergence. A failing step is halved up to `max_cutbacks` times; then AnalysisError
+    convergence (the tolerances and `energy_residual` as in solve_static). A failing step is halved up to `max_cutbacks` times; then AnalysisError
     (with `.partial`). Ctrl-C raises KeyboardInterrupt with `.partial`. Loads follow the
-    `history` given to Model.add_load (None: constant)."""
+    `history` given to Model.add_load (None: proportional to t, the load factor of
+    statics, i.e. a ramp F t; give {"kind": "constant"} for a suddenly applied load)."""
     r = _core.solve_dynamic(model, dt, t_end, integrator, rho_inf, beta, gamma, newton, energy_tolerance, residual_tolerance,
-                            max_iterations, max_cutbacks, record_every, u0, v0)
+                            max_iterations, max_cutbacks, record_every, u0, v0, absolute_energy_tolerance,
+                            energy_residual)
     result = DynamicResult(r["t"], r["displacements"], r["velocities"], r["accelerations"], r["kinetic_energy"],
                            r["strain_energy"], r["iterations"], r["completed"], r["message"],
                           nodes=np.asarray(model.nodes))

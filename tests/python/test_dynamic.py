@@ -103,3 +103,29 @@ def test_ctrl_c_raises_keyboard_interrupt_with_partial_result(tmp_path):
     words = out.split()
     assert words[0] == "interrupted"
     assert int(words[1]) >= 1 and float(words[2]) >= 0.0
+
+
+def test_energy_residual_keyword_in_a_linear_dynamic_run():
+    # A linear mass-spring (m = 1, k = 1000, load F = 1 from rest): every Newmark step is a
+    # linear solve, so with the absolute energy test "updated" stops at iteration 1 and
+    # "current" at iteration 2 (see test_static); both histories are the same linear
+    # trapezoidal-rule solution, compared with its closed form: the average-acceleration
+    # rule advances the free vibration about u_s = F/k by the Cayley rotation of angle
+    # 2 atan(w dt / 2) per step.
+    m = sb.Model()
+    n = m.add_node(0.0, 0.0)
+    m.fix(n, "u2")
+    m.fix(n, "theta")
+    m.add_spring(n, "u1", 1000.0)
+    m.add_point_mass(n, 1.0)
+    m.add_load(n, fx=1.0, history={"kind": "constant"})  # (None would be the ramp F t)
+    kw = dict(dt=0.01, t_end=0.5, absolute_energy_tolerance=1e-14)
+    cur = sb.solve_dynamic(m, **kw)
+    upd = sb.solve_dynamic(m, energy_residual="updated", **kw)
+    assert set(cur.iterations[1:]) == {2}
+    assert set(upd.iterations[1:]) == {1}
+    w = math.sqrt(1000.0)
+    phase = 2.0 * math.atan(w * 0.01 / 2.0) * np.arange(len(cur.t))
+    exact = 1e-3 * (1.0 - np.cos(phase))
+    for r in (cur, upd):
+        assert np.abs(r.displacements[:, n, 0] - exact).max() < 1e-15

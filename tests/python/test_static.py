@@ -151,3 +151,42 @@ def test_failed_analysis_keeps_converged_states(tmp_path, cli):
     assert "stopped at increment" in proc.stderr
     rows = out.read_text().splitlines()
     assert len(rows) >= 2  # header + at least the unloaded state
+
+
+def _linear_spring(k=1000.0, force=1.0, mass=0.0):
+    # One node on a linear spring in u1 (u2 and theta fixed): R(u) = k u - F is linear, so
+    # Newton's first step lands on u = F/k exactly (to round-off), whatever the test.
+    m = sb.Model()
+    n = m.add_node(0.0, 0.0)
+    m.fix(n, "u2")
+    m.fix(n, "theta")
+    m.add_spring(n, "u1", k)
+    if mass:
+        m.add_point_mass(n, mass)
+    m.add_load(n, fx=force)
+    return m, n
+
+
+def test_energy_residual_keyword_decides_when_newton_stops_on_a_linear_spring():
+    # Expected counts from the rules themselves (NewtonSettings::energy_residual): "updated"
+    # multiplies dx_1 with R(u + dx_1) = 0 (round-off), so the absolute energy test passes at
+    # iteration 1; "current" multiplies with R(0) = -F, E_1 = F^2/k = 1e-3 > 1e-12, and stops
+    # at iteration 2, where dx is round-off. Both give the exact u = F/k.
+    m, n = _linear_spring()
+    cur = sb.solve_static(m, increments=2, absolute_energy_tolerance=1e-12)
+    upd = sb.solve_static(m, increments=2, absolute_energy_tolerance=1e-12, energy_residual="updated")
+    assert list(cur.iterations[1:]) == [2, 2]
+    assert list(upd.iterations[1:]) == [1, 1]
+    for r in (cur, upd):
+        assert r.displacements[-1, n, 0] == pytest.approx(1e-3, rel=1e-14)
+
+
+@pytest.mark.parametrize("kwargs,field", [({"energy_residual": "after"}, "energy_residual"),
+                                          ({"absolute_energy_tolerance": -1.0}, "absolute_energy_tolerance"),
+                                          ({"absolute_energy_tolerance": float("nan")}, "absolute_energy_tolerance")])
+def test_bad_energy_test_keywords_name_the_field(kwargs, field):
+    m, _ = _linear_spring()
+    with pytest.raises(sb.InputError, match=field):
+        sb.solve_static(m, **kwargs)
+    with pytest.raises(sb.InputError, match=field):
+        sb.solve_dynamic(m, dt=0.01, t_end=0.1, **kwargs)
