@@ -173,7 +173,7 @@ TEST_CASE("motion validation names the time at which L(t) leaves its bounds", "[
   }
   // Extrusion past the beam's total length 0.6 m: t = (0.6 - 0.4255) / 0.041 = 4.2560975609756 s.
   const MotionSpec x = motion_of("kind = \"quadratic\"\nL0 = 0.4255\nV0 = 0.041");
-  CHECK_THROWS_WITH(validate_motion(x, 0.0, 10.0, 0.01, 0.6), Catch::Contains("leaves [0.01, 0.59999999999999998] at t = 4.25609756"));
+  CHECK_THROWS_WITH(validate_motion(x, 0.0, 10.0, 0.01, 0.6), Catch::Contains("leaves [0.01, 0.6] at t = 4.25609756"));
   const MotionSpec p = motion_of("kind = \"periodic\"\nL0 = 0.5\na = -0.9\nomega = 1.0");
   // Periodic, violation inside the span: L = 0.5 (1 + 0.9 cos t) < 0.1 first at t = acos(-8/9).
   CHECK_THROWS_WITH(validate_motion(p, 0.0, 10.0, 0.1), Catch::Contains("at t = " + slidebeam::detail::format_value(std::acos(-8.0 / 9.0)).substr(0, 8)));
@@ -243,7 +243,8 @@ TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][
       {"solver = \"rk45\"", "solver = \"newmark\"\ndt = 0.003", "analysis.output_dt: must be a whole multiple of dt = 0.003"},
       {"solver = \"rk45\"", "solver = \"generalized-alpha\"\ndt = 0.001\nrho_inf = 1.5", "analysis.rho_inf: must be in [0, 1], got 1.5"},
       {"solver = \"rk45\"", "rho_inf = 0.5", "analysis.rho_inf: only applies to solver = \"generalized-alpha\""},
-      {"solver = \"rk45\"", "rtol = 0.0", "analysis.rtol: must be a finite number > 0, got 0"},
+      {"solver = \"rk45\"", "rtol = 0.0", "analysis.rtol: must be a finite number in [1e-15, 1)"},
+      {"solver = \"rk45\"", "rtol = 1e-30", "round-off), got 1e-30"},
       {"output_dt = 0.01", "output_dt = -0.01", "analysis.output_dt: must be a finite number >= 0, got -0.01"},
       {"output_dt = 0.01", "min_length = 0.0", "analysis.min_length: must be a finite number > 0, got 0"},
       // The motion over the span: L = 0.525 - 0.1145 t reaches min_length 0.3 at t = 1.9650655021834 s.
@@ -258,12 +259,12 @@ TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][
     if (*b.expect) {
       CHECK(msg.find(b.expect) != std::string::npos);
     } else {
-      CHECK(msg.find("motion: the free length L(t) leaves [0.29999999999999999, inf] at t = 1.96506550") == 0);
+      CHECK(msg.find("motion: the free length L(t) leaves [0.3, inf] at t = 1.96506550") == 0);
     }
   }
   // Beam total length limits an extrusion.
   std::string ext = replace(replace(kCase, "V0 = -0.1145", "V0 = 0.1145"), "A = 4.3434e-5", "A = 4.3434e-5\nlength = 0.6");
-  CHECK(error_of(ext).find("motion: the free length L(t) leaves [0.00052500000000000008, 0.59999999999999998] at t = 0.65502183") == 0);
+  CHECK(error_of(ext).find("motion: the free length L(t) leaves [0.0005250000000000001, 0.6] at t = 0.65502183") == 0);
   CHECK(error_of(replace(ext, "length = 0.6", "length = 0.0")).find("beam.length: must be a finite number > 0, got 0") == 0);
   // Parabolic extrusion from t = 0 is rejected; from t_start > 0 it runs.
   std::string par = replace(kCase, "kind = \"quadratic\"\nL0 = 0.525\nV0 = -0.1145", "kind = \"parabolic\"\nalpha = 0.3");

@@ -64,7 +64,7 @@ TEST_CASE("ida case: the analysis keys reach the IDA settings", "[io][ida]") {
   CHECK(s.max_order == 3);
   CHECK(s.dt_out == 0.01);  // the case's dt is the output interval
   CHECK(s.t_end == 10.0);
-  for (const char* bad : {"analysis.max_order=6", "analysis.rtol=0", "analysis.rtol=1.5", "analysis.atol=-1"}) {
+  for (const char* bad : {"analysis.max_order=6", "analysis.rtol=0", "analysis.rtol=1.5", "analysis.rtol=1e-30", "analysis.atol=-1"}) {
     INFO(bad);
     CHECK_THROWS_AS(ida_example("bathe-pendulum", {"analysis.integrator=ida", bad}), InputError);
   }

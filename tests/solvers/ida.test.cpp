@@ -292,7 +292,16 @@ TEST_CASE("ida: bad settings are rejected by name", "[dynamics][ida][validation]
   {
     IdaSettings b = s;
     b.rtol = 0.0;
-    CHECK_THROWS_WITH(IdaIntegrator(osc, b), Catch::Contains("analysis.rtol: must be a finite number > 0, got 0"));
+    CHECK_THROWS_WITH(IdaIntegrator(osc, b), Catch::Contains("analysis.rtol: must be a finite number in [1e-15, 1)"));
+    // below double precision's round-off: rejected up front (it used to stop at t = 0 with
+    // IDA_ILL_INPUT "tstop behind t", a message that names neither the tolerance nor the field)
+    b.rtol = 1e-30;
+    CHECK_THROWS_WITH(IdaIntegrator(osc, b), Catch::Contains("analysis.rtol: must be a finite number in [1e-15, 1)") &&
+                                                 Catch::Contains("round-off), got 1e-30"));
+    b.rtol = 1.0;
+    CHECK_THROWS_WITH(IdaIntegrator(osc, b), Catch::Contains("analysis.rtol"));
+    b.rtol = 1e-15;  // the smallest allowed value still runs
+    CHECK_NOTHROW(IdaIntegrator(osc, b));
   }
   {
     IdaSettings b = s;

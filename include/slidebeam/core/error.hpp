@@ -2,6 +2,7 @@
 // Error types shared by every layer. Bad input names the field, the value and what
 // is allowed; a failed analysis names where (increment/time) and why.
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -32,11 +33,18 @@ class AnalysisError : public Error {
 };
 
 namespace detail {
+/// The shortest decimal (up to 17 digits) that reads back as `v`: "0.1", not
+/// "0.10000000000000001", so that a message shows the value as the user wrote it.
 inline std::string format_value(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  std::string out;
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    out = os.str();
+    if (!std::isfinite(v) || std::strtod(out.c_str(), nullptr) == v) break;
+  }
+  return out;
 }
 }  // namespace detail
 
@@ -50,6 +58,15 @@ inline void require_positive(const std::string& field, double value) {
 inline void require_non_negative(const std::string& field, double value) {
   if (!std::isfinite(value) || value < 0.0)
     throw InputError(field, "must be a finite number >= 0, got " + detail::format_value(value));
+}
+
+/// Throws InputError unless `value` is a usable relative error tolerance: finite, in
+/// [1e-15, 1). Below ~1e-15 an error test asks for less than double precision's round-off
+/// (2.2e-16 relative): the integrator could only fail mid-run with an obscure code.
+inline void require_relative_tolerance(const std::string& field, double value) {
+  if (!std::isfinite(value) || !(value >= 1e-15 && value < 1.0))
+    throw InputError(field, "must be a finite number in [1e-15, 1) (below 1e-15 the error test asks for less than double "
+                            "precision's round-off), got " + detail::format_value(value));
 }
 
 /// Throws InputError unless `value` is finite.

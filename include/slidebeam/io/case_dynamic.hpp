@@ -92,8 +92,7 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
     ida->rtol = a.number("rtol", ida->rtol);
     ida->atol = a.number("atol", ida->atol);
     ida->max_order = a.integer("max_order", ida->max_order);
-    require_positive(a.field("rtol"), ida->rtol);
-    if (ida->rtol >= 1.0) throw InputError(a.field("rtol"), "must be < 1, got " + slidebeam::detail::format_value(ida->rtol));
+    require_relative_tolerance(a.field("rtol"), ida->rtol);
     require_positive(a.field("atol"), ida->atol);
     if (ida->max_order < 1 || ida->max_order > 5)
       throw InputError(a.field("max_order"), "must be in 1..5 (BDF order), got " + std::to_string(ida->max_order));

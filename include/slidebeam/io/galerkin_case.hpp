@@ -151,7 +151,7 @@ inline GalerkinCase parse_galerkin_case(const toml::table& root, const std::stri
       if (a.has("rho_inf")) throw InputError("analysis.rho_inf", "only applies to solver = \"generalized-alpha\"");
       rs.rtol = a.number("rtol", rs.rtol);
       rs.atol = a.number("atol", rs.atol);
-      require_positive("analysis.rtol", rs.rtol);
+      require_relative_tolerance("analysis.rtol", rs.rtol);
       require_positive("analysis.atol", rs.atol);
       c.h_max = a.number("dt", 0.0);
       require_non_negative("analysis.dt", c.h_max);

@@ -112,8 +112,7 @@ struct IdaStatistics {
 };
 
 inline void validate(const IdaSettings& s) {
-  require_positive("analysis.rtol", s.rtol);
-  if (s.rtol >= 1.0) throw InputError("analysis.rtol", "must be < 1, got " + detail::format_value(s.rtol));
+  require_relative_tolerance("analysis.rtol", s.rtol);
   require_positive("analysis.atol", s.atol);
   if (s.max_order < 1 || s.max_order > 5)
     throw InputError("analysis.max_order", "must be in 1..5 (BDF order), got " + std::to_string(s.max_order));

@@ -45,7 +45,7 @@ inline void validate(const RungeKuttaSettings& s) {
   if (!(s.t_end > s.t_start))
     throw InputError("analysis.t_end", "must be greater than t_start " + detail::format_value(s.t_start) + ", got " + detail::format_value(s.t_end));
   require_non_negative("analysis.output_dt", s.output_dt);
-  require_positive("analysis.rtol", s.rtol);
+  require_relative_tolerance("analysis.rtol", s.rtol);
   require_positive("analysis.atol", s.atol);
   require_non_negative("analysis.h_initial", s.h_initial);
   require_non_negative("analysis.h_max", s.h_max);
