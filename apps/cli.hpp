@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -232,7 +233,17 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
     }
     if (csv_path.empty()) csv_path = stem + ".csv";
-    io::CsvWriter csv(csv_path);
+    // Checked now, created (truncated) at the run's first row, or at its end when it ended
+    // before any: bad input found while the run is set up (e.g. every DOF fixed) leaves no
+    // header-only file and an existing file intact.
+    io::require_writable(csv_path);
+    std::optional<io::CsvWriter> csv;
+    std::vector<std::string> columns;
+    auto open_csv = [&] {
+      if (csv) return;
+      csv.emplace(csv_path);
+      csv->header(columns);
+    };
     if (!quiet && !c.title.empty()) out << c.title << "\n";
     io::RunOutcome r;
     {
@@ -241,14 +252,16 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       r = io::run_case(
           c,
           [&](const std::vector<std::string>& cols) {
-            csv.header(cols);
+            columns = cols;
             meter.header(cols);
           },
           [&](const std::vector<double>& row) {
-            csv.row(row);
+            open_csv();
+            csv->row(row);
             meter.row(row);
           });
     }
+    open_csv();  // a run that failed or was interrupted before its first row: the header
     if (!quiet) {
       if (c.model == io::CaseModel::Sliding)
         print_sliding_summary(out, r.table);

@@ -176,6 +176,28 @@ def test_toml_syntax_error_and_unwritable_output_exit_2(tmp_path, cli):
     assert "output: cannot write CSV file" in proc.stderr
 
 
+def test_input_error_found_at_setup_leaves_no_csv_and_an_old_one_intact(tmp_path, cli):
+    # "every DOF is fixed" is found when the run builds its system, after parsing: the CLI
+    # used to have truncated the output by then and left a header-only CSV behind.
+    case = (REPO / "examples" / "end-moment.toml").read_text().replace("elements = 16", "elements = 1")
+    case += '\n[[supports]]\nnode = "end"\nfix = ["u1", "u2", "theta"]\n'
+    path = tmp_path / "all_fixed.toml"
+    path.write_text(case)
+    out = tmp_path / "new.csv"
+    proc = cli("run", str(path), "-o", str(out))
+    assert proc.returncode == 2
+    assert "supports: every DOF is fixed" in proc.stderr
+    assert not out.exists()
+    old = tmp_path / "old.csv"
+    old.write_text("t,x\n0,1\n")
+    assert cli("run", str(path), "-o", str(old)).returncode == 2
+    assert old.read_text() == "t,x\n0,1\n"
+    # a valid run still writes the header and every row
+    assert cli("run", "--example", "end-moment", "-q", "-o", str(old)).returncode == 0
+    lines = old.read_text().splitlines()
+    assert lines[0].startswith("load_factor,") and len(lines) == 1 + 21
+
+
 def test_validate_and_help_exit_0(cli):
     for path in sorted((REPO / "examples").glob("*.toml")):
         proc = cli("validate", str(path))

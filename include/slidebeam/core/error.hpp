@@ -2,6 +2,7 @@
 // Error types shared by every layer. Bad input names the field, the value and what
 // is allowed; a failed analysis names where (increment/time) and why.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -33,18 +34,16 @@ class AnalysisError : public Error {
 };
 
 namespace detail {
-/// The shortest decimal (up to 17 digits) that reads back as `v`: "0.1", not
-/// "0.10000000000000001", so that a message shows the value as the user wrote it.
+/// The shortest decimal (15 to 17 significant digits, %g style) that reads back as `v`:
+/// "0.1", not "0.10000000000000001", so that a message shows the value as the user wrote
+/// it; also the CSV number format (io::format_number: bitwise-reproducible files).
 inline std::string format_value(double v) {
-  std::string out;
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::ostringstream os;
-    os.precision(digits);
-    os << v;
-    out = os.str();
-    if (!std::isfinite(v) || std::strtod(out.c_str(), nullptr) == v) break;
+  char buf[40];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (!std::isfinite(v) || std::strtod(buf, nullptr) == v) break;
   }
-  return out;
+  return buf;
 }
 }  // namespace detail
 

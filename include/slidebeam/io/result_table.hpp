@@ -23,13 +23,19 @@ struct ResultTable {
 };
 
 /// Shortest decimal that reads back to the same double (bitwise-reproducible CSVs).
-inline std::string format_number(double v) {
-  char buf[40];
-  for (int precision = 15; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
+inline std::string format_number(double v) { return slidebeam::detail::format_value(v); }
+
+/// Throws InputError unless `path` can be written, without truncating or leaving behind
+/// a file: the CLI checks its output before a run and creates the CSV only when the
+/// run's first header arrives, so bad input found during setup leaves an existing file
+/// untouched and creates none.
+inline void require_writable(const std::string& path) {
+  const bool existed = std::ifstream(path).good();
+  {
+    std::ofstream probe(path, std::ios::binary | std::ios::app);
+    if (!probe) throw InputError("output", "cannot write CSV file '" + path + "'");
   }
-  return buf;
+  if (!existed) std::remove(path.c_str());
 }
 
 class CsvWriter {
