@@ -12,10 +12,15 @@
 #   JOBS=1 nice -n 10 tools/sanitize.sh > /tmp/asan.log 2>&1 &   # on a shared machine
 #   tools/sanitize.sh -R io           # extra arguments go to ctest (here: only io tests)
 #
-# Environment: BUILD_DIR (default build-asan), OPT_FLAGS (default "-O1 -g": assertions on,
-# and instrumented -O2 builds of the AutoDiff-heavy tests take several times longer to
-# compile), CXX (compiler, default the system one), SLIDEBEAM_CMAKE_ARGS (extra cmake args).
-# Expect a long first build (ASan+UBSan on Eigen templates: ~1-3 min per test file per core).
+# Environment: BUILD_DIR (default build-asan), OPT_FLAGS (default "-O1 -g1": assertions on,
+# line tables for the reports' file:line; instrumented -O2 builds of the AutoDiff-heavy tests
+# take several times longer to compile), CXX (default clang++ when installed, else the system
+# compiler), SLIDEBEAM_CMAKE_ARGS (extra cmake args).
+# Why clang: GCC 12's ASan+UBSan instrumentation of the AutoDiff/HyperDual-heavy tests and of
+# the CLI takes 10-40x their normal compile time and up to 10 GB per file
+# (corotational_beam2d_inertia.test.cpp: 424 s with g++, 35 s with clang++ 14; the CLI
+# main.cpp > 23 CPU min and 10 GB with g++): a whole-suite g++ build did not finish in an
+# afternoon on 2 cores. Debian: apt-get install clang libclang-rt-14-dev.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -25,7 +30,8 @@ GEN=()
 command -v ninja >/dev/null 2>&1 && GEN=(-G Ninja)
 if [ -f "$BUILD_DIR/CMakeCache.txt" ]; then GEN=(); fi  # keep the generator an existing tree was made with
 
-cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${OPT_FLAGS:--O1 -g}" \
+if [ -z "${CXX:-}" ] && command -v clang++ >/dev/null 2>&1; then export CXX=clang++; fi
+cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${OPT_FLAGS:--O1 -g1}" \
   -DSLIDEBEAM_SANITIZE=ON -DSLIDEBEAM_BUILD_TESTS=ON -DSLIDEBEAM_BUILD_APPS=ON -DSLIDEBEAM_BUILD_BENCHMARKS=OFF \
   ${SLIDEBEAM_CMAKE_ARGS:-} >/dev/null
 cmake --build "$BUILD_DIR" -j"$JOBS"   # all targets: slidebeam_tests, the CLI
