@@ -20,7 +20,8 @@
 # the CLI takes 10-40x their normal compile time and up to 10 GB per file
 # (corotational_beam2d_inertia.test.cpp: 424 s with g++, 35 s with clang++ 14; the CLI
 # main.cpp > 23 CPU min and 10 GB with g++): a whole-suite g++ build did not finish in an
-# afternoon on 2 cores. Debian: apt-get install clang libclang-rt-14-dev.
+# afternoon on 2 cores. Debian: apt-get install clang libclang-rt-14-dev libomp-14-dev (the last
+# because Debian's SUNDIALS CMake config asks for OpenMP: without it IDA is not found).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -30,10 +31,14 @@ GEN=()
 command -v ninja >/dev/null 2>&1 && GEN=(-G Ninja)
 if [ -f "$BUILD_DIR/CMakeCache.txt" ]; then GEN=(); fi  # keep the generator an existing tree was made with
 
+mkdir -p "$BUILD_DIR"
 if [ -z "${CXX:-}" ] && command -v clang++ >/dev/null 2>&1; then export CXX=clang++; fi
 cmake -S . -B "$BUILD_DIR" "${GEN[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="${OPT_FLAGS:--O1 -g1}" \
   -DSLIDEBEAM_SANITIZE=ON -DSLIDEBEAM_BUILD_TESTS=ON -DSLIDEBEAM_BUILD_APPS=ON -DSLIDEBEAM_BUILD_BENCHMARKS=OFF \
-  ${SLIDEBEAM_CMAKE_ARGS:-} >/dev/null
+  ${SLIDEBEAM_CMAKE_ARGS:-} > "$BUILD_DIR/configure.log" || { cat "$BUILD_DIR/configure.log" >&2; exit 1; }
+# What the build contains (e.g. "IDA integrator ... not built: SUNDIALS not found": with clang,
+# Debian's SUNDIALS config needs OpenMP, i.e. libomp-14-dev, or the IDA tests are compiled out).
+grep -E "^-- slidebeam:" "$BUILD_DIR/configure.log" || true
 cmake --build "$BUILD_DIR" -j"$JOBS"   # all targets: slidebeam_tests, the CLI
 
 # Every sanitizer report goes to a file (one per process) under $LOGS as well as being
