@@ -26,9 +26,9 @@ struct ResultTable {
 inline std::string format_number(double v) { return slidebeam::detail::format_value(v); }
 
 /// Throws InputError unless `path` can be written, without truncating or leaving behind
-/// a file: the CLI checks its output before a run and creates the CSV only when the
-/// run's first header arrives, so bad input found during setup leaves an existing file
-/// untouched and creates none.
+/// a file: the CLI checks its output before a run and creates the CSV only at the run's
+/// first row, so bad input found during setup leaves an existing file untouched and
+/// creates none.
 inline void require_writable(const std::string& path) {
   const bool existed = std::ifstream(path).good();
   {
