@@ -24,6 +24,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <limits>
@@ -62,6 +63,17 @@
 #include "slidebeam/solvers/time_integration.hpp"  // DynamicState, DynamicResult
 
 namespace slidebeam {
+
+namespace detail {
+/// IDA's name of a return flag. IDAGetReturnFlagName mallocs the string it returns and
+/// leaves freeing it to the caller (LeakSanitizer found 24 bytes lost per failed run).
+inline std::string ida_flag_name(int flag) {
+  char* name = IDAGetReturnFlagName(flag);
+  std::string out = name ? name : "";
+  std::free(name);
+  return out;
+}
+}  // namespace detail
 
 /// Linear solver for IDA's Newton systems.
 enum class IdaLinearSolver {
@@ -294,7 +306,7 @@ class IdaIntegrator {
       IDAGetNumSteps(sd.mem, &nst);
       stats_.steps = nst;
       if (flag < 0) {
-        fail(res, sd, cur, describe_failure(flag), IDAGetReturnFlagName(flag));
+        fail(res, sd, cur, describe_failure(flag), detail::ida_flag_name(flag));
         // Keep IDA's last successful internal step when it lies beyond the last output.
         if (tret > cur.t && tret <= T) {
           DynamicState last;
