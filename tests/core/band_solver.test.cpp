@@ -153,3 +153,92 @@ TEST_CASE("band LDL^T on the cantilever tangent: the same Newton states as the s
   sparse.solve(R, xs);
   CHECK((xb - xs).norm() <= 1e-10 * xs.norm());
 }
+
+TEST_CASE("band LDL^T, twisted order (n >= 4b): both part lengths, fill reset, singular rows anywhere", "[core][band]") {
+  // Around the size where the two-ended elimination starts (n = 4b) and with n - b odd and
+  // even (the bottom part one row longer or not); holes test the reset of fill positions
+  // outside the pattern between factorizations. Reference: a dense LU (as above).
+  std::mt19937 rng(11);
+  for (int b : {2, 3, 5}) {
+    for (int n = 4 * b - 1; n <= 4 * b + 3; ++n)
+      for (bool holes : {false, true}) {
+        slidebeam::LinearSolver s;
+        for (int round = 0; round < 3; ++round) {
+          const SpMat A = random_band(n, b, b, true, holes, rng, 2.0 * b + 2.0);
+          const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
+          REQUIRE(s.factorize(A));
+          Eigen::VectorXd x;
+          s.solve(rhs, x);
+          INFO("n " << n << " b " << b << " holes " << holes << " round " << round);
+          CHECK(rel_error_vs_dense(A, rhs, x) < 1e-12);
+        }
+      }
+    // A zero row and column make the matrix singular wherever they are: in the top part,
+    // the bottom part or the middle block (n = 61: m = (61 - b)/2).
+    const int n = 61, m = (n - b) / 2;
+    for (int zero : {0, 7, m - 1, m, m + b - 1, m + b, n - 8, n - 1}) {
+      SpMat A = random_band(n, b, b, true, false, rng, 2.0 * b + 2.0);
+      for (int k = 0; k < A.outerSize(); ++k)
+        for (SpMat::InnerIterator it(A, k); it; ++it)
+          if (it.row() == zero || it.col() == zero) it.valueRef() = 0.0;
+      slidebeam::LinearSolver s;
+      INFO("b " << b << ", zero row " << zero);
+      CHECK_FALSE(s.factorize(A));
+      const SpMat R = random_band(n, b, b, true, false, rng, 2.0 * b + 2.0);  // and it recovers
+      REQUIRE(s.factorize(R));
+      const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
+      Eigen::VectorXd x;
+      s.solve(rhs, x);
+      CHECK(rel_error_vs_dense(R, rhs, x) < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("band LDL^T from values assembled into its storage, also after a failed factorization", "[core][band]") {
+  // LinearSolver::band_ldlt_storage + set_band_storage_input: what TimeIntegrator uses with
+  // ResidualSystem::evaluate_band. Values are written at the pattern positions only (as
+  // the assembler does); a failed factorization leaves non-finite values in the band, which
+  // the next one must reset outside the pattern. Reference: a dense LU of the same matrix.
+  std::mt19937 rng(5);
+  for (int n : {12, 61, 300}) {  // 12 < 4b: the one-ended kernel; 61, 300: the twisted one
+    const int b = 5, w = b + 1;
+    for (bool holes : {false, true}) {
+      slidebeam::LinearSolver s;
+      const SpMat P = random_band(n, b, b, true, holes, rng, 2.0 * b + 2.0);
+      s.analyse_pattern(P);
+      REQUIRE(s.band_ldlt_half_bandwidth() == b);
+      s.set_band_storage_input(true);
+      REQUIRE(s.band_storage_input());
+      auto assemble = [&](const SpMat& A) {
+        double* band = s.band_ldlt_storage();
+        for (int c = 0; c < n; ++c)
+          for (SpMat::InnerIterator it(A, c); it; ++it)
+            if (it.row() >= c) band[c * w + (it.row() - c)] = it.value();
+      };
+      for (int round = 0; round < 4; ++round) {
+        SpMat A = random_band(n, b, b, true, holes, rng, 2.0 * b + 2.0);
+        if (round == 1) {  // a NaN near the end spreads into the padding: reported, and the next round recovers
+          A.coeffRef(n - 1, n - 2) = A.coeffRef(n - 2, n - 1) = std::numeric_limits<double>::quiet_NaN();
+          assemble(A);
+          CHECK_FALSE(s.factorize(A));
+          continue;
+        }
+        assemble(A);
+        REQUIRE(s.factorize(A));  // A's pattern only; the values come from the storage
+        REQUIRE(s.band_storage_input());  // (the pattern did not change)
+        const Eigen::VectorXd rhs = Eigen::VectorXd::Random(n);
+        Eigen::VectorXd x;
+        s.solve(rhs, x);
+        INFO("n " << n << " holes " << holes << " round " << round);
+        CHECK(rel_error_vs_dense(A, rhs, x) < 1e-12);
+      }
+    }
+  }
+  // Another path than band LDL^T: no storage, and storage input cannot be switched on.
+  slidebeam::LinearSolver lu(slidebeam::LinearSolverKind::GeneralLU);
+  lu.analyse_pattern(random_band(50, 2, 2, false, false, rng, 8.0));
+  CHECK(lu.band_ldlt_half_bandwidth() == -1);
+  CHECK(lu.band_ldlt_storage() == nullptr);
+  lu.set_band_storage_input(true);
+  CHECK_FALSE(lu.band_storage_input());
+}

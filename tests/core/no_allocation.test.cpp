@@ -119,8 +119,22 @@ class CountingSystem : public ResidualSystem {
 
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& c,
                 Vector* R, Matrix* J) override {
+    counted(t, R, [&] { inner_.evaluate(t, u, v, a, dynamic, c, R, J); });
+  }
+  // Band assembly (TimeIntegrator's default on the band LDL^T path) is counted the same way.
+  bool prepare_band_assembly(int b) override { return inner_.prepare_band_assembly(b); }
+  void evaluate_band(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& c,
+                     Vector* R, double* band) override {
+    ++band_evaluations_;
+    counted(t, R, [&] { inner_.evaluate_band(t, u, v, a, dynamic, c, R, band); });
+  }
+  long band_evaluations() const noexcept { return band_evaluations_; }
+
+  template <class Call>
+  void counted(double t, Vector* R, Call&& call) {
+    auto evaluate_inner = [&] { call(); };
     if (!R) {  // not newton_solve (it always asks for R)
-      inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+      evaluate_inner();
       return;
     }
     const bool start_of_solve = fresh_ || t != last_t_;
@@ -130,13 +144,13 @@ class CountingSystem : public ResidualSystem {
       discard_tail();
       ++solves_;
       iteration_ = 0;
-      inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+      evaluate_inner();
       return;
     }
     ++iteration_;  // this residual closes iteration `iteration_`
     const bool counted = g_counting;
     commit();      // its factorization, solve and update (and the previous checks)
-    inner_.evaluate(t, u, v, a, dynamic, c, R, J);
+    evaluate_inner();
     commit();
     if (counted) ++counted_iterations_;
     if (!g_counting) {  // from the end of the first iteration on
@@ -173,6 +187,7 @@ class CountingSystem : public ResidualSystem {
   double last_t_ = 0.0;
   long solves_ = 0, iteration_ = 0, counted_iterations_ = 0;
   long mark_ = 0, in_newton_ = 0;
+  long band_evaluations_ = 0;
 };
 
 Model2D cantilever(int n, BeamMassModel mass, bool dynamic_load) {
@@ -195,6 +210,7 @@ Model2D cantilever(int n, BeamMassModel mass, bool dynamic_load) {
 struct Counted {
   long allocations = 0, iterations = 0, solves = 0;
   bool completed = false;
+  long band_evaluations = 0;  ///< Jacobians assembled straight into the band storage
 };
 
 Counted count_static(int n) {
@@ -218,7 +234,7 @@ Counted count_newmark(int n, BeamMassModel mass, int steps) {
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(inner.size());
   const DynamicResult r = ti.run(z, z);
   sys.stop();
-  return {sys.allocations(), sys.counted_iterations(), sys.solves(), r.completed};
+  return {sys.allocations(), sys.counted_iterations(), sys.solves(), r.completed, sys.band_evaluations()};
 }
 
 }  // namespace
@@ -284,6 +300,7 @@ TEST_CASE("no allocation: Newton iterations after the first, static solve and Ne
   REQUIRE(lumped.iterations > 20);
   INFO("Newmark, lumped mass (LDL^T): " << lumped.allocations << " allocations in " << lumped.iterations << " iterations");
   CHECK(lumped.allocations == 0);
+  CHECK(lumped.band_evaluations > 20);  // the measured iterations assembled into the band storage
 }
 
 // Unsymmetric tangents (the co-rotational and conventional mass models): the chain's

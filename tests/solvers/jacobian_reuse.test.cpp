@@ -128,3 +128,37 @@ TEST_CASE("Jacobian reuse across step cutbacks: bitwise the same as re-forming",
   CHECK(a.steps > 20);  // some steps were halved
   CHECK(r1 < r2);
 }
+
+TEST_CASE("Band assembly (Jacobian straight into the band LDL^T storage): bitwise the sparse path's history", "[integrator][band]") {
+  // TimeIntegrationSettings::band_assembly on (default) against off, on the same system:
+  // the same sums in the same order and the same factorization, so the same bits. Lumped
+  // mass (the combined element kernel), lumped mass with beta damping (evaluate, then the
+  // band scatter), point masses and springs (1- and 3-DOF elements), a run with cutbacks
+  // (the band refilled after a failed step), and the co-rotational consistent mass, whose
+  // unsymmetric Jacobian takes band LU: no band assembly there, the same history.
+  for (int variant = 0; variant < 4; ++variant) {
+    Model2D m = swinging_cantilever(variant == 3 ? BeamMassModel::Corotational : BeamMassModel::Lumped, variant == 1 ? 1e-3 : 0.0);
+    m.add_point_mass(6, 0.3, 0.01);
+    m.add_spring(4, U2, 50.0, 0.1);
+    DynamicResult r[2];
+    bool active[2];
+    for (int band = 0; band < 2; ++band) {
+      BeamSystem2D sys(m);
+      TimeIntegrationSettings s;
+      s.dt = variant == 2 ? 0.05 : 0.01;
+      s.t_end = 0.5;
+      s.max_cutbacks = 6;
+      if (variant == 2) s.newton.max_iterations = 4;  // forces halvings of the large steps
+      s.band_assembly = band == 1;
+      TimeIntegrator ti(sys, s);
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
+      r[band] = ti.run(zero, zero);
+      active[band] = ti.band_assembly_active();
+    }
+    INFO("variant " << variant);
+    CHECK_FALSE(active[0]);
+    CHECK(active[1] == (variant != 3));
+    require_bitwise_equal(r[0], r[1]);
+    if (variant == 2) CHECK(r[1].steps > 10);  // cutbacks happened (10 nominal steps)
+  }
+}

@@ -193,6 +193,19 @@ class BeamSystem2D : public ResidualSystem {
 
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& coeffs,
                 Vector* R, Matrix* J) override {
+    evaluate_into(t, u, v, a, dynamic, coeffs, R, J, nullptr);
+  }
+  bool prepare_band_assembly(int half_bandwidth) override { return assembler_.build_band(half_bandwidth); }
+  void evaluate_band(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
+                     const JacobianCoefficients& coeffs, Vector* R, double* band) override {
+    if (assembler_.band_width() < 0) throw std::logic_error("evaluate_band before prepare_band_assembly");
+    evaluate_into(t, u, v, a, dynamic, coeffs, R, nullptr, band);
+  }
+
+ private:
+  /// evaluate with the Jacobian into J or (band != nullptr) into a lower band storage.
+  void evaluate_into(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
+                     const JacobianCoefficients& coeffs, Vector* R, Matrix* J, double* band) {
     scatter_free(u, full_u_);
     if (dynamic) {
       scatter_free(v, full_v_);
@@ -200,24 +213,23 @@ class BeamSystem2D : public ResidualSystem {
     }
     // J is not zeroed: all groups are assembled below in the assembler's element order
     // (first indices 0, then increasing), so the first contribution to each entry assigns.
+    // The groups take J non-null as "form the Jacobian"; with band they write only there.
+    Matrix* Jp = band ? &band_dummy_ : J;
     Vector* fullR = nullptr;
     if (R) {
       full_R_.setZero();
       fullR = &full_R_;
     }
-    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
-    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
-    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
-    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
-    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, J, assembler_, true);
+    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
+    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
+    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
+    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
+    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
     if (R) {
       full_F_.setZero(dofs_.num_total());
       add_external(t, full_F_);
       R->resize(size());
-      for (int eq = 0; eq < size(); ++eq) {
-        const int gidx = dofs_.global_of_equation(eq);
-        (*R)[eq] = full_R_[gidx] - full_F_[gidx];
-      }
+      dofs_.gather_free_difference(full_R_, full_F_, *R);
     }
   }
 
@@ -250,6 +262,7 @@ class BeamSystem2D : public ResidualSystem {
   Vector gravity_nodal_;
   Vector full_u_, full_v_, full_a_, full_R_;
   mutable Vector full_F_;
+  Matrix band_dummy_;  ///< stands for "Jacobian requested" in band assembly (never written)
 };
 
 }  // namespace slidebeam

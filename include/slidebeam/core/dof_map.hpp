@@ -3,6 +3,7 @@
 // eliminates prescribed DOFs (DESIGN.md: "prescribed DOFs are eliminated through the
 // DOF map, not by big numbers").
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,7 +53,13 @@ class DofMap {
   /// Writes a free-DOF vector into the free entries of a full-length vector (prescribed
   /// entries untouched). No allocation.
   void scatter_free(const Eigen::VectorXd& free, Eigen::VectorXd& full) const {
-    for (std::size_t eq = 0; eq < free_.size(); ++eq) full[free_[eq]] = free[static_cast<Eigen::Index>(eq)];
+    for (const Run& r : runs_) std::copy_n(free.data() + r.eq, r.len, full.data() + r.global);
+  }
+  /// The inverse: out[eq] = full[global(eq)] - minus[global(eq)] (the free part of a
+  /// difference of two full-length vectors, e.g. internal minus external forces).
+  void gather_free_difference(const Eigen::VectorXd& full, const Eigen::VectorXd& minus, Eigen::VectorXd& out) const {
+    for (const Run& r : runs_)
+      for (int k = 0; k < r.len; ++k) out[r.eq + k] = full[r.global + k] - minus[r.global + k];
   }
   /// Full-length vector (prescribed DOFs zero) from a free-DOF vector.
   Eigen::VectorXd expand(const Eigen::VectorXd& free) const {
@@ -79,7 +86,21 @@ class DofMap {
         free_.push_back(static_cast<int>(i));
       }
     num_free_ = static_cast<int>(free_.size());
+    // Runs of consecutive free DOFs (a cantilever: one run after the clamped node), so that
+    // the copies between free and full vectors are block moves, not one index per entry.
+    runs_.clear();
+    for (int eq = 0; eq < num_free_; ++eq) {
+      if (!runs_.empty() && runs_.back().global + runs_.back().len == free_[eq]) {
+        ++runs_.back().len;
+        continue;
+      }
+      runs_.push_back({eq, free_[eq], 1});
+    }
   }
+  struct Run {
+    int eq, global, len;  ///< equations eq .. eq + len - 1 are DOFs global .. global + len - 1
+  };
+  std::vector<Run> runs_;
 
   int num_nodes_ = 0;
   int dofs_per_node_ = 0;

@@ -27,6 +27,30 @@ struct has_evaluate_combined<
            std::declval<const ElementInput<double, E::num_dofs>&>(), 0.0, 0.0, 0.0,
            std::declval<Eigen::Matrix<double, E::num_dofs, 1>&>(),
            static_cast<Eigen::Matrix<double, E::num_dofs, E::num_dofs>*>(nullptr)))>> : std::true_type {};
+
+/// Elements may split evaluate_combined in two: `LocalState local_state(q)` and
+/// `evaluate_combined(in, state, cK, cC, cM, R, Je*)` when `combined_applies(in)`. The group
+/// then computes every element's local state in a first pass (independent iterations the
+/// processor overlaps: the co-rotational chord length and angle are a long chain of sqrt,
+/// divisions and atan2 that one element at a time leaves waiting) and the rest in a second.
+template <class E, class = void>
+struct has_local_state_pass : std::false_type {};
+template <class E>
+struct has_local_state_pass<
+    E, std::void_t<typename E::LocalState,
+                   decltype(std::declval<const E&>().combined_applies(std::declval<const ElementInput<double, E::num_dofs>&>())),
+                   decltype(std::declval<const E&>().evaluate_combined(
+                       std::declval<const ElementInput<double, E::num_dofs>&>(), std::declval<const typename E::LocalState&>(),
+                       0.0, 0.0, 0.0, std::declval<Eigen::Matrix<double, E::num_dofs, 1>&>(),
+                       static_cast<Eigen::Matrix<double, E::num_dofs, E::num_dofs>*>(nullptr)))>> : std::true_type {};
+template <class E, bool has_pass>
+struct local_state_of {
+  struct type {};
+};
+template <class E>
+struct local_state_of<E, true> {
+  using type = typename E::LocalState;
+};
 }  // namespace detail
 
 template <class E>
@@ -58,11 +82,15 @@ class ElementGroup {
   /// Adds the group's residual into `full_R` (full-length) and its Jacobian into `J`.
   /// `ordered`: J was not zeroed and every group of the assembler is assembled, in element
   /// index order (SparseAssembler::scatter_ordered: first contributions assign).
+  /// `band` (with `ordered`, J non-null but left untouched): the Jacobian goes into this
+  /// lower band storage instead (SparseAssembler::scatter_band_ordered).
   void assemble(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v, const Eigen::VectorXd& a, bool dynamic,
                 const JacobianCoefficients& c, Eigen::VectorXd* full_R, ResidualSystem::Matrix* J,
-                const SparseAssembler& assembler, bool ordered = false) const {
+                const SparseAssembler& assembler, bool ordered = false, double* band = nullptr) const {
     auto scatter = [&](int e, const Eigen::Matrix<double, N, N>& Ke) {
-      if (ordered)
+      if (band)
+        assembler.scatter_band_ordered(e, Ke, band);
+      else if (ordered)
         assembler.scatter_ordered(e, Ke, *J);
       else
         assembler.scatter(e, Ke, *J);
@@ -76,8 +104,30 @@ class ElementGroup {
     ElementOutput<double, N> out;
     out.set_zero();  // once per call: elements fill only what is requested (silences -Wmaybe-uninitialized)
     Eigen::Matrix<double, N, N> Je;
+    if constexpr (detail::has_local_state_pass<E>::value) {
+      states_.resize(elements_.size());  // allocates on the first call only
+      Eigen::Matrix<double, N, 1> q;
+      for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const Dofs& g = dofs_[e];
+        for (int i = 0; i < N; ++i) q[i] = u[g[i]];
+        states_[e] = elements_[e].local_state(q);
+      }
+    }
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       const Dofs& g = dofs_[e];
+      if constexpr (detail::has_local_state_pass<E>::value) {
+        if (elements_[e].combined_applies(in)) {
+          for (int i = 0; i < N; ++i) {
+            in.v[i] = v[g[i]];
+            in.a[i] = a[g[i]];
+          }
+          elements_[e].evaluate_combined(in, states_[e], c.K, c.C, c.M, out.residual, J ? &Je : nullptr);
+          if (full_R)
+            for (int i = 0; i < N; ++i) (*full_R)[g[i]] += out.residual[i];
+          if (J) scatter(first_ + static_cast<int>(e), Je);
+          continue;
+        }
+      }
       for (int i = 0; i < N; ++i) {
         in.u[i] = u[g[i]];
         in.v[i] = v[g[i]];
@@ -110,6 +160,9 @@ class ElementGroup {
   std::vector<E> elements_;
   std::vector<Dofs> dofs_;
   int first_ = 0;
+  /// Scratch of the local-state pass (sized on the first assembly, reused after).
+  mutable std::vector<typename detail::local_state_of<E, detail::has_local_state_pass<E>::value>::type> states_;
+
 };
 
 }  // namespace slidebeam

@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <memory>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -116,9 +117,24 @@ class BandLDLT {
       first[static_cast<std::size_t>(i)] = std::min(first[static_cast<std::size_t>(i)], j);
     }
     fill_.clear();
-    for (int i = 0; i < n_; ++i)
-      for (int j = first[static_cast<std::size_t>(i)]; j < i; ++j)
-        if (!stored[static_cast<std::size_t>(j * w_ + i - j)]) fill_.push_back(j * w_ + i - j);
+    twisted_ = (b_ == 5 || b_ == 3 || b_ == 2) && n_ >= 4 * b_;
+    if (twisted_) {
+      // The twisted order fills from both ends: reset every band position of the matrix
+      // that is not in the pattern (none for a chain of 2-node elements).
+      for (int j = 0; j < n_; ++j)
+        for (int p = 1; p <= b_ && j + p < n_; ++p)
+          if (!stored[static_cast<std::size_t>(j * w_ + p)]) fill_.push_back(j * w_ + p);
+    } else {
+      for (int i = 0; i < n_; ++i)
+        for (int j = first[static_cast<std::size_t>(i)]; j < i; ++j)
+          if (!stored[static_cast<std::size_t>(j * w_ + i - j)]) fill_.push_back(j * w_ + i - j);
+    }
+    inv_d_.assign(static_cast<std::size_t>(n_), 0.0);
+    // Every band position outside the pattern (fill, the rows past n, the padding): what a
+    // factorization of band-assembled values resets after a failure (factorize_storage).
+    nonpattern_.clear();
+    for (std::size_t k = 0; k < band_.size(); ++k)
+      if (!stored[k]) nonpattern_.push_back(static_cast<int>(k));
     // The copy A -> band as contiguous runs (a CSC column's lower part is contiguous in
     // both; full-length columns continue into the next): a chain of 2-node beams copies in
     // a few long block moves instead of one indexed load and store per entry.
@@ -145,22 +161,37 @@ class BandLDLT {
       for (int p : fill_) band_[static_cast<std::size_t>(p)] = 0.0;
     const double* a = A.valuePtr();
     double* band = band_.data();
-    for (const Run& r : runs_) std::copy_n(a + r.src, r.len, band + r.dst);
-    bool ok;
     switch (b_) {
-      case 5: ok = run<5>(); break;
-      case 3: ok = run<3>(); break;
-      case 2: ok = run<2>(); break;
-      default: ok = run<0>(); break;
+      case 5: copy_runs<6>(a, band); break;
+      case 3: copy_runs<4>(a, band); break;
+      case 2: copy_runs<3>(a, band); break;
+      default: copy_runs<0>(a, band); break;
     }
-    dirty_ = !ok;
-    return ok;
+    return run_kernel();
+  }
+  /// The band storage itself, for a system that assembles straight into it
+  /// (ResidualSystem::evaluate_band): lower band, column-major, half_bandwidth() + 1
+  /// values per column. factorize_storage() factorizes what was assembled there.
+  double* storage() noexcept { return band_.data(); }
+  int half_bandwidth() const noexcept { return b_; }
+  /// Factorizes the values assembled into storage() (every pattern position assigned).
+  bool factorize_storage() {
+    // The fill positions as in factorize; after a failure every non-pattern position
+    // (possibly non-finite now), but never the assembled values.
+    for (int p : dirty_ ? nonpattern_ : fill_) band_[static_cast<std::size_t>(p)] = 0.0;
+    return run_kernel();
   }
   /// x = A^-1 b (x resized to n).
   template <class Rhs>
   void solve(const Rhs& rhs, Eigen::VectorXd& x) const {
     for (int i = 0; i < n_; ++i) work_[static_cast<std::size_t>(i)] = rhs[i];
-    switch (b_) {
+    if (twisted_) {
+      switch (b_) {
+        case 5: solve_twisted<5>(); break;
+        case 3: solve_twisted<3>(); break;
+        default: solve_twisted<2>(); break;
+      }
+    } else switch (b_) {
       case 5: solve_run<5>(); break;
       case 3: solve_run<3>(); break;
       case 2: solve_run<2>(); break;
@@ -172,6 +203,37 @@ class BandLDLT {
   int size() const noexcept { return n_; }
 
  private:
+  bool run_kernel() {
+    bool ok;
+    if (twisted_) {
+      switch (b_) {
+        case 5: ok = run_twisted<5>(); break;
+        case 3: ok = run_twisted<3>(); break;
+        default: ok = run_twisted<2>(); break;
+      }
+    } else {
+      switch (b_) {
+        case 5: ok = run<5>(); break;
+        case 3: ok = run<3>(); break;
+        case 2: ok = run<2>(); break;
+        default: ok = run<0>(); break;
+      }
+    }
+    dirty_ = !ok;
+    return ok;
+  }
+  /// The A -> band copy. A chain's runs are one band column each (W = b + 1 values): a
+  /// copy of constant size is a few register moves, where a memmove call per 48-byte
+  /// column cost 4 % of a whole dynamic run.
+  template <int W>
+  void copy_runs(const double* a, double* band) const noexcept {
+    for (const Run& r : runs_) {
+      if (W > 0 && r.len == W)
+        std::memcpy(band + r.dst, a + r.src, sizeof(double) * static_cast<std::size_t>(W));
+      else
+        std::copy_n(a + r.src, r.len, band + r.dst);
+    }
+  }
   template <int B>
   SLIDEBEAM_NO_VECTORIZE bool run() {
     const int n = n_;
@@ -266,13 +328,172 @@ class BandLDLT {
       }
     }
   }
+  // Twisted factorization (n >= 4b): the pivots of a band LDL^T form one chain of
+  // divisions, each waiting for the last (latency bound: ~19 cycles per equation while
+  // the rest of the work is a few multiply-adds). Eliminating from both ends at once
+  // gives two independent chains the processor runs side by side. Elimination order:
+  // top 0 .. m-1 (columns, as run<B>), bottom n-1 .. m+b (rows, mirrored), then the b x b
+  // middle block m .. m+b-1. That is A(pi, pi) = L D L^T for this permutation pi, and its
+  // fill stays inside the band: the top steps change only entries with both indices
+  // < m+b, the bottom steps only entries with both indices >= m, so neither reads what the
+  // other writes except the middle block, which both only subtract from. Storage: L(j+p, j)
+  // of a top column and the middle at band[j w + p] as in run<B>; U(i-p, i) = a(i, i-p)/d_i
+  // of a bottom row i in the same slot a(i, i-p) had, band[(i-p) w + p].
+  template <int B>
+  SLIDEBEAM_NO_VECTORIZE bool run_twisted() {
+    constexpr int w = B + 1;
+    const int n = n_, m = (n - B) / 2, nb = n - B - m;  // nb = m or m + 1 bottom rows
+    double* band = band_.data();
+    const double* aii = aii_.data();
+    double* inv_d = inv_d_.data();
+    for (int i = 0; i < n; ++i) aii_[static_cast<std::size_t>(i)] = band[i * w];
+    auto pivot_ok = [](double d, double a) { return std::isfinite(d) && std::abs(d) > 1e-13 * std::abs(a) && d != 0.0; };
+    auto top = [&](int j, double d) {  // column j with pivot d; returns the next pivot
+      double* cj = band + j * w;
+      const double inv = 1.0 / d;
+      inv_d[j] = inv;
+      double t[B + 1];
+      for (int p = 1; p <= B; ++p) {
+        t[p] = cj[p];
+        cj[p] = t[p] * inv;
+      }
+      const double d_next = cj[w] - (t[1] * t[1]) * inv;
+      for (int q = 1; q <= B; ++q) {
+        double* ck = cj + q * w;
+        const double l = cj[q];
+        for (int p = q; p <= B; ++p) ck[p - q] -= t[p] * l;
+      }
+      cj[w] = d_next;
+      return d_next;
+    };
+    auto bottom = [&](int i, double d) {  // row i with pivot d; returns the pivot of row i - 1
+      const double inv = 1.0 / d;
+      inv_d[i] = inv;
+      double t[B + 1], u[B + 1];
+      for (int p = 1; p <= B; ++p) {
+        double& a = band[(i - p) * w + p];  // a(i, i - p)
+        t[p] = a;
+        u[p] = t[p] * inv;
+        a = u[p];
+      }
+      const double d_next = band[(i - 1) * w] - (t[1] * t[1]) * inv;
+      for (int p = 1; p <= B; ++p) {  // a(i-q, i-p) -= t_p U(i-q, i), q <= p
+        double* cs = band + (i - p) * w;
+        for (int q = 1; q <= p; ++q) cs[p - q] -= t[p] * u[q];
+      }
+      band[(i - 1) * w] = d_next;
+      return d_next;
+    };
+    double dt = band[0], db = band[(n - 1) * w];
+    for (int k = 0; k < m; ++k) {
+      const int j = k, i = n - 1 - k;
+      if (!pivot_ok(dt, aii[j]) || !pivot_ok(db, aii[i])) return false;
+      dt = top(j, dt);
+      db = bottom(i, db);
+    }
+    if (nb > m) {
+      const int i = n - 1 - m;
+      if (!pivot_ok(db, aii[i])) return false;
+      bottom(i, db);
+    }
+    // The middle block: top-down, rows limited to the block (rows >= m + b hold U).
+    const int end = m + B;
+    for (int j = m; j < end; ++j) {
+      double* cj = band + j * w;
+      const double d = cj[0];
+      if (!pivot_ok(d, aii[j])) return false;
+      const double inv = 1.0 / d;
+      inv_d[j] = inv;
+      const int last = end - 1 - j;
+      for (int q = 1; q <= last; ++q) {
+        double* ck = cj + q * w;
+        const double l = cj[q] * inv;
+        for (int p = q; p <= last; ++p) ck[p - q] -= cj[p] * l;
+      }
+      for (int p = 1; p <= last; ++p) cj[p] *= inv;
+    }
+    return true;
+  }
+  /// x = A^-1 b in work_ for the twisted factors: L y = b in elimination order, y / d, and
+  /// the transposed sweeps in reverse order. The top and bottom sweeps run interleaved
+  /// (two independent chains), each with its moving window of B unknowns in registers as
+  /// solve_run: the chain from one unknown to the next is then one multiply-add, never a
+  /// store and reload. Forward, the middle unknowns receive updates from both sides: the
+  /// top window brings b and its own updates, the bottom window starts them at zero and
+  /// brings its updates only, and the two are added at the end.
+  template <int B>
+  void solve_twisted() const {
+    constexpr int w = B + 1;
+    const int n = n_, m = (n - B) / 2, nb = n - B - m, end = m + B;
+    const double* band = band_.data();
+    const double* inv_d = inv_d_.data();
+    double* x = work_.data();
+    auto U = [&](int i, int p) { return band[(i - p) * w + p]; };  // U(i - p, i)
+    double yt[B], yb[B];  // yt[k] = x[j + k] (top), yb[k] = x[i - k] (bottom)
+    for (int k = 0; k < B; ++k) {
+      yt[k] = x[k];
+      yb[k] = x[n - 1 - k];
+    }
+    auto bottom_step = [&](int i) {
+      const double xi = yb[0];
+      x[i] = xi;
+      for (int k = 0; k + 1 < B; ++k) yb[k] = yb[k + 1] - U(i, k + 1) * xi;
+      yb[B - 1] = (i - B >= end ? x[i - B] : 0.0) - U(i, B) * xi;
+    };
+    for (int k = 0; k < m; ++k) {
+      const int j = k;
+      const double* cj = band + j * w;
+      const double xj = yt[0];
+      x[j] = xj;
+      for (int p = 0; p + 1 < B; ++p) yt[p] = yt[p + 1] - cj[p + 1] * xj;
+      yt[B - 1] = x[j + B] - cj[B] * xj;
+      bottom_step(n - 1 - k);
+    }
+    if (nb > m) bottom_step(end);
+    for (int k = 0; k < B; ++k) x[m + k] = yt[k] + yb[B - 1 - k];  // the middle: both sides' updates
+    for (int j = m; j < end; ++j) {
+      const double* cj = band + j * w;
+      for (int p = 1; j + p < end; ++p) x[j + p] -= cj[p] * x[j];
+    }
+    for (int k = 0; k < n; ++k) x[k] *= inv_d[k];
+    for (int j = end - 1; j >= m; --j) {
+      const double* cj = band + j * w;
+      double s = x[j];
+      for (int p = 1; j + p < end; ++p) s -= cj[p] * x[j + p];
+      x[j] = s;
+    }
+    double zt[B], zb[B];  // zt[p] = x[j + 1 + p] (top), zb[p] = x[i - 1 - p] (bottom), final
+    for (int p = 0; p < B; ++p) {
+      zt[p] = x[m + p];
+      zb[p] = x[end - 1 - p];
+    }
+    auto bottom_back = [&](int i) {
+      double s = x[i];
+      for (int p = B; p >= 1; --p) s -= U(i, p) * zb[p - 1];
+      x[i] = s;
+      for (int p = B - 1; p > 0; --p) zb[p] = zb[p - 1];
+      zb[0] = s;
+    };
+    if (nb > m) bottom_back(end);  // the last bottom row eliminated: back-substituted first
+    for (int k = m - 1; k >= 0; --k) {  // top columns m - 1 .. 0 with bottom rows n - 1 - k
+      const int j = k;
+      const double* cj = band + j * w;
+      double s = x[j];
+      for (int p = B; p >= 1; --p) s -= cj[p] * zt[p - 1];
+      x[j] = s;
+      for (int p = B - 1; p > 0; --p) zt[p] = zt[p - 1];
+      zt[0] = s;
+      bottom_back(n - 1 - k);
+    }
+  }
   int n_ = 0, b_ = 0, w_ = 1;
-  std::vector<double> band_, aii_;
+  bool twisted_ = false;
+  std::vector<double> band_, aii_, inv_d_;
   mutable std::vector<double> work_;
   struct Run {
     int src, dst, len;
   };
-  std::vector<int> src_, dst_, fill_;
+  std::vector<int> src_, dst_, fill_, nonpattern_;
   std::vector<Run> runs_;
   bool dirty_ = true;
 };
@@ -381,10 +602,27 @@ class LinearSolver {
   /// Numeric factorization; the symbolic analysis is done on the first call only
   /// (the pattern never changes; a changed size or nonzero count redoes it). Returns
   /// false when the matrix is singular.
-  bool factorize(const Matrix& A) {
+  /// Chooses the path for A's pattern now (factorize does it on its first call).
+  void analyse_pattern(const Matrix& A) {
     if (!analysed_ || A.rows() != n_ || A.nonZeros() != nnz_) choose_path(A);
+    analysed_ = true;
+  }
+  /// Half-bandwidth of the band LDL^T path once chosen, -1 on any other path.
+  int band_ldlt_half_bandwidth() const noexcept { return path_ == Path::BandLDLT ? band_ldlt_.half_bandwidth() : -1; }
+  /// Band LDL^T path: the storage a system assembles into (ResidualSystem::evaluate_band).
+  /// With set_band_storage_input(true), factorize(A) then factorizes that storage and reads
+  /// only A's pattern; the caller assembles into it before every factorization.
+  double* band_ldlt_storage() noexcept { return path_ == Path::BandLDLT ? band_ldlt_.storage() : nullptr; }
+  void set_band_storage_input(bool on) noexcept { band_storage_input_ = on && path_ == Path::BandLDLT; }
+  bool band_storage_input() const noexcept { return band_storage_input_; }
+
+  bool factorize(const Matrix& A) {
+    if (!analysed_ || A.rows() != n_ || A.nonZeros() != nnz_) {
+      choose_path(A);
+      band_storage_input_ = false;  // a new pattern: the assembled storage is not A's
+    }
     if (path_ == Path::BandLDLT) {
-      ok_ = band_ldlt_.factorize(A);
+      ok_ = band_storage_input_ ? band_ldlt_.factorize_storage() : band_ldlt_.factorize(A);
     } else if (path_ == Path::BandLU) {
       ok_ = band_lu_.factorize(A);
     } else if (kind_ == LinearSolverKind::SymmetricLDLT) {
@@ -558,6 +796,7 @@ class LinearSolver {
   LinearSolverKind kind_;
   bool analysed_ = false;
   bool allow_band_ = true;
+  bool band_storage_input_ = false;  ///< factorize() reads the band storage, not A (set_band_storage_input)
   bool symmetric_analysed_ = false, lu_analysed_ = false;
   Path path_ = Path::None;
   detail::BandLDLT band_ldlt_;

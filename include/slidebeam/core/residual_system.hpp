@@ -8,6 +8,7 @@
 // (1, a1, a0); IDA evaluates K and C + cj M.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <stdexcept>
 
 namespace slidebeam {
 
@@ -41,6 +42,21 @@ class ResidualSystem {
   /// overwritten in place, pattern unchanged). `dynamic` adds inertia and damping.
   virtual void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
                         const JacobianCoefficients& coeffs, Vector* R, Matrix* J) = 0;
+  /// Optional fast path of the band LDL^T solver: the system prepares to assemble its
+  /// Jacobian straight into that solver's lower band storage of half-bandwidth b (see
+  /// evaluate_band). Returns false when it cannot (the default): then evaluate is used.
+  virtual bool prepare_band_assembly(int half_bandwidth) {
+    (void)half_bandwidth;
+    return false;
+  }
+  /// As evaluate, with the Jacobian written into `band` (LinearSolver::band_storage(),
+  /// after prepare_band_assembly returned true) instead of a sparse matrix. Saves the
+  /// upper triangle and the sparse-to-band copy (issue #8).
+  virtual void evaluate_band(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
+                             const JacobianCoefficients& coeffs, Vector* R, double* band) {
+    (void)t, (void)u, (void)v, (void)a, (void)dynamic, (void)coeffs, (void)R, (void)band;
+    throw std::logic_error("evaluate_band called on a system without band assembly");
+  }
   /// Called by every solver once a state has converged (a load increment or a time step),
   /// before the next one starts. Path-dependent systems update their reference here
   /// (updated Lagrangian: the last equilibrium configuration and its stresses; sliding

@@ -6,6 +6,7 @@
 // no allocation.
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace slidebeam {
@@ -64,6 +65,11 @@ class SparseAssembler {
     }
     // The same positions for scatter_ordered: the first contribution to each entry in
     // element order (e = 0, 1, ...) is marked (encoded -2 - pos) to assign instead of add.
+    for (const auto& eqs : element_equations) {
+      equation_offsets_.push_back(static_cast<int>(equations_.size()));
+      equations_.insert(equations_.end(), eqs.begin(), eqs.end());
+    }
+    equation_offsets_.push_back(static_cast<int>(equations_.size()));
     ordered_positions_ = positions_;
     std::vector<char> touched(static_cast<std::size_t>(nnz_), 0);
     for (int& p : ordered_positions_)
@@ -111,6 +117,93 @@ class SparseAssembler {
 
   static void set_zero(Matrix& A) noexcept { std::fill(A.valuePtr(), A.valuePtr() + A.nonZeros(), 0.0); }
 
+  /// Prepares scatter_band_ordered for a lower band storage of half-bandwidth b, the
+  /// layout of LinearSolver's band LDL^T (column-major, w = b + 1 values per column: entry
+  /// (r, c), r >= c, at c w + r - c). Returns false when an element couples equations
+  /// farther apart than b. Per element only its lower-triangle entries are listed (21 of
+  /// 36 for a beam), first touches in element order encoded -2 - pos as scatter_ordered.
+  bool build_band(int b) {
+    band_local_.clear();
+    band_pos_.clear();
+    band_offsets_.assign(1, 0);
+    band_base_.clear();
+    band_first_.clear();
+    band_width_ = -1;
+    if (b < 0) return false;
+    const int w = b + 1;
+    std::vector<char> touched(static_cast<std::size_t>(n_ + 1) * static_cast<std::size_t>(w), 0);
+    for (std::size_t e = 0; e + 1 < equation_offsets_.size(); ++e) {
+      const int m = equation_offsets_[e + 1] - equation_offsets_[e];
+      const int* eqs = equations_.data() + equation_offsets_[e];
+      // Consecutive free equations k0 .. k0 + m - 1 (every element of a chain but the
+      // clamped one): entry (i, j) sits at k0 w + j w + i - j, scatter_band_contiguous.
+      bool consecutive = eqs[0] >= 0 && m * (m + 1) / 2 <= 32;
+      for (int i = 1; i < m && consecutive; ++i) consecutive = eqs[i] == eqs[0] + i;
+      band_base_.push_back(consecutive ? eqs[0] * w : -1);
+      std::uint32_t first = 0;
+      int lower = 0;
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i) {
+          const int r = eqs[i], c = eqs[j];
+          if (r < 0 || c < 0 || r < c) continue;
+          if (r - c > b) return false;
+          int pos = c * w + (r - c);
+          if (!touched[static_cast<std::size_t>(pos)]) {
+            touched[static_cast<std::size_t>(pos)] = 1;
+            if (consecutive) first |= std::uint32_t(1) << lower;  // (lower-triangle order when consecutive)
+            pos = -2 - pos;
+          }
+          ++lower;
+          band_local_.push_back(j * m + i);
+          band_pos_.push_back(pos);
+        }
+      band_first_.push_back(first);
+      band_offsets_.push_back(static_cast<int>(band_pos_.size()));
+    }
+    band_width_ = b;
+    return true;
+  }
+  /// scatter_band_ordered for an element on consecutive free equations: offsets known at
+  /// compile time but for the base, first touches from a bit mask (bit k: the k-th entry
+  /// of the lower triangle, column by column), so no index array is read.
+  template <int M, class ElementMatrix>
+  void scatter_band_contiguous(int base, std::uint32_t first, const ElementMatrix& Ke, double* band) const noexcept {
+    const int w = band_width_ + 1;
+    int k = 0;
+    for (int j = 0; j < M; ++j) {
+      double* col = band + base + j * w - j;  // col[i] = entry (i, j), i >= j
+      for (int i = j; i < M; ++i, ++k) {
+        const double v = Ke(i, j);
+        col[i] = (first >> k) & 1u ? v : col[i] + v;
+      }
+    }
+  }
+  /// Half-bandwidth build_band prepared (-1: none).
+  int band_width() const noexcept { return band_width_; }
+
+  /// As scatter_ordered, into the lower band storage of build_band (the upper triangle,
+  /// which a symmetric band factorization never reads, is not written).
+  template <class ElementMatrix>
+  void scatter_band_ordered(int e, const ElementMatrix& Ke, double* band) const noexcept {
+    constexpr int M = ElementMatrix::RowsAtCompileTime;
+    if constexpr (M > 0 && M * (M + 1) / 2 <= 32) {
+      if (band_base_[e] >= 0) {
+        scatter_band_contiguous<M>(band_base_[e], band_first_[e], Ke, band);
+        return;
+      }
+    }
+    const double* ke = Ke.data();
+    const int end = band_offsets_[e + 1];
+    for (int k = band_offsets_[e]; k < end; ++k) {
+      const int p = band_pos_[k];
+      const double v = ke[band_local_[k]];
+      if (p >= 0)
+        band[p] += v;
+      else
+        band[-2 - p] = v;
+    }
+  }
+
  private:
   int n_ = 0;
   int nnz_ = 0;
@@ -118,6 +211,13 @@ class SparseAssembler {
   std::vector<int> offsets_;
   std::vector<int> positions_;
   std::vector<int> ordered_positions_;  ///< positions_ with first touches encoded -2 - pos
+  std::vector<int> equations_;          ///< the element equation lists, concatenated
+  std::vector<int> band_local_, band_pos_, band_offsets_{0};  ///< build_band's lists
+  std::vector<int> band_base_;             ///< k0 w for consecutive equations k0.., else -1
+  std::vector<std::uint32_t> band_first_;  ///< first-touch mask of a consecutive element
+  int band_width_ = -1;
+
+  std::vector<int> equation_offsets_;   ///< start of element e's list in equations_
 };
 
 }  // namespace slidebeam

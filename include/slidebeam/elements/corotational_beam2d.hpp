@@ -24,6 +24,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "slidebeam/core/fast_atan2.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d_inertia.hpp"
 #include "slidebeam/elements/element.hpp"
@@ -60,6 +61,15 @@ class CorotationalBeam2D {
     lo_ = x21_.norm();
     require_positive("element length", lo_);
     phi0_ = std::atan2(x21_.y(), x21_.x());
+    // Per-element constants of the double kernel (local_gradient): divisions cost 4-5x a
+    // multiplication and the kernel runs once per element per Newton iteration.
+    inv_lo_ = 1.0 / lo_;
+    EA_lo_ = section_.EA() / lo_;
+    EI_lo_ = section_.EI() / lo_;
+    // Lumped nodal mass and rotary inertia (corotational_beam2d_inertia's lumped branch).
+    const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
+    lumped_mass_ = 0.5 * rhoA * lo_;
+    lumped_rotary_ = rhoA * lo_ * lo_ * lo_ / 78.0 + 0.5 * rhoI * lo_;
   }
 
   double initial_length() const noexcept { return lo_; }
@@ -88,7 +98,11 @@ class CorotationalBeam2D {
     // any |x| (rigid rotations of many turns). The wrap subtracts a constant multiple of
     // 2 pi, so derivative parts (AutoDiff scalars) pass through unchanged.
     constexpr double two_pi = 6.283185307179586476925286766559;
-    const S phi = atan2(dy, dx);
+    S phi;
+    if constexpr (std::is_same<S, double>::value)
+      phi = fast_atan2(dy, dx);  // within 2 ulp of std::atan2, inlined (core/fast_atan2.hpp)
+    else
+      phi = atan2(dy, dx);
     auto wrap = [](const S& x) -> S {
       if constexpr (std::is_arithmetic<S>::value) {
         // |x| <= pi: remainder(x, 2 pi) is x itself (quotient 0, ties to even), skip libm.
@@ -160,35 +174,35 @@ class CorotationalBeam2D {
   /// (the same expressions, double only).
   void local_gradient(const CorotationalLocalState<double>& st, double& g0, double& g1, double& g2, double& D00,
                       double& D01, double& D02, double& D11, double& D12, double& D22) const {
-    const double EA = section_.EA(), EI = section_.EI(), lo = lo_;
-    const double m1 = EI / lo * (4.0 * st.theta1 + 2.0 * st.theta2);  // (2.1.75)
-    const double m2 = EI / lo * (2.0 * st.theta1 + 4.0 * st.theta2);
+    const double EA = section_.EA(), lo = lo_, EA_lo = EA_lo_, EI_lo = EI_lo_;
+    const double m1 = EI_lo * (4.0 * st.theta1 + 2.0 * st.theta2);  // (2.1.75)
+    const double m2 = EI_lo * (2.0 * st.theta1 + 4.0 * st.theta2);
     if (measure_ == StrainMeasure::Engineering) {
-      g0 = EA * st.u_bar / lo;  // (2.1.49)
+      g0 = EA_lo * st.u_bar;  // (2.1.49)
       g1 = m1;
       g2 = m2;
-      D00 = EA / lo;
+      D00 = EA_lo;
       D01 = D02 = D11 = D22 = D12 = 0.0;
     } else {
-      const double e = st.u_bar / lo;  // (2.1.111)-(2.1.114)
-      const double h1 = (4.0 * st.theta1 - st.theta2) / 30.0;
-      const double h2 = (4.0 * st.theta2 - st.theta1) / 30.0;
+      const double e = st.u_bar * inv_lo_;  // (2.1.111)-(2.1.114)
+      const double h1 = (4.0 * st.theta1 - st.theta2) * (1.0 / 30.0);
+      const double h2 = (4.0 * st.theta2 - st.theta1) * (1.0 / 30.0);
       const double eps = e + 0.5 * e * e + (st.theta1 * h1 + st.theta2 * h2) * 0.5;
       const double P = EA * eps;
       const double de = 1.0 + e;
       g0 = P * de;
       g1 = P * lo * h1 + m1;
       g2 = P * lo * h2 + m2;
-      D00 = EA / lo * de * de + P / lo;
+      D00 = EA_lo * de * de + P * inv_lo_;
       D01 = EA * de * h1;
       D02 = EA * de * h2;
       D11 = EA * lo * h1 * h1 + P * lo * (4.0 / 30.0);
       D22 = EA * lo * h2 * h2 + P * lo * (4.0 / 30.0);
       D12 = EA * lo * h1 * h2 - P * lo * (1.0 / 30.0);
     }
-    D11 += 4.0 * EI / lo;
-    D22 += 4.0 * EI / lo;
-    D12 += 2.0 * EI / lo;
+    D11 += 4.0 * EI_lo;  // = 4 EI / lo exactly (a power-of-two multiple)
+    D22 += 4.0 * EI_lo;
+    D12 += 2.0 * EI_lo;
   }
 
   /// Internal force f = dU/dq and (optionally) the consistent tangent K = d2U/dq2.
@@ -229,7 +243,11 @@ class CorotationalBeam2D {
   /// formulas as the generic path (B^T D B + P k_t2 + M k_t3,4), ~5x fewer operations; the
   /// result agrees to round-off. Writes cK K (cK = 1: K itself) when K is non-null.
   void internal_force_scaled(const Vec<double>& q, Vec<double>& f, Mat<double>* K, double cK) const {
-    const CorotationalLocalState<double> st = local_state(q);
+    internal_force_scaled(local_state(q), f, K, cK);
+  }
+  /// The same from the local state of q (local_state(q), e.g. computed for all elements
+  /// of a group in one pass: ElementGroup).
+  void internal_force_scaled(const CorotationalLocalState<double>& st, Vec<double>& f, Mat<double>* K, double cK) const {
     double g0, g1, g2, D00, D01, D02, D11, D12, D22;
     local_gradient(st, g0, g1, g2, D00, D01, D02, D11, D12, D22);
     const double c = st.c, s = st.s, il = 1.0 / st.lc;
@@ -266,19 +284,29 @@ class CorotationalBeam2D {
   /// then uses evaluate). Same values as evaluate followed by the combination.
   bool evaluate_combined(const ElementInput<double, 6>& in, double cK, double cC, double cM, Vec<double>& R,
                          Mat<double>* Je) const {
+    if (!combined_applies(in)) return false;
+    evaluate_combined(in, local_state(in.u), cK, cC, cM, R, Je);
+    return true;
+  }
+  /// Whether evaluate_combined handles this request (lumped or no inertia, no beta damping).
+  bool combined_applies(const ElementInput<double, 6>& in) const noexcept {
     const bool inertia = in.request.inertia && section_.rho > 0.0;
-    if (beta_ > 0.0 || (inertia && mass_model_ != BeamMassModel::Lumped)) return false;
+    return !(beta_ > 0.0 || (inertia && mass_model_ != BeamMassModel::Lumped));
+  }
+  using LocalState = CorotationalLocalState<double>;
+  /// evaluate_combined with st = local_state(in.u) given (in.u itself is not read), for a
+  /// request with combined_applies(in).
+  void evaluate_combined(const ElementInput<double, 6>& in, const LocalState& st, double cK, double cC, double cM,
+                         Vec<double>& R, Mat<double>* Je) const {
+    const bool inertia = in.request.inertia && section_.rho > 0.0;
     if (Je && in.request.K) {
-      internal_force_scaled(in.u, R, Je, cK);
+      internal_force_scaled(st, R, Je, cK);
     } else {
-      internal_force_scaled(in.u, R, nullptr, 1.0);
+      internal_force_scaled(st, R, nullptr, 1.0);
       if (Je) Je->setZero();
     }
-    if (!inertia) return true;
-    const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
-    const double lo = lo_;
-    const double m = 0.5 * rhoA * lo;
-    const double J = rhoA * lo * lo * lo / 78.0 + 0.5 * rhoI * lo;
+    if (!inertia) return;
+    const double m = lumped_mass_, J = lumped_rotary_;
     const double diag[6] = {m, m, J, m, m, J};
     for (int i = 0; i < 6; ++i) R[i] += diag[i] * in.a[i];
     if (alpha_ > 0.0)
@@ -289,7 +317,6 @@ class CorotationalBeam2D {
       if (in.request.M)
         for (int i = 0; i < 6; ++i) (*Je)(i, i) += cM * diag[i];
     }
-    return true;
   }
 
   template <class S>
@@ -366,10 +393,7 @@ class CorotationalBeam2D {
     if (in.request.inertia && section_.rho > 0.0 && mass_model_ == BeamMassModel::Lumped) {
       // Lumped mass: constant diagonal M, no C or K contribution (the masses of
       // corotational_beam2d_inertia's lumped branch, without building three 6x6 matrices).
-      const double rhoA = section_.rho * section_.A, rhoI = rotary_inertia_ ? section_.rho * section_.I : 0.0;
-      const double lo = lo_;
-      const double m = 0.5 * rhoA * lo;
-      const double J = rhoA * lo * lo * lo / 78.0 + 0.5 * rhoI * lo;
+      const double m = lumped_mass_, J = lumped_rotary_;
       const double diag[6] = {m, m, J, m, m, J};
       for (int i = 0; i < 6; ++i) out.residual[i] += diag[i] * in.a[i];
       if (in.request.C) out.C.setZero();
@@ -420,6 +444,8 @@ class CorotationalBeam2D {
   double alpha_ = 0.0, beta_ = 0.0;
   double lo_ = 0.0;
   double phi0_ = 0.0;
+  double inv_lo_ = 0.0, EA_lo_ = 0.0, EI_lo_ = 0.0;  ///< 1/lo, EA/lo, EI/lo (constructor)
+  double lumped_mass_ = 0.0, lumped_rotary_ = 0.0;     ///< lumped nodal mass, rotary inertia
 };
 
 }  // namespace slidebeam

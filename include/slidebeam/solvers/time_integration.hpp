@@ -49,6 +49,10 @@ struct TimeIntegrationSettings {
   int max_cutbacks = 4;     ///< halvings of a failing step before the run stops
   int record_every = 1;     ///< report every k-th step to the observer (the last is always reported)
   bool store_states = true; ///< keep the recorded states in DynamicResult (false: the observer takes them)
+  /// Assemble the Jacobian straight into the band LDL^T storage when the solver takes that
+  /// path and the system supports it (ResidualSystem::evaluate_band); false: always the
+  /// sparse Jacobian and its copy into the band. The same numbers either way.
+  bool band_assembly = true;
 };
 
 struct DynamicState {
@@ -128,6 +132,16 @@ class TimeIntegrator {
                     const std::function<double(double)>& load_scale = {}) {
     DynamicResult res;
     jacobian_current_ = false;  // J_ may hold another run's state
+    band_ = nullptr;
+    solver_.set_band_storage_input(false);
+    if (s_.band_assembly) {
+      solver_.analyse_pattern(J_);
+      const int b = solver_.band_ldlt_half_bandwidth();
+      if (b >= 0 && sys_.prepare_band_assembly(b)) {
+        band_ = solver_.band_ldlt_storage();
+        solver_.set_band_storage_input(true);
+      }
+    }
     DynamicState cur;
     cur.t = s_.t_start;
     cur.u = u0;
@@ -186,6 +200,9 @@ class TimeIntegrator {
     return res;
   }
 
+  /// True while run() assembles the Jacobian straight into the band LDL^T storage.
+  bool band_assembly_active() const noexcept { return band_ != nullptr; }
+
   double alpha_m() const { return am_; }
   double alpha_f() const { return af_; }
   double beta() const { return beta_; }
@@ -217,8 +234,11 @@ class TimeIntegrator {
     ua_.resize(n);
     va_.resize(n);
     aa_.resize(n);
+    // 1 / (beta h^2) once: a division per DOF and Newton iteration costs more than the
+    // rest of this loop (the result differs from dividing by at most one rounding).
+    const double inv_cb = 1.0 / (b * h * h);
     auto kinematics = [&](const Vector& d, Vector& a1, Vector& v1) {
-      a1 = (d - h * cur.v - h * h * (0.5 - b) * cur.a) / (b * h * h);
+      a1 = (d - h * cur.v - h * h * (0.5 - b) * cur.a) * inv_cb;
       v1 = cur.v + h * ((1 - g) * cur.a + g * a1);
     };
     Vector a1(n), v1(n);
@@ -226,18 +246,21 @@ class TimeIntegrator {
     // The states at t_alpha in one pass over the vectors (the same operations, in the same
     // order, as `kinematics` followed by the three alpha blends; one pass instead of five
     // matters once the vectors leave the cache, n >~ 4000 elements).
-    const double ch = h * h * (0.5 - b), cb = b * h * h, cg = 1 - g, cf = 1 - af, cm = 1 - am;
+    const double ch = h * h * (0.5 - b), cg = 1 - g, cf = 1 - af, cm = 1 - am;
     auto evaluate = [&](const Vector& d, Vector* R, ResidualSystem::Matrix* Jm) {
       const double *pd = d.data(), *pu = cur.u.data(), *pv = cur.v.data(), *pa = cur.a.data();
       double *qu = ua_.data(), *qv = va_.data(), *qa = aa_.data();
       for (int i = 0; i < n; ++i) {
-        const double ai = (pd[i] - h * pv[i] - ch * pa[i]) / cb;  // (2.2.3)-(2.2.5)
+        const double ai = (pd[i] - h * pv[i] - ch * pa[i]) * inv_cb;  // (2.2.3)-(2.2.5)
         const double vi = pv[i] + h * (cg * pa[i] + g * ai);
         qu[i] = pu[i] + cf * pd[i];
         qv[i] = cf * vi + af * pv[i];
         qa[i] = cm * ai + am * pa[i];
       }
-      sys_.evaluate(t_alpha, ua_, va_, aa_, true, c, R, Jm);
+      if (Jm && band_)
+        sys_.evaluate_band(t_alpha, ua_, va_, aa_, true, c, R, band_);  // J_ itself is not written
+      else
+        sys_.evaluate(t_alpha, ua_, va_, aa_, true, c, R, Jm);
     };
     double scale = load_scale ? load_scale(t_alpha) : 0.0;
     if (!(scale > 0.0)) scale = 1.0;
@@ -278,6 +301,7 @@ class TimeIntegrator {
   bool jacobian_current_ = false;  ///< J_ is the Jacobian at the last accepted state
   double jacobian_h_ = 0.0;        ///< the step J_ was formed with
   Vector ua_, va_, aa_;
+  double* band_ = nullptr;  ///< the solver's band storage when the system assembles into it
 };
 
 }  // namespace slidebeam
