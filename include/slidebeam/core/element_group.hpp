@@ -2,8 +2,9 @@
 // A homogeneous group of elements of one kernel type E (E::num_dofs DOFs each) with
 // their global DOF indices: gathers the element slices of t, u, v, a, calls the templated
 // kernel with fixed-size types, and scatters the residual and the combined Jacobian
-// cK K + cC C + cM M through the cached assembler positions. One group per element type
-// keeps the hot loop free of virtual calls and allocation.
+// cK K + cC C + cM M through the cached assembler positions (sparse, or the band storage
+// of the band LDL^T). One group per element type keeps the hot loop free of virtual calls
+// and allocation.
 #include <Eigen/Core>
 #include <array>
 #include <type_traits>

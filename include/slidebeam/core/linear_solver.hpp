@@ -18,10 +18,14 @@
 // the band storage is at most kBandStorageFactor x the matrix's own: detail::BandLDLT
 // (symmetric, no pivoting, as SimplicialLDLT) and detail::BandLU (partial pivoting within
 // the band, LAPACK dgbtf2/dgbtrs). No symbolic phase, no ordering, no allocation after the
-// first call, O(n b^2) work. Hand-written rather than SUNDIALS' SUNDlsMat_bandGBTRF: the core
-// headers must not depend on libsundials (optional, IDA only), and the fixed-bandwidth
+// first call, O(n b^2) work. Hand-written rather than SUNDIALS' SUNDlsMat_bandGBTRF: the
+// core headers must not depend on libsundials (optional, IDA only), and the fixed-bandwidth
 // kernels below are as fast (docs/performance.md). The factors differ from the sparse path
 // (natural instead of AMD order) only by round-off; set_band(false) selects the sparse path.
+// From n >= 4b the band LDL^T eliminates from both ends at once (run_twisted: two
+// independent pivot chains instead of one; another elimination order, so again a
+// round-off difference). A system may assemble straight into the band LDL^T storage
+// (band_ldlt_storage, set_band_storage_input; ResidualSystem::evaluate_band).
 //
 // Singularity: each pivot d_i is tested against the diagonal entry a_ii of P A P^T it
 // was reduced from, |d_i| > 1e-13 |a_ii| (a zero pivot, from cancellation to round-off
@@ -152,9 +156,10 @@ class BandLDLT {
     dirty_ = true;
   }
   bool factorize(const Matrix& A) {
-    // Only the fill positions inside the envelope are reset: outside it (left of a row's
-    // first entry) a successful factorization leaves exact zeros (0 * finite L). After a
-    // failure (possibly non-finite values anywhere) the whole band is cleared.
+    // Only the fill positions are reset (inside the envelope for the one-ended kernel:
+    // outside it a successful factorization leaves exact zeros, 0 * finite L; every
+    // non-pattern position of the matrix for the twisted one). After a failure (possibly
+    // non-finite values anywhere) the whole band is cleared.
     if (dirty_)
       std::fill(band_.begin(), band_.end(), 0.0);
     else

@@ -3,7 +3,9 @@
 // the element equation lists it computes one CSC pattern shared by K, C, M (and any
 // combination a K + b C + c M) and, per element, the position of each of its entries
 // in the value array. Assembly then writes values in place: no triplets, no sorting,
-// no allocation.
+// no allocation. On request (build_band) also the positions in the lower band storage of
+// LinearSolver's band LDL^T, so that a symmetric banded Jacobian is assembled where it is
+// factorized (no upper triangle, no copy).
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cstdint>
