@@ -6,7 +6,9 @@
 //                    [--mass lumped|conventional|corotational] [--measure cesm|cgsm]
 //                    [--abs-energy 1e-12] [--rel-energy 0] [--cutbacks 0] [--tip tip.csv]
 //                    [--predictor last|acceleration|velocity] [--line-search 0|1] [--rho-inf r] [--res-tol 1e-6]
-//                    [--energy-residual current|updated]
+//                    [--energy-residual current|updated] [--band-assembly 1|0]
+// --band-assembly 0: the Jacobian goes through the sparse matrix and its copy into the band
+// storage (TimeIntegrationSettings::band_assembly = false): the same numbers, for timing.
 // --energy-residual updated: the energy test multiplies dx_k with R(x_k + dx_k), as OpenSees'
 // EnergyIncr (NewtonSettings::energy_residual); current (default): with R(x_k).
 // --tip writes the tip history (t, u1, u2, theta, iterations) of the last repetition.
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
   const int cutbacks = static_cast<int>(arg_long(argc, argv, "--cutbacks", 0));
   const std::string predictor = arg_string(argc, argv, "--predictor", "last");
   const bool line_search = arg_long(argc, argv, "--line-search", 0) != 0;
-  const double rho_inf = arg_double(argc, argv, "--rho-inf", -1.0);
+  const double rho_inf = arg_double(argc, argv, "--rho-inf", -1.0);  // given: generalized-alpha instead of Newmark
   const std::string energy_residual = arg_string(argc, argv, "--energy-residual", "current");
   if (energy_residual != "current" && energy_residual != "updated") {
     std::cerr << "--energy-residual must be current or updated, got '" << energy_residual << "'\n";
@@ -48,7 +50,8 @@ int main(int argc, char** argv) {
   }
   // Residual-norm guard ||R|| <= res_tol x scale (NewtonSettings::residual_tolerance); 0 switches it
   // off, leaving the energy test alone (OpenSees EnergyIncr has no such guard).
-  const double res_tol = arg_double(argc, argv, "--res-tol", 1e-6);  // given: generalized-alpha instead of Newmark
+  const double res_tol = arg_double(argc, argv, "--res-tol", 1e-6);
+  const bool band_assembly = arg_long(argc, argv, "--band-assembly", 1) != 0;
 
   std::vector<double> walls, cpus, per_iter;
   long iterations = 0;
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
       s.rho_inf = rho_inf;
     }
     s.max_cutbacks = cutbacks;  // 0: a failed step ends the run (fixed dt, as OpenSees)
+    s.band_assembly = band_assembly;
     const bool want_tip = !tip_file.empty() && r == reps - 1;
     s.record_every = want_tip ? 1 : static_cast<int>(steps);  // DynamicResult keeps every recorded state
     const int tip_eq[3] = {sys.dofs().equation(sys.dofs().index(spec.n, 0)), sys.dofs().equation(sys.dofs().index(spec.n, 1)),
@@ -103,9 +107,10 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d last(res.states.back().u[tip_eq[0]], res.states.back().u[tip_eq[1]], res.states.back().u[tip_eq[2]]);
     std::printf(
         "{\"benchmark\":\"end_to_end\",\"rep\":%d,\"n\":%d,\"mass\":\"%s\",\"measure\":\"%s\",\"steps\":%ld,\"dt\":%g,"
-        "\"k\":%g,\"energy_residual\":\"%s\",\"completed\":%s,\"wall_s\":%.6f,\"cpu_s\":%.6f,\"setup_s\":%.6f,\"iterations\":%ld,"
+        "\"k\":%g,\"energy_residual\":\"%s\",\"band_assembly\":%s,\"completed\":%s,\"wall_s\":%.6f,\"cpu_s\":%.6f,\"setup_s\":%.6f,\"iterations\":%ld,"
         "\"iterations_per_step\":%.4f,\"ns_per_element_iteration\":%.2f,\"tip\":[%.10g,%.10g,%.10g]}\n",
-        r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, energy_residual.c_str(), res.completed ? "true" : "false", wall, cpu,
+        r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, energy_residual.c_str(),
+        ti.band_assembly_active() ? "true" : "false", res.completed ? "true" : "false", wall, cpu,
         setup_wall, res.total_iterations, double(res.total_iterations) / double(std::max(1L, res.steps)), per_iter.back(),
         last[0], last[1], last[2]);
     std::fflush(stdout);
