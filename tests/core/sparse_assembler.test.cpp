@@ -13,20 +13,30 @@
 
 using slidebeam::SparseAssembler;
 
-TEST_CASE("Ordered scatter (first contribution assigns) equals zeroing and adding", "[assembler]") {
-  // A chain of 3-DOF nodes with a clamped first node, 2-DOF trusses across two nodes, and
-  // 1- and 3-DOF elements on single nodes (ground springs, point masses).
-  const int nodes = 7;
-  auto eq = [](int node, int dof) { return node == 0 ? -1 : 3 * (node - 1) + dof; };
+namespace {
+constexpr int kNodes = 7;
+/// Equation of a DOF of the test chain: node 0 clamped.
+int chain_equation(int node, int dof) { return node == 0 ? -1 : 3 * (node - 1) + dof; }
+/// A chain of 3-DOF nodes with a clamped first node, 2-DOF trusses across two nodes, and
+/// 1- and 3-DOF elements on single nodes (ground springs, point masses).
+std::vector<std::vector<int>> mixed_chain_elements() {
+  auto eq = chain_equation;
   std::vector<std::vector<int>> elements;
-  for (int k = 0; k + 1 < nodes; ++k)
+  for (int k = 0; k + 1 < kNodes; ++k)
     elements.push_back({eq(k, 0), eq(k, 1), eq(k, 2), eq(k + 1, 0), eq(k + 1, 1), eq(k + 1, 2)});
   elements.push_back({eq(1, 0), eq(1, 1), eq(4, 0), eq(4, 1)});
   elements.push_back({eq(0, 0), eq(0, 1), eq(6, 0), eq(6, 1)});
   elements.push_back({eq(3, 2)});
   elements.push_back({eq(3, 2)});  // two springs on one DOF
   elements.push_back({eq(5, 0), eq(5, 1), eq(5, 2)});
-  const SparseAssembler as(3 * (nodes - 1), elements);
+  return elements;
+}
+}  // namespace
+
+TEST_CASE("Ordered scatter (first contribution assigns) equals zeroing and adding", "[assembler]") {
+  // mixed_chain_elements: beams, trusses, springs and point masses on a clamped chain.
+  const std::vector<std::vector<int>> elements = mixed_chain_elements();
+  const SparseAssembler as(3 * (kNodes - 1), elements);
 
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -49,16 +59,9 @@ TEST_CASE("Band scatter (straight into the band LDL^T storage) equals the lower 
   // beam and the trusses on scattered ones (the index-list path), 1- and 3-DOF elements.
   // Reference: the sparse scatter (zero, then add), entry by entry; positions outside the
   // pattern start NaN and must stay untouched (the factorization resets them itself).
-  const int nodes = 7;
-  auto eq = [](int node, int dof) { return node == 0 ? -1 : 3 * (node - 1) + dof; };
-  std::vector<std::vector<int>> elements;
-  for (int k = 0; k + 1 < nodes; ++k)
-    elements.push_back({eq(k, 0), eq(k, 1), eq(k, 2), eq(k + 1, 0), eq(k + 1, 1), eq(k + 1, 2)});
-  elements.push_back({eq(1, 0), eq(1, 1), eq(4, 0), eq(4, 1)});
-  elements.push_back({eq(0, 0), eq(0, 1), eq(6, 0), eq(6, 1)});
-  elements.push_back({eq(3, 2)});
-  elements.push_back({eq(3, 2)});
-  elements.push_back({eq(5, 0), eq(5, 1), eq(5, 2)});
+  const int nodes = kNodes;
+  auto eq = chain_equation;
+  const std::vector<std::vector<int>> elements = mixed_chain_elements();
   const int n = 3 * (nodes - 1);
   SparseAssembler as(n, elements);
   const int b = eq(4, 1) - eq(1, 0);  // the widest coupling: the truss from node 1 to node 4

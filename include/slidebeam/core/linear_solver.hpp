@@ -275,16 +275,21 @@ class BandLDLT {
         double* cj = band + j * w;
         const double d = cj[0];
         if (!(std::isfinite(d) && std::abs(d) > 1e-13 * std::abs(aii_[static_cast<std::size_t>(j)]) && d != 0.0)) return false;
-        const double inv = 1.0 / d;
-        for (int q = 1; q <= b; ++q) {  // a(j+p, j+q) -= a(j+p, j) L(j+q, j), p >= q
-          double* ck = cj + q * w;
-          const double l = cj[q] * inv;
-          for (int p = q; p <= b; ++p) ck[p - q] -= cj[p] * l;
-        }
-        for (int p = 1; p <= b; ++p) cj[p] *= inv;
+        eliminate_column(cj, w, 1.0 / d, b);
       }
       return true;
     }
+  }
+  /// One right-looking elimination step on the lower band column cj (pivot cj[0], 1/pivot
+  /// inv), rows j + 1 .. j + last: a(j+p, j+q) -= a(j+p, j) L(j+q, j) for q <= p <= last,
+  /// then the column scaled to L(j + p, j).
+  SLIDEBEAM_NO_VECTORIZE static void eliminate_column(double* cj, int w, double inv, int last) {
+    for (int q = 1; q <= last; ++q) {
+      double* ck = cj + q * w;
+      const double l = cj[q] * inv;
+      for (int p = q; p <= last; ++p) ck[p - q] -= cj[p] * l;
+    }
+    for (int p = 1; p <= last; ++p) cj[p] *= inv;
   }
   template <int B>
   void solve_run() const {
@@ -409,13 +414,7 @@ class BandLDLT {
       if (!pivot_ok(d, aii[j])) return false;
       const double inv = 1.0 / d;
       inv_d[j] = inv;
-      const int last = end - 1 - j;
-      for (int q = 1; q <= last; ++q) {
-        double* ck = cj + q * w;
-        const double l = cj[q] * inv;
-        for (int p = q; p <= last; ++p) ck[p - q] -= cj[p] * l;
-      }
-      for (int p = 1; p <= last; ++p) cj[p] *= inv;
+      eliminate_column(cj, w, inv, end - 1 - j);
     }
     return true;
   }
