@@ -180,6 +180,34 @@ class SparseAssembler {
       }
     }
   }
+  /// First-touch mask of a chain link: an M-DOF two-node element on consecutive equations
+  /// whose first node the previous element of the chain has touched already (every beam of
+  /// a chain but the first): its first node's block adds, all the rest assigns.
+  template <int M>
+  static constexpr std::uint32_t chain_link_mask() noexcept {
+    std::uint32_t mask = 0;
+    int k = 0;
+    for (int j = 0; j < M; ++j)
+      for (int i = j; i < M; ++i, ++k)
+        if (i >= M / 2) mask |= std::uint32_t(1) << k;
+    return mask;
+  }
+  /// scatter_band_contiguous for the chain_link_mask pattern, decided at compile time: no
+  /// mask tests, and the assigned entries (15 of 21 for a beam) are stored without being
+  /// read. The same values as the general path.
+  template <int M, class ElementMatrix>
+  void scatter_band_chain_link(int base, const ElementMatrix& Ke, double* band) const noexcept {
+    const int w = band_width_ + 1;
+    for (int j = 0; j < M; ++j) {
+      double* col = band + base + j * w - j;
+      for (int i = j; i < M; ++i) {
+        if (i < M / 2)
+          col[i] += Ke(i, j);
+        else
+          col[i] = Ke(i, j);
+      }
+    }
+  }
   /// Half-bandwidth build_band prepared (-1: none).
   int band_width() const noexcept { return band_width_; }
 
@@ -190,6 +218,12 @@ class SparseAssembler {
     constexpr int M = ElementMatrix::RowsAtCompileTime;
     if constexpr (M > 0 && M * (M + 1) / 2 <= 32) {
       if (band_base_[e] >= 0) {
+        if constexpr (M % 2 == 0) {
+          if (band_first_[e] == chain_link_mask<M>()) {
+            scatter_band_chain_link<M>(band_base_[e], Ke, band);
+            return;
+          }
+        }
         scatter_band_contiguous<M>(band_base_[e], band_first_[e], Ke, band);
         return;
       }
