@@ -36,6 +36,29 @@ enum class StepPredictor {
   ConstantVelocity       ///< du = dt v_n
 };
 
+namespace detail {
+/// Coefficients of alpha_states: the Newmark (2.2.3)-(2.2.5) and generalized-alpha blends.
+struct AlphaStateCoefficients {
+  double h, ch, inv_cb, cg, g, cf, af, cm, am;  // ch = h^2 (1/2 - beta), inv_cb = 1 / (beta h^2), cx = 1 - x
+};
+/// The states at t_alpha of the iterate d = u_{n+1} - u_n in one pass (one instead of five
+/// matters once the vectors leave the cache, n >~ 4000 elements). The coefficients by
+/// value and the outputs __restrict: with the scalars captured by reference and the
+/// pointers free to alias, the compiler reloaded every coefficient per DOF and could not
+/// vectorize (11 % of a whole run at n = 1000).
+inline void alpha_states(const AlphaStateCoefficients k, int n, const double* d, const double* u, const double* v,
+                         const double* a, double* __restrict qu, double* __restrict qv,
+                         double* __restrict qa) noexcept {
+  for (int i = 0; i < n; ++i) {
+    const double ai = (d[i] - k.h * v[i] - k.ch * a[i]) * k.inv_cb;  // (2.2.3)-(2.2.5)
+    const double vi = v[i] + k.h * (k.cg * a[i] + k.g * ai);
+    qu[i] = u[i] + k.cf * d[i];
+    qv[i] = k.cf * vi + k.af * v[i];
+    qa[i] = k.cm * ai + k.am * a[i];
+  }
+}
+}  // namespace detail
+
 struct TimeIntegrationSettings {
   TimeScheme scheme = TimeScheme::Newmark;
   double beta = 0.25;       ///< Newmark beta (the dissertation's alpha); 1/4: average acceleration
@@ -246,17 +269,9 @@ class TimeIntegrator {
     // The states at t_alpha in one pass over the vectors (the same operations, in the same
     // order, as `kinematics` followed by the three alpha blends; one pass instead of five
     // matters once the vectors leave the cache, n >~ 4000 elements).
-    const double ch = h * h * (0.5 - b), cg = 1 - g, cf = 1 - af, cm = 1 - am;
+    const detail::AlphaStateCoefficients k{h, h * h * (0.5 - b), inv_cb, 1 - g, g, 1 - af, af, 1 - am, am};
     auto evaluate = [&](const Vector& d, Vector* R, ResidualSystem::Matrix* Jm) {
-      const double *pd = d.data(), *pu = cur.u.data(), *pv = cur.v.data(), *pa = cur.a.data();
-      double *qu = ua_.data(), *qv = va_.data(), *qa = aa_.data();
-      for (int i = 0; i < n; ++i) {
-        const double ai = (pd[i] - h * pv[i] - ch * pa[i]) * inv_cb;  // (2.2.3)-(2.2.5)
-        const double vi = pv[i] + h * (cg * pa[i] + g * ai);
-        qu[i] = pu[i] + cf * pd[i];
-        qv[i] = cf * vi + af * pv[i];
-        qa[i] = cm * ai + am * pa[i];
-      }
+      detail::alpha_states(k, n, d.data(), cur.u.data(), cur.v.data(), cur.a.data(), ua_.data(), va_.data(), aa_.data());
       if (Jm && band_)
         sys_.evaluate_band(t_alpha, ua_, va_, aa_, true, c, R, band_);  // J_ itself is not written
       else
