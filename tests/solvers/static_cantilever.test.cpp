@@ -6,6 +6,7 @@
 // absent from the inextensible references, near 2e-9.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 
 #include "reference/elastica.hpp"
 #include "solvers/cantilever_fixture.hpp"
@@ -140,5 +141,48 @@ TEST_CASE("post-buckling: axial tip load with a 0.1 % transverse perturbation", 
     CHECK(std::abs(t.theta - ref.theta) < 2e-7);
     const auto pure = reference::cantilever_axial_postbuckling_exact(k);
     CHECK(std::abs(t.theta - pure.theta) < 0.05 * pure.theta);  // 0.1 % perturbation: a nearby branch
+  }
+}
+
+TEST_CASE("static band assembly (tangent straight into the band LDL^T storage): bitwise the sparse path", "[static][band]") {
+  // StaticSettings::band_assembly on (default) against off on the same model: the same sums
+  // in the same order and the same factorization, so every converged state and iteration
+  // count is the same to the bit. Co-rotational tip load (full and modified Newton), a run
+  // whose large increments are cut back (the band refilled after a failed Newton), an
+  // updated Lagrangian mesh (path-dependent element state) and ground springs (1-DOF
+  // elements off the chain).
+  for (int variant = 0; variant < 4; ++variant) {
+    StaticResult r[2];
+    for (int band = 0; band < 2; ++band) {
+      Model2D model;
+      BeamSection2D section = unit_section();
+      section.A = 1e4;
+      const BeamFormulation f = variant == 3 ? BeamFormulation::UpdatedLagrangian : BeamFormulation::Corotational;
+      const auto ids = model.add_straight_beam({0, 0}, {1, 0}, 12, section, StrainMeasure::GreenLagrange, f);
+      model.clamp(ids.front());
+      model.add_load(ids.back(), U2, 3.0);
+      model.add_load(ids.back(), THETA, variant == 3 ? 0.5 : 1.0);
+      model.add_spring(ids[6], U2, 2.0);
+      BeamSystem2D system(model);
+      StaticSettings s;
+      s.increments = variant == 2 ? 2 : 10;
+      s.newton.method = variant == 1 ? NewtonMethod::Modified : NewtonMethod::Full;
+      s.newton.max_iterations = variant == 2 ? 5 : (variant == 1 ? 200 : 30);
+      s.max_cutbacks = 8;
+      s.band_assembly = band == 1;
+      r[band] = solve_static(system, s);
+    }
+    INFO("variant " << variant);
+    REQUIRE(r[0].completed);
+    REQUIRE(r[1].completed);
+    CHECK_FALSE(r[0].band_assembly);
+    CHECK(r[1].band_assembly);
+    REQUIRE(r[0].steps.size() == r[1].steps.size());
+    for (std::size_t k = 0; k < r[0].steps.size(); ++k) {
+      CHECK(r[0].steps[k].iterations == r[1].steps[k].iterations);
+      CHECK(r[0].steps[k].load_factor == r[1].steps[k].load_factor);
+      CHECK(std::memcmp(r[0].steps[k].u.data(), r[1].steps[k].u.data(), sizeof(double) * r[0].steps[k].u.size()) == 0);
+    }
+    if (variant == 2) CHECK(r[1].steps.size() > 3);  // cutbacks happened (2 nominal increments)
   }
 }

@@ -23,6 +23,10 @@ struct StaticSettings {
   double final_load_factor = 1.0;  ///< lambda at the end of the analysis
   NewtonSettings newton{};
   int max_cutbacks = 0;            ///< halvings of a failing increment before giving up
+  /// Assemble the tangent straight into the band LDL^T storage when the solver takes that
+  /// path and the system supports it (ResidualSystem::evaluate_band), as the time
+  /// integrator does; false: always the sparse tangent and its copy. The same numbers.
+  bool band_assembly = true;
 };
 
 /// One converged equilibrium state.
@@ -37,6 +41,7 @@ struct StaticResult {
   std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state
   bool completed = false;
   bool interrupted = false;       ///< stopped by a cancellation request (Ctrl-C)
+  bool band_assembly = false;     ///< the tangent went straight into the band storage (StaticSettings::band_assembly)
   std::string message;            ///< why the analysis stopped early (empty if completed)
   int total_iterations() const {
     int n = 0;
@@ -70,6 +75,16 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
   ResidualSystem::Matrix J = system.make_jacobian();
   LinearSolver solver(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
   NewtonWorkspace ws;
+  double* band = nullptr;  // the band LDL^T storage the tangent is assembled into, if any
+  if (settings.band_assembly) {
+    solver.analyse_pattern(J);
+    const int b = solver.band_ldlt_half_bandwidth();
+    if (b >= 0 && system.prepare_band_assembly(b)) {
+      band = solver.band_ldlt_storage();
+      solver.set_band_storage_input(true);
+    }
+  }
+  result.band_assembly = band != nullptr;
 
   StaticStep start;
   start.u = u;
@@ -95,7 +110,11 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
       const double trial = (std::abs(target - lambda) <= std::abs(step) * (1 + 1e-12)) ? target : lambda + step;
       u_trial = u;
       auto evaluate = [&](const Eigen::VectorXd& x, Eigen::VectorXd* R, ResidualSystem::Matrix* Jm) {
-        system.evaluate(trial, x, zero, zero, false, JacobianCoefficients{1.0, 0.0, 0.0}, R, Jm);
+        const JacobianCoefficients c{1.0, 0.0, 0.0};
+        if (Jm && band)
+          system.evaluate_band(trial, x, zero, zero, false, c, R, band);  // J itself is not written
+        else
+          system.evaluate(trial, x, zero, zero, false, c, R, Jm);
       };
       double scale = load_scale ? load_scale(trial) : 0.0;
       if (!(scale > 0.0)) scale = 1.0;
