@@ -21,6 +21,19 @@
 
 namespace slidebeam {
 
+/// Sets `solver` up to factorize a band the system assembles into directly
+/// (ResidualSystem::evaluate_band) when its analysis of J's pattern takes the band LDL^T
+/// path and the system supports it: returns that band storage, or nullptr (then the
+/// Jacobian goes through J as usual). Used by the time integrator and the static solver.
+inline double* enable_band_assembly(LinearSolver& solver, ResidualSystem& system, const ResidualSystem::Matrix& J) {
+  solver.set_band_storage_input(false);
+  solver.analyse_pattern(J);
+  const int b = solver.band_ldlt_half_bandwidth();
+  if (b < 0 || !system.prepare_band_assembly(b)) return nullptr;
+  solver.set_band_storage_input(true);
+  return solver.band_ldlt_storage();
+}
+
 /// Which residual the energy test (2.1.35) multiplies the increment dx_k with.
 enum class EnergyResidual {
   /// R(x_k), the residual dx_k was solved from (-dx_k . R_k = dx_k^T J dx_k: the energy

@@ -75,15 +75,8 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
   ResidualSystem::Matrix J = system.make_jacobian();
   LinearSolver solver(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
   NewtonWorkspace ws;
-  double* band = nullptr;  // the band LDL^T storage the tangent is assembled into, if any
-  if (settings.band_assembly) {
-    solver.analyse_pattern(J);
-    const int b = solver.band_ldlt_half_bandwidth();
-    if (b >= 0 && system.prepare_band_assembly(b)) {
-      band = solver.band_ldlt_storage();
-      solver.set_band_storage_input(true);
-    }
-  }
+  // The band LDL^T storage the tangent is assembled into, if any.
+  double* band = settings.band_assembly ? enable_band_assembly(solver, system, J) : nullptr;
   result.band_assembly = band != nullptr;
 
   StaticStep start;

@@ -155,16 +155,8 @@ class TimeIntegrator {
                     const std::function<double(double)>& load_scale = {}) {
     DynamicResult res;
     jacobian_current_ = false;  // J_ may hold another run's state
-    band_ = nullptr;
     solver_.set_band_storage_input(false);
-    if (s_.band_assembly) {
-      solver_.analyse_pattern(J_);
-      const int b = solver_.band_ldlt_half_bandwidth();
-      if (b >= 0 && sys_.prepare_band_assembly(b)) {
-        band_ = solver_.band_ldlt_storage();
-        solver_.set_band_storage_input(true);
-      }
-    }
+    band_ = s_.band_assembly ? enable_band_assembly(solver_, sys_, J_) : nullptr;
     DynamicState cur;
     cur.t = s_.t_start;
     cur.u = u0;
