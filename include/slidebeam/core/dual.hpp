@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "slidebeam/core/fast_atan2.hpp"
+
 // Every operation inlined even at -O2 (a call per 12-wide update costs more than the update).
 #if defined(__GNUC__)
 #define SLIDEBEAM_DUAL_INLINE inline __attribute__((always_inline))
@@ -97,7 +99,7 @@ struct Dual {
   /// d atan2(y, x) = (x dy - y dx) / (x^2 + y^2).
   friend SLIDEBEAM_DUAL_INLINE Dual atan2(const Dual& y, const Dual& x) {
     const double ir = 1.0 / (x.v * x.v + y.v * y.v);
-    return Dual(std::atan2(y.v, x.v), y.d * (x.v * ir) - x.d * (y.v * ir));
+    return Dual(fast_atan2(y.v, x.v), y.d * (x.v * ir) - x.d * (y.v * ir));  // the value within 2 ulp of std::atan2
   }
 };
 

@@ -104,11 +104,23 @@ inline double scalar_value(const S& x) {
     return x.value();
 }
 
+/// atan2 for the element's scalars: fast_atan2 (within 2 ulp of std::atan2, inlined) for
+/// doubles, the scalar type's own atan2 otherwise (Dual uses fast_atan2 for its value too).
+template <class S>
+inline S scalar_atan2(const S& y, const S& x) {
+  using std::atan2;
+  if constexpr (std::is_same<S, double>::value)
+    return fast_atan2(y, x);
+  else
+    return atan2(y, x);
+}
+
 /// x - 2 pi k with k chosen on the value, so derivative parts pass unchanged.
 template <class S>
 inline S wrap_angle(const S& x) {
   constexpr double two_pi = 6.283185307179586476925286766559;
   const double v = scalar_value(x);
+  if (std::abs(v) <= 0.5 * two_pi) return x;  // remainder(v, 2 pi) = v: the same bits, without libm
   return x - (v - std::remainder(v, two_pi));
 }
 
@@ -417,7 +429,7 @@ class SlidingCorotationalBeam2D {
     const S ddx = lo_dot + qds[3] - qds[0], ddy = qds[4] - qds[1];
     const S l2 = dx * dx + dy * dy, l = sqrt(l2);
     const S c = dx / l, s = dy / l;
-    const S phi = atan2(dy, dx);
+    const S phi = detail::scalar_atan2(dy, dx);
     const S phid = (dx * ddy - dy * ddx) / l2;
     const S tha = detail::wrap_angle(S(qs[2] - phi)), thb = detail::wrap_angle(S(qs[5] - phi));
     const S thad = qds[2] - phid, thbd = qds[5] - phid;
@@ -476,7 +488,7 @@ class SlidingCorotationalBeam2D {
     p.l = sqrt(l2);
     p.c = dx / p.l;
     p.s = dy / p.l;
-    const S phi = atan2(dy, dx);
+    const S phi = detail::scalar_atan2(dy, dx);
     const S cr = dx * ddy - dy * ddx;  // d x d_dot
     const S phid = cr / l2;
     p.tha = detail::wrap_angle(S(q[2] - phi));  // (2.1.53)
