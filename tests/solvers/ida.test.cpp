@@ -11,6 +11,9 @@
 #include <limits>
 #include <stdexcept>
 #include <vector>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "solvers/scalar_system.hpp"
 #include "slidebeam/core/beam_system.hpp"
@@ -364,6 +367,35 @@ TEST_CASE("ida: a residual that turns NaN stops the run with the time, states ke
   CHECK(r.states.back().t <= 1.03);
   CHECK(std::abs(r.states[10].u[0] - std::cos(2.0)) < 1e-4);  // the kept states are right (u = cos 2t)
 }
+
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+TEST_CASE("ida: failed runs give back every byte they allocate", "[dynamics][ida][memory]") {
+  // Session 5's LeakSanitizer run found IDAGetReturnFlagName's string (24 bytes) lost per
+  // failed IDA run; this checks the same in a plain build: glibc's count of heap bytes in
+  // use (mallinfo2) does not grow over 1000 failing runs. Measured: the first few hundred
+  // runs allocate ~2.6 KB once (lazily grown buffers), later counts move by a few hundred
+  // bytes; with the leak put back the count grew by exactly 32 bytes per run (24 and the
+  // chunk header): 12,800 B over 400 runs. Allowed: 4 KiB over 1000 (the leak: 32,000 B).
+  auto failing_run = [] {
+    IdaOscillator osc;
+    osc.t_nan = 0.3;
+    IdaSettings s;
+    s.dt_out = 0.1;
+    s.t_end = 1.0;
+    IdaIntegrator ida(osc, s);
+    const DynamicResult r = ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
+    return r.completed;
+  };
+  bool any_completed = false;
+  for (int k = 0; k < 500; ++k) any_completed = failing_run() || any_completed;  // warm-up
+  const std::size_t before = mallinfo2().uordblks;
+  for (int k = 0; k < 1000; ++k) any_completed = failing_run() || any_completed;
+  const std::size_t after = mallinfo2().uordblks;
+  CHECK_FALSE(any_completed);
+  INFO("heap in use after 500 failed runs " << before << " B, after 1000 more " << after << " B");
+  CHECK(after <= before + 4096);
+}
+#endif
 
 TEST_CASE("ida: an exception in the residual and a cancellation stop the run cleanly", "[dynamics][ida]") {
   {
