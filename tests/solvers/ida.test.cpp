@@ -346,14 +346,22 @@ TEST_CASE("ida: bad settings are rejected by name", "[dynamics][ida][validation]
   }
 }
 
-TEST_CASE("ida: a residual that turns NaN stops the run with the time, states kept", "[dynamics][ida]") {
+namespace {
+/// The oscillator (u = cos 2t from u0 = 1) with outputs every 0.1 s to t_end, its residual
+/// NaN after t_nan: a run that fails there.
+DynamicResult run_until_nan(double t_nan, double t_end) {
   IdaOscillator osc;
-  osc.t_nan = 1.03;
+  osc.t_nan = t_nan;
   IdaSettings s;
   s.dt_out = 0.1;
-  s.t_end = 3.0;
+  s.t_end = t_end;
   IdaIntegrator ida(osc, s);
-  const DynamicResult r = ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
+  return ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
+}
+}  // namespace
+
+TEST_CASE("ida: a residual that turns NaN stops the run with the time, states kept", "[dynamics][ida]") {
+  const DynamicResult r = run_until_nan(1.03, 3.0);
   INFO(r.message);
   CHECK_FALSE(r.completed);
   CHECK_FALSE(r.interrupted);
@@ -376,16 +384,7 @@ TEST_CASE("ida: failed runs give back every byte they allocate", "[dynamics][ida
   // runs allocate ~2.6 KB once (lazily grown buffers), later counts move by a few hundred
   // bytes; with the leak put back the count grew by exactly 32 bytes per run (24 and the
   // chunk header): 12,800 B over 400 runs. Allowed: 4 KiB over 1000 (the leak: 32,000 B).
-  auto failing_run = [] {
-    IdaOscillator osc;
-    osc.t_nan = 0.3;
-    IdaSettings s;
-    s.dt_out = 0.1;
-    s.t_end = 1.0;
-    IdaIntegrator ida(osc, s);
-    const DynamicResult r = ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
-    return r.completed;
-  };
+  auto failing_run = [] { return run_until_nan(0.3, 1.0).completed; };
   bool any_completed = false;
   for (int k = 0; k < 500; ++k) any_completed = failing_run() || any_completed;  // warm-up
   const std::size_t before = mallinfo2().uordblks;
