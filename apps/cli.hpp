@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/cancellation.hpp"
+#include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "progress.hpp"

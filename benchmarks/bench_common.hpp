@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
 namespace slidebeam_bench {

@@ -11,10 +11,13 @@
 #include <pybind11/stl.h>
 
 #include "cli.hpp"
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/io/case_runner.hpp"
-#include "slidebeam/core/cancellation.hpp"
-#include "slidebeam/core/load_history.hpp"
+#include "slidebeam/base/cancellation.hpp"
+#include "slidebeam/fem/load_history.hpp"
+#if defined(SLIDEBEAM_HAVE_IDA)  // set by the CMake target slidebeam::ida
+#include "slidebeam/io/case_ida.hpp"
+#endif
 #include "slidebeam/solvers/static_analysis.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -138,6 +141,9 @@ py::tuple run_case_polling(const io::CaseSpec& c) {
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "slidebeam native core (use the 'slidebeam' package)";
+#if defined(SLIDEBEAM_HAVE_IDA)
+  slidebeam::io::register_ida_backend();
+#endif
   void bind_modal(py::module_&); bind_modal(m);  // bindings/modal_bindings.cpp (Floquet analysis)
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<AnalysisError>(m, "NativeAnalysisError", PyExc_RuntimeError);

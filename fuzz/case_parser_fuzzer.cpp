@@ -20,8 +20,8 @@
 #include <cstdint>
 #include <string>
 
-#include "slidebeam/core/beam_system.hpp"
-#include "slidebeam/core/beam_system3d.hpp"
+#include "slidebeam/frame/beam_system.hpp"
+#include "slidebeam/frame/beam_system3d.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/solvers/runge_kutta.hpp"

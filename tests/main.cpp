@@ -1,3 +1,13 @@
 // One Catch2 executable for every *.test.cpp (tests/ mirrors include/slidebeam/).
-#define CATCH_CONFIG_MAIN
+#define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
+#if defined(SLIDEBEAM_HAVE_IDA)  // set by the CMake target slidebeam::ida
+#include "slidebeam/io/case_ida.hpp"
+#endif
+
+int main(int argc, char** argv) {
+#if defined(SLIDEBEAM_HAVE_IDA)
+  slidebeam::io::register_ida_backend();
+#endif
+  return Catch::Session().run(argc, argv);
+}

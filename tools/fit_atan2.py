@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Coefficients of include/slidebeam/core/fast_atan2.hpp.
+"""Coefficients of include/slidebeam/base/fast_atan2.hpp.
 
 atan(u) = u + u z g(z), z = u^2, on 0 <= u <= tan(pi/8): g is the Chebyshev
 (near-minimax) fit of (atan(sqrt z) - sqrt z) / z^(3/2) on [0, tan^2(pi/8)], computed at

@@ -25,7 +25,7 @@ VG=(valgrind --tool=memcheck --error-exitcode=1 --leak-check=full --show-leak-ki
 status=0
 
 echo "== valgrind: $TEST_EXE $TESTS"
-# tests/core/no_allocation.test.cpp replaces the global operator new/delete by malloc/free for
+# tests/fem/no_allocation.test.cpp replaces the global operator new/delete by malloc/free for
 # the whole test executable; memcheck intercepts that operator new but not the inlined free and
 # reports every std::string as "Mismatched free() / delete": not checked for this binary only.
 "${VG[@]}" --show-mismatched-frees=no "$TEST_EXE" "$TESTS" || { echo "tools/valgrind.sh: test subset FAILED (exit $?)" >&2; status=1; }

@@ -3,7 +3,7 @@
 // (L sin a / a, L (1 - cos a) / a).
 #include <cmath>
 #include <cstdio>
-#include <slidebeam/core/beam_system.hpp>
+#include <slidebeam/frame/beam_system.hpp>
 #include <slidebeam/solvers/static_analysis.hpp>
 
 int main() {

@@ -366,7 +366,7 @@ TEST_CASE("corotational_beam2d_inertia: force equals an independent Gauss-quadra
 
 TEST_CASE("corotational_beam2d_inertia: agrees with the sympy derivation's printed check values",
           "[elements][inertia]") {
-  // Values printed by `python tools/derive/corotational_inertia.py --check` (force from the
+  // Values printed by `python tools/derive/corotational_inertia.py --print-check-values` (force from the
   // un-rotated sympy expression of Lagrange's equations, M, C, K from the generated local ones).
   struct Case {
     double x21[2], rhoA, rhoI, q[6], qd[6], qdd[6], force[6], M[36], C[36], K[36];

@@ -11,6 +11,9 @@
 
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#if defined(SLIDEBEAM_HAVE_IDA)
+#include "slidebeam/io/case_ida.hpp"
+#endif
 
 using namespace slidebeam;
 using namespace slidebeam::io;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "slidebeam/sliding/axial_motion.hpp"
+#include "slidebeam/fem/axial_motion.hpp"
 
 using slidebeam::AxialMotion;
 using slidebeam::InputError;

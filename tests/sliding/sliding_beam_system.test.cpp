@@ -7,7 +7,7 @@
 
 #include <iomanip>
 
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"

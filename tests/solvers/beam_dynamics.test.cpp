@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
 using namespace slidebeam;

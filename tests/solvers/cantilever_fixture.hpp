@@ -4,7 +4,7 @@
 // below the discretisation errors checked: the references are inextensible elastica).
 #include <Eigen/Core>
 
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 
 namespace slidebeam::testing {

@@ -16,7 +16,7 @@
 #endif
 
 #include "solvers/scalar_system.hpp"
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/ida.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 

@@ -4,7 +4,7 @@
 // with its exact Jacobian (Oscillator; k3 = c = f0 = 0: u = cos(sqrt(k/m) t) from u0 = 1).
 #include <cmath>
 
-#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/fem/residual_system.hpp"
 
 namespace slidebeam::testing {
 

@@ -18,10 +18,10 @@
 #include <cmath>
 
 #include "reference/elastica.hpp"
-#include "slidebeam/core/beam_system3d.hpp"
-#include "slidebeam/core/dof_map.hpp"
-#include "slidebeam/core/element_group.hpp"
-#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/frame/beam_system3d.hpp"
+#include "slidebeam/fem/dof_map.hpp"
+#include "slidebeam/fem/element_group.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 #include "solvers/cantilever_fixture.hpp"

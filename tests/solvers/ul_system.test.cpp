@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "reference/elastica.hpp"
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 
 using namespace slidebeam;

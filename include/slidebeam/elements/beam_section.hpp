@@ -2,7 +2,7 @@
 // Section and material data of a planar beam.
 #include <string>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
 

@@ -24,10 +24,10 @@
 #include <cmath>
 #include <type_traits>
 
-#include "slidebeam/core/fast_atan2.hpp"
+#include "slidebeam/base/fast_atan2.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d_inertia.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 
@@ -100,7 +100,7 @@ class CorotationalBeam2D {
     constexpr double two_pi = 6.283185307179586476925286766559;
     S phi;
     if constexpr (std::is_same<S, double>::value)
-      phi = fast_atan2(dy, dx);  // within 2 ulp of std::atan2, inlined (core/fast_atan2.hpp)
+      phi = fast_atan2(dy, dx);  // within 2 ulp of std::atan2, inlined (base/fast_atan2.hpp)
     else
       phi = atan2(dy, dx);
     auto wrap = [](const S& x) -> S {

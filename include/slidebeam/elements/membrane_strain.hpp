@@ -9,7 +9,7 @@
 // co-rotational element (2.1.110)-(2.1.111) (section 2.1.3, after Cole 1990).
 #include <string>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
 

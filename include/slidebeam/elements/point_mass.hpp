@@ -2,8 +2,8 @@
 // A point mass (and rotary inertia) at a planar node: R = [m a1, m a2, J a3].
 #include <Eigen/Core>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Consistent co-rotational variable-domain sliding beam element (dissertation section 5.2).
 //
-// Frame, DOFs and the flow rate g = a + b xi: sliding/sliding_element.hpp.
+// Frame, DOFs and the flow rate g = a + b xi: fem/sliding_element_contract.hpp.
 //
 // Kinematics ((5.2.8)-(5.2.15), (5.2.22)-(5.2.24)). With x1 = node a's position, d = chord,
 // phi = chord angle, e2 = (-sin phi, cos phi) and the local rotations thbar_k = th_k - phi
@@ -31,23 +31,23 @@
 // Strain energy: the co-rotational energy of corotational_beam2d.hpp (CESM or CGSM) with the
 // current undeformed length lo(t) = L(t)/n. Rotary inertia is neglected, as in (5.2.6).
 //
-// Jacobians: K and C of the inertia part by forward-mode dual numbers (core/dual.hpp) through
+// Jacobians: K and C of the inertia part by forward-mode dual numbers (base/dual.hpp) through
 // the primitives in 8 reduced directions (chord d, its rate, the two rotations and their
 // rates; see inertia_jacobians); M = A^T m A exactly; the elastic tangent is the
 // exact consistent tangent of CorotationalBeam2D. The drive force (the generalized force on
 // the prescribed coordinate L) is d/dt(dLag/dV) - dLag/dL of the element Lagrangian, by one
-// hyper-dual evaluation each (core/hyper_dual.hpp; drive_force), or in closed form from the
+// hyper-dual evaluation each (base/hyper_dual.hpp; drive_force), or in closed form from the
 // primitives together with the energies (energies(), used for the per-step outputs).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <type_traits>
 
-#include "slidebeam/core/dual.hpp"
-#include "slidebeam/core/hyper_dual.hpp"
+#include "slidebeam/base/dual.hpp"
+#include "slidebeam/base/hyper_dual.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
-#include "slidebeam/sliding/sliding_element.hpp"
+#include "slidebeam/fem/sliding_element_contract.hpp"
 
 namespace slidebeam {
 

@@ -14,10 +14,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/membrane_strain.hpp"
-#include "slidebeam/sliding/sliding_element.hpp"
+#include "slidebeam/fem/sliding_element_contract.hpp"
 
 namespace slidebeam {
 

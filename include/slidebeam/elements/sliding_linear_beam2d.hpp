@@ -16,10 +16,10 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
-#include "slidebeam/elements/sliding_linear_beam2d_generated.hpp"
-#include "slidebeam/sliding/sliding_element.hpp"
+#include "slidebeam/elements/generated/sliding_linear_beam2d.hpp"
+#include "slidebeam/fem/sliding_element_contract.hpp"
 
 namespace slidebeam {
 

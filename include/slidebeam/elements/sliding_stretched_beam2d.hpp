@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "slidebeam/elements/sliding_generated_beam2d.hpp"
-#include "slidebeam/elements/sliding_stretched_beam2d_generated.hpp"
+#include "slidebeam/elements/generated/sliding_stretched_beam2d.hpp"
 
 namespace slidebeam {
 

@@ -8,8 +8,8 @@
 // (exact: translations only) or lumped.
 #include <Eigen/Core>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

@@ -47,9 +47,9 @@
 #include <cmath>
 #include <string>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

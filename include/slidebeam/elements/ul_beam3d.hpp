@@ -52,8 +52,8 @@
 #include <cmath>
 #include <string>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {

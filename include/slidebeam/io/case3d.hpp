@@ -1,6 +1,6 @@
 #pragma once
 // The [frame3d] case: a 3D frame of updated Lagrangian beams (dissertation section 2.1.1,
-// Bathe & Bolourchi 1979; core/model3d.hpp, core/beam_system3d.hpp) from a case file,
+// Bathe & Bolourchi 1979; frame/model3d.hpp, frame/beam_system3d.hpp) from a case file,
 // static load control. Keys (docs/case-files.md, "[frame3d]"):
 //
 //   [frame3d]   formulation = "ul" (the only 3D beam so far; the table selects this model)
@@ -30,8 +30,8 @@
 
 #include <toml++/toml.h>
 
-#include "slidebeam/core/beam_system3d.hpp"
-#include "slidebeam/core/model3d.hpp"
+#include "slidebeam/frame/beam_system3d.hpp"
+#include "slidebeam/frame/model3d.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/newton_keys.hpp"
 #include "slidebeam/io/toml_reader.hpp"

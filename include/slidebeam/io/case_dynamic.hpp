@@ -4,8 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/load_history.hpp"
-#include "slidebeam/core/model.hpp"
+#include "slidebeam/fem/load_history.hpp"
+#include "slidebeam/frame/model.hpp"
+#include "slidebeam/io/ida_backend.hpp"
 #include "slidebeam/io/newton_keys.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -16,24 +17,6 @@ struct PointMassCase { int node = 0; double mass = 0, rotary_inertia = 0; };
 struct SpringCase { int node = 0, dof = 0; double stiffness = 0, damping = 0; };
 struct TrussCase { int node1 = 0, node2 = 0; double E = 0, A = 0, rho = 0; bool lumped = false; };
 struct InitialValue { int node = 0, dof = 0; double value = 0; };
-
-/// [analysis] integrator = "ida": SUNDIALS IDA (variable-order BDF, docs/ida.md) instead of
-/// the fixed-step TimeIntegrator; dt is then the output interval (IDA picks its own steps).
-struct IdaCaseSettings {
-  bool enabled = false;
-  double rtol = 1e-6, atol = 1e-9;  ///< IDA's local error test (atol on every u and v component)
-  int max_order = 5;                ///< BDF order 1..5 (1, 2: A-stable, dissipative)
-};
-
-/// True when this build can run integrator = "ida": the CLI, the Python module and the tests
-/// get SLIDEBEAM_HAVE_IDA from the CMake target slidebeam::ida (only made when SUNDIALS is found).
-constexpr bool case_ida_available() {
-#if defined(SLIDEBEAM_HAVE_IDA)
-  return true;
-#else
-  return false;
-#endif
-}
 
 struct DynamicCase {
   TimeIntegrationSettings settings;

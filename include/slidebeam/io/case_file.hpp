@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/model.hpp"
+#include "slidebeam/frame/model.hpp"
 #include "slidebeam/io/case3d.hpp"
 #include "slidebeam/io/case_dynamic.hpp"
 #include "slidebeam/io/galerkin_case.hpp"

@@ -1,14 +1,14 @@
 #pragma once
-// [analysis] integrator = "ida" in case files (docs/ida.md, docs/case-files.md): the IDA
-// settings from the case's keys, and a run whose observer sees the output grid
-// t_start + k dt thinned like TimeIntegrator's record_every. IDA is adaptive: dt is only
-// the output interval (each output time is an IDA stop time, so rows are computed steps,
-// not interpolants). Needs the CMake target slidebeam::ida: include only under
-// SLIDEBEAM_HAVE_IDA (case_runner.hpp and sliding_case.hpp do).
+// The IDA backend of the case runners (io/ida_backend.hpp): the IDA settings from a case's
+// keys and a run whose observer sees the output grid t_start + k dt thinned like
+// TimeIntegrator's record_every. IDA is adaptive: dt is only the output interval (each
+// output time is an IDA stop time, so rows are computed steps, not interpolants).
+// Needs SUNDIALS (CMake target slidebeam::ida). A program that links it calls
+// register_ida_backend() once from its main translation unit.
 #include <cmath>
 #include <functional>
 
-#include "slidebeam/io/case_dynamic.hpp"
+#include "slidebeam/io/ida_backend.hpp"
 #include "slidebeam/solvers/ida.hpp"
 
 namespace slidebeam::io {
@@ -36,5 +36,14 @@ inline DynamicResult run_ida(ResidualSystem& sys, const IdaSettings& s, int ever
     if (st.step == 0 || last || !on_grid || st.step % every == 0) observer(st);
   });
 }
+
+inline DynamicResult run_ida_case_backend(ResidualSystem& sys, const IdaCaseSettings& ida, const TimeIntegrationSettings& time, int every,
+                                          const Eigen::VectorXd& u0, const Eigen::VectorXd& v0,
+                                          const std::function<void(const DynamicState&)>& observer) {
+  return run_ida(sys, ida_settings(ida, time), every, u0, v0, observer);
+}
+
+/// Makes integrator = "ida" available to the case runners of this program.
+inline void register_ida_backend() noexcept { ida_backend_slot() = &run_ida_case_backend; }
 
 }  // namespace slidebeam::io

@@ -13,7 +13,7 @@
 
 #include <toml++/toml.h>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/io/case_file.hpp"
 
 namespace slidebeam::io {

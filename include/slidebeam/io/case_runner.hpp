@@ -5,13 +5,11 @@
 #include <sstream>
 #include <string>
 
-#include "slidebeam/core/beam_system.hpp"
+#include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
-#if defined(SLIDEBEAM_HAVE_IDA)
-#include "slidebeam/io/case_ida.hpp"  // integrator = "ida" (CMake target slidebeam::ida)
-#endif
+#include "slidebeam/io/ida_backend.hpp"
 
 namespace slidebeam::io {
 
@@ -108,15 +106,10 @@ inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std:
     }
     first = false;
   };
-#if defined(SLIDEBEAM_HAVE_IDA)
   // integrator = "ida": the observer sees the output grid k dt (st.step = k) and the work
   // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
-  const DynamicResult r = c.dyn.ida.enabled ? run_ida(system, ida_settings(c.dyn.ida, s), 1, u0, v0, observer)
+  const DynamicResult r = c.dyn.ida.enabled ? run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer)
                                             : TimeIntegrator(system, s).run(u0, v0, observer);
-#else
-  TimeIntegrator integrator(system, s);
-  const DynamicResult r = integrator.run(u0, v0, observer);
-#endif
   out.completed = r.completed;
   out.interrupted = r.interrupted;
   out.message = r.message;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/cancellation.hpp"
+#include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/io/motion_spec.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/toml_reader.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The [motion] table of a case file: a prescribed axial motion L(t) (sliding/axial_motion.hpp)
+// The [motion] table of a case file: a prescribed axial motion L(t) (fem/axial_motion.hpp)
 // by name and parameters, shared by every sliding-beam model (Galerkin modal, finite element).
 //   kind = "quadratic"    L0, V0 = 0, A0 = 0           (4.1.32)/(6.1.2)
 //          "repositional" L0, c0, t0                   (4.1.33)/(6.1.3)
@@ -20,10 +20,10 @@
 
 #include <toml++/toml.h>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/modal/beam_modes.hpp"
-#include "slidebeam/sliding/axial_motion.hpp"
+#include "slidebeam/fem/axial_motion.hpp"
 
 namespace slidebeam::io {
 

@@ -24,7 +24,7 @@
 
 #include <toml++/toml.h>
 
-#include "slidebeam/core/cancellation.hpp"
+#include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/elements/sliding_linear_beam2d.hpp"
 #include "slidebeam/elements/sliding_stretched_beam2d.hpp"
@@ -34,9 +34,7 @@
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
-#if defined(SLIDEBEAM_HAVE_IDA)
-#include "slidebeam/io/case_ida.hpp"  // integrator = "ida" (CMake target slidebeam::ida)
-#endif
+#include "slidebeam/io/ida_backend.hpp"
 
 namespace slidebeam::io {
 
@@ -273,12 +271,10 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
     st.preload = rs.initial.preload.f2;
     SlidingIntegrate integrate;  // empty: Newmark / generalized-alpha
-#if defined(SLIDEBEAM_HAVE_IDA)
     if (c.ida.enabled)
       integrate = [&](const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const std::function<void(const DynamicState&)>& obs) {
-        return run_ida(sys, ida_settings(c.ida, rs.time), rs.time.record_every, u0, v0, obs);
+        return run_ida_backend(sys, c.ida, rs.time, rs.time.record_every, u0, v0, obs);
       };
-#endif
     auto out = run_sliding(
         sys, rs, c.channel,
         [&](const std::vector<double>& row) {

@@ -8,7 +8,7 @@
 
 #include <toml++/toml.h>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/io/suggest.hpp"
 
 namespace slidebeam::io {

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
 

@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/modal/galerkin_sliding_beam.hpp"
 #include "slidebeam/solvers/runge_kutta.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/modal/galerkin_sliding_beam.hpp"
 #include "slidebeam/solvers/runge_kutta.hpp"
 #include "slidebeam/solvers/time_integration.hpp"

@@ -32,12 +32,12 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/modal/beam_modes.hpp"
 #include "slidebeam/modal/mode_integrals.hpp"
 #include "slidebeam/modal/tensor_contraction.hpp"
-#include "slidebeam/sliding/axial_motion.hpp"
+#include "slidebeam/fem/axial_motion.hpp"
 
 namespace slidebeam {
 

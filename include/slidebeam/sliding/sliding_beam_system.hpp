@@ -4,7 +4,7 @@
 // part with a fixed number n of variable-domain elements (section 5.1.1, (5.1.3)-(5.1.4)),
 // as one system in the residual form shared by all integrators (DESIGN.md).
 //
-//  * Frame and DOFs: sliding/sliding_element.hpp (channel frame, displacements of the
+//  * Frame and DOFs: fem/sliding_element_contract.hpp (channel frame, displacements of the
 //    material at the mesh points s_k = k L(t)/n). Node 0 sits at the channel exit and is
 //    clamped there (the beam inside the channel is rigid). Optionally the far end is held
 //    by a second channel moving with the same motion: its transverse displacement and
@@ -32,13 +32,13 @@
 #include <utility>
 #include <vector>
 
-#include "slidebeam/core/dof_map.hpp"
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/core/load_history.hpp"
-#include "slidebeam/core/residual_system.hpp"
-#include "slidebeam/core/sparse_assembler.hpp"
-#include "slidebeam/sliding/axial_motion.hpp"
-#include "slidebeam/sliding/sliding_element.hpp"
+#include "slidebeam/fem/dof_map.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/load_history.hpp"
+#include "slidebeam/fem/residual_system.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
+#include "slidebeam/fem/axial_motion.hpp"
+#include "slidebeam/fem/sliding_element_contract.hpp"
 
 namespace slidebeam {
 

@@ -16,8 +16,8 @@
 #include <sstream>
 #include <string>
 
-#include "slidebeam/core/linear_solver.hpp"
-#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/linalg/linear_solver.hpp"
+#include "slidebeam/fem/residual_system.hpp"
 
 namespace slidebeam {
 

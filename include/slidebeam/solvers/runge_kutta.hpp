@@ -17,8 +17,8 @@
 #include <sstream>
 #include <string>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/residual_system.hpp"
 
 namespace slidebeam {
 

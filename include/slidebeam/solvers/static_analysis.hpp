@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/cancellation.hpp"
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/core/linear_solver.hpp"
-#include "slidebeam/core/residual_system.hpp"
+#include "slidebeam/base/cancellation.hpp"
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/linalg/linear_solver.hpp"
+#include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/solvers/newton.hpp"
 
 namespace slidebeam {

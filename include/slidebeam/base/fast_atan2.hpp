@@ -1,5 +1,5 @@
 #pragma once
-// atan2 for the hot kernels: within 2 ulp of libm's (tests/core/fast_atan2.test.cpp checks
+// atan2 for the hot kernels: within 2 ulp of libm's (tests/base/fast_atan2.test.cpp checks
 // it against std::atan2 and against the exact quadrant rules), inlined and without
 // libm's table lookups and slow paths. The co-rotational beam evaluates one chord angle
 // per element and Newton iteration; glibc's atan2 took 12 % of a whole dynamic run.

@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
 
 using slidebeam::SparseAssembler;
 

@@ -23,8 +23,8 @@
 #include <new>
 #include <vector>
 
-#include "slidebeam/core/beam_system.hpp"
-#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/frame/beam_system.hpp"
+#include "slidebeam/linalg/linear_solver.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -283,7 +283,7 @@ TEST_CASE("no allocation: assembling R and K, C, M of a beam system does not all
 
 // The whole Newton iteration: assembly + LinearSolver::factorize + solve + update + residual.
 // Symmetric tangents (LDL^T): LinearSolver keeps the AMD-permuted pattern and factorizes it
-// in place (include/slidebeam/core/linear_solver.hpp), so nothing allocates.
+// in place (include/slidebeam/linalg/linear_solver.hpp), so nothing allocates.
 TEST_CASE("no allocation: Newton iterations after the first, static solve and Newmark steps (LDL^T)", "[core][allocation]") {
   if (!SLIDEBEAM_ALLOC_COUNTING) {
     WARN("allocation counting is compiled out (sanitizer or non-glibc build)");

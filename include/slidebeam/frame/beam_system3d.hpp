@@ -17,11 +17,11 @@
 #include <array>
 #include <vector>
 
-#include "slidebeam/core/dof_map.hpp"
-#include "slidebeam/core/element_group.hpp"
-#include "slidebeam/core/model3d.hpp"
-#include "slidebeam/core/residual_system.hpp"
-#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/fem/dof_map.hpp"
+#include "slidebeam/fem/element_group.hpp"
+#include "slidebeam/frame/model3d.hpp"
+#include "slidebeam/fem/residual_system.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
 #include "slidebeam/elements/ul_beam3d.hpp"
 
 namespace slidebeam {

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
 

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "slidebeam/core/residual_system.hpp"
-#include "slidebeam/core/sparse_assembler.hpp"
-#include "slidebeam/elements/element.hpp"
+#include "slidebeam/fem/residual_system.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

@@ -21,7 +21,7 @@
 //    At the tip (i = n, xi = 1) g = 0: the tip material stays at the tip.
 #include <cmath>
 
-#include "slidebeam/sliding/axial_motion.hpp"
+#include "slidebeam/fem/axial_motion.hpp"
 
 namespace slidebeam {
 

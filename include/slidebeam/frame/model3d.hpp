@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
-#include "slidebeam/core/model.hpp"  // TimeFunction
+#include "slidebeam/base/error.hpp"
+#include "slidebeam/frame/model.hpp"  // TimeFunction
 #include "slidebeam/elements/ul_beam3d.hpp"
 
 namespace slidebeam {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
 

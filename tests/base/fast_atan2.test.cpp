@@ -1,4 +1,4 @@
-// fast_atan2 (core/fast_atan2.hpp), the chord angle of the co-rotational beam kernel.
+// fast_atan2 (base/fast_atan2.hpp), the chord angle of the co-rotational beam kernel.
 // Expected values: libm's std::atan2 (glibc documents < 1 ulp; an independent
 // implementation: tables and correction steps, not a polynomial fit) and C's exact
 // special-value rules (C11 Annex F.10.1.4). Bound: 2 ulp, what the method guarantees
@@ -12,7 +12,7 @@
 #include <limits>
 #include <random>
 
-#include "slidebeam/core/fast_atan2.hpp"
+#include "slidebeam/base/fast_atan2.hpp"
 
 namespace {
 /// Distance in units in the last place between two finite doubles of the same sign.

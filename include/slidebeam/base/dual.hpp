@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "slidebeam/core/fast_atan2.hpp"
+#include "slidebeam/base/fast_atan2.hpp"
 
 // Every operation inlined even at -O2 (a call per 12-wide update costs more than the update).
 #if defined(__GNUC__)

@@ -6,11 +6,11 @@
 #include <array>
 #include <vector>
 
-#include "slidebeam/core/dof_map.hpp"
-#include "slidebeam/core/element_group.hpp"
-#include "slidebeam/core/model.hpp"
-#include "slidebeam/core/residual_system.hpp"
-#include "slidebeam/core/sparse_assembler.hpp"
+#include "slidebeam/fem/dof_map.hpp"
+#include "slidebeam/fem/element_group.hpp"
+#include "slidebeam/frame/model.hpp"
+#include "slidebeam/fem/residual_system.hpp"
+#include "slidebeam/fem/sparse_assembler.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
 #include "slidebeam/elements/point_mass.hpp"
 #include "slidebeam/elements/truss2d.hpp"

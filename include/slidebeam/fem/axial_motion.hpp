@@ -17,7 +17,7 @@
 #include <limits>
 #include <string>
 
-#include "slidebeam/core/error.hpp"
+#include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
 

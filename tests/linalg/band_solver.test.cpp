@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "slidebeam/core/beam_system.hpp"
-#include "slidebeam/core/linear_solver.hpp"
+#include "slidebeam/frame/beam_system.hpp"
+#include "slidebeam/linalg/linear_solver.hpp"
 
 namespace {
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
