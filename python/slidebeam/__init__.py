@@ -15,6 +15,7 @@ from Python. Quick start::
 from __future__ import annotations
 
 from ._core import InputError, Model, Section
+from ._version import __version__
 from .results import AnalysisError, DynamicResult, StaticResult, Table
 from .cases import examples, example_text, run_case, solve_dynamic, solve_static, validate_case
 
@@ -33,7 +34,6 @@ __all__ = [
     "solve_static",
     "validate_case",
 ]
-__version__ = "0.1.0"
 
 # Parametric-resonance (Floquet) analysis, plots and parameter sweeps (issue #7).
 from . import plot, stability, sweep  # noqa: E402  (plot imports matplotlib only when a plot is made)

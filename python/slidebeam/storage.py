@@ -23,6 +23,7 @@ from typing import Any, Dict, Union
 import numpy as np
 
 from . import _core
+from ._version import __version__
 from .results import DynamicResult, StaticResult, Table
 
 FORMAT = 1
@@ -32,12 +33,6 @@ _ARRAYS = {
                       "nodes"),
 }
 Result = Union[Table, StaticResult, DynamicResult]
-
-
-def _version() -> str:
-    from . import __version__
-
-    return __version__
 
 
 def _format_of(path: str) -> str:
@@ -75,7 +70,7 @@ def save(result: Result, path) -> str:
     path = os.fspath(path)
     fmt = _format_of(path)
     kind, arrays, strings, columns = _contents(result)
-    meta = {"kind": kind, "format": FORMAT, "slidebeam_version": _version(), "completed": bool(result.completed),
+    meta = {"kind": kind, "format": FORMAT, "slidebeam_version": __version__, "completed": bool(result.completed),
             "message": str(result.message)}
     if fmt == "npz":
         out: Dict[str, Any] = {k: np.asarray(v) for k, v in arrays.items()}
