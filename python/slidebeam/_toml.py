@@ -1,10 +1,20 @@
 """A minimal TOML writer for case dictionaries (nested tables, arrays of tables,
 numbers, strings, booleans and arrays), so that a dict runs through the same C++ case
-parser as a file does."""
+parser as a file does; and the reader of case text into dicts (tomllib)."""
 from __future__ import annotations
 
 import math
 from typing import Any
+
+from . import _core
+
+try:
+    import tomllib  # the standard library, Python >= 3.11
+except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
+    try:
+        import tomli as tomllib  # optional dependency (Python < 3.11 only)
+    except ModuleNotFoundError:
+        tomllib = None
 
 
 def _value(v: Any, key: str) -> str:
@@ -46,3 +56,13 @@ def dumps(d: dict, prefix: str = "") -> str:
                 lines.append(f"\n[[{name}]]")
                 lines.append(dumps(item, name + "."))
     return "\n".join(line for line in lines if line != "")
+
+
+def loads(text: str, source: str = "case") -> dict:
+    """The dict of a case's TOML text; a syntax error is an InputError naming `source`."""
+    if tomllib is None:  # pragma: no cover
+        raise _core.InputError(f"{source}: reading case files needs Python >= 3.11 (tomllib) or the 'tomli' package")
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise _core.InputError(f"{source}: {e}") from None

@@ -30,12 +30,8 @@ from typing import Callable, Dict, Iterable, List, Mapping, Optional, Sequence, 
 import numpy as np
 
 from . import plot
+from ._toml import loads
 from .results import AnalysisError, Table
-
-try:  # Python >= 3.11
-    import tomllib as _tomllib
-except ModuleNotFoundError:  # pragma: no cover - older Pythons
-    _tomllib = None
 
 Runner = Callable[[dict], Table]
 
@@ -49,14 +45,6 @@ _ONLY_FOR = {"strain": ("cc",), "membrane": ("ul", "stretched")}
 # examples/free-vibration-large.toml: average-acceleration Newmark diverges there).
 _GA = {"analysis.integrator": "generalized-alpha", "analysis.rho_inf": 0.9}
 _LARGE = {"initial.tip_deflection": 0.1759}  # 33.5 % of L0 = 0.525 m (section 6.3.2)
-
-
-def _toml_loads(text: str) -> dict:
-    if _tomllib is None:  # pragma: no cover
-        from .sweep import _toml_loads as loads
-
-        return loads(text, "example")
-    return _tomllib.loads(text)
 
 
 def _examples_dir() -> Optional[str]:
@@ -75,13 +63,13 @@ def example_case(name: str) -> dict:
     from .cases import example_text
 
     try:
-        return _toml_loads(example_text(name))
+        return loads(example_text(name), name)
     except Exception as err:  # InputError: not built into this module
         d = _examples_dir()
         path = os.path.join(d, name + ".toml") if d else None
         if path and os.path.exists(path):
             with open(path, "rb") as f:
-                return _toml_loads(f.read().decode("utf-8"))
+                return loads(f.read().decode("utf-8"), path)
         raise err
 
 

@@ -7,6 +7,8 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from ._toml import loads
+
 
 class Table:
     """A result table: named columns (numpy arrays) of equal length, as the CLI writes
@@ -51,9 +53,7 @@ class Table:
         """The case dict parsed from case_text (tomllib; {} when there is none)."""
         if not self.case_text:
             return {}
-        from .sweep import _toml_loads
-
-        return _toml_loads(self.case_text, self.source or "case")
+        return loads(self.case_text, self.source or "case")
 
     def save(self, path) -> str:
         """Writes columns, data, completed, message, case_text and the slidebeam version

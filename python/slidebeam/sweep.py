@@ -22,7 +22,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from ._toml import dumps
+from ._toml import dumps, loads
 from .results import AnalysisError, Table
 
 OutputSpec = Union[str, Callable[[Table], Any]]
@@ -34,20 +34,6 @@ _REDUCERS = {
     "max_abs": lambda x: float(np.max(np.abs(x))),
     "mean": lambda x: float(np.mean(x)),
 }
-
-
-def _toml_loads(text: str, source: str) -> dict:
-    try:
-        import tomllib  # Python >= 3.11
-    except ModuleNotFoundError:  # pragma: no cover
-        try:
-            import tomli as tomllib
-        except ModuleNotFoundError:
-            raise _core.InputError("sweep: reading case files needs Python >= 3.11 (tomllib) or the 'tomli' package") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise _core.InputError(f"{source}: {e}") from None
 
 
 def case_text(case: Union[str, os.PathLike, dict]) -> tuple:
@@ -218,7 +204,7 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
     if errors not in ("raise", "record"):
         raise _core.InputError(f"sweep.errors: '{errors}' is not allowed; choose 'raise' or 'record'")
     text, source = case_text(case)
-    base = _toml_loads(text, source)
+    base = loads(text, source)
     sets = expand(parameters)
     if not sets:
         raise _core.InputError("sweep.parameters: no parameter sets")
