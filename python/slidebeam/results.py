@@ -2,11 +2,13 @@
 AnalysisError carries when a run stops early."""
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
 import numpy as np
 
+from . import _resultfile
 from ._toml import loads
 
 
@@ -58,9 +60,7 @@ class Table:
     def save(self, path) -> str:
         """Writes columns, data, completed, message, case_text and the slidebeam version
         to `path`: .npz (numpy, no pickles) or .h5/.hdf5 (h5py). Returns the path."""
-        from .storage import save
-
-        return save(self, path)
+        return write_result(self, path)
 
     def to_csv(self, path: str) -> None:
         """Writes the table as the CLI does (shortest round-trip numbers)."""
@@ -92,9 +92,7 @@ class StaticResult:
 
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
-        from .storage import save
-
-        return save(self, path)
+        return write_result(self, path)
 
 
 class AnalysisError(RuntimeError):
@@ -131,9 +129,7 @@ class DynamicResult:
 
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
-        from .storage import save
-
-        return save(self, path)
+        return write_result(self, path)
 
 
 def interrupted(message: str, partial) -> KeyboardInterrupt:
@@ -141,3 +137,26 @@ def interrupted(message: str, partial) -> KeyboardInterrupt:
     exc = KeyboardInterrupt(message or "interrupted")
     exc.partial = partial
     return exc
+
+
+def _file_contents(result):
+    """(kind, arrays, strings, columns) of a result, as _resultfile.write stores them."""
+    if isinstance(result, Table):
+        arrays = {"data": result.data}
+        strings = {"case_text": result.case_text, "source": result.source}
+        return "Table", arrays, strings, list(result.columns)
+    for kind in ("StaticResult", "DynamicResult"):
+        if type(result).__name__ == kind:
+            names = _resultfile.ARRAYS[kind]
+            arrays = {n: np.asarray(getattr(result, n)) for n in names if getattr(result, n) is not None}
+            return kind, arrays, {"case_text": "", "source": ""}, None
+    raise TypeError(f"result: cannot save a {type(result).__name__}; expected Table, StaticResult or DynamicResult")
+
+
+def write_result(result, path) -> str:
+    """Writes a Table, StaticResult or DynamicResult to `path` (.npz or .h5/.hdf5); returns
+    the path (slidebeam.storage.save; slidebeam.load reads it back)."""
+    path = os.fspath(path)
+    _resultfile.format_of(path)  # the extension is checked first
+    kind, arrays, strings, columns = _file_contents(result)
+    return _resultfile.write(path, kind, arrays, strings, columns, result.completed, result.message)

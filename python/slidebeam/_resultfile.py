@@ -1,0 +1,120 @@
+"""The file layout of saved results: named arrays and strings to .npz (numpy, always
+available, no pickles) or .h5/.hdf5 (h5py, optional), and back. This module knows the
+layout, not the result classes: slidebeam.results writes its classes through write(),
+slidebeam.storage builds them again from read().
+
+Layout (format 1). npz: one array per entry, strings as 0-d unicode arrays; "kind" is
+"Table", "StaticResult" or "DynamicResult". h5: root attributes kind, format,
+slidebeam_version, completed, message, source; datasets case_text (string), and the
+arrays (Table: "data" with attribute "columns", plus one dataset per column under
+/columns for HDF5 browsers)."""
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, List, Optional, Tuple
+
+import numpy as np
+
+from . import _core
+from ._version import __version__
+
+FORMAT = 1
+#: The arrays each kind of result stores (the fields of the result classes of the same name).
+ARRAYS = {
+    "Table": ("data",),
+    "StaticResult": ("load_factor", "displacements", "iterations", "nodes"),
+    "DynamicResult": ("t", "displacements", "velocities", "accelerations", "kinetic_energy", "strain_energy", "iterations",
+                      "nodes"),
+}
+
+
+def format_of(path: str) -> str:
+    """"npz" or "h5" from the extension of `path` (InputError for any other)."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".npz":
+        return "npz"
+    if ext in (".h5", ".hdf5"):
+        return "h5"
+    raise _core.InputError(f"path: '{path}' needs the extension .npz or .h5 (.hdf5)")
+
+
+def _h5py():
+    try:
+        import h5py  # optional dependency
+    except ImportError:
+        raise ImportError("saving or loading .h5 results needs h5py (pip install h5py); .npz needs only numpy") from None
+    return h5py
+
+
+def as_str(v) -> str:
+    """A string read back from either format (bytes, 0-d arrays, numpy strings)."""
+    if isinstance(v, bytes):
+        return v.decode("utf-8")
+    if isinstance(v, np.ndarray):
+        return as_str(v[()])
+    return str(v)
+
+
+def write(path: str, kind: str, arrays: Dict[str, Any], strings: Dict[str, str], columns: Optional[List[str]],
+          completed: bool, message: str) -> str:
+    """Writes one result: its `arrays`, `strings` (case_text, source), the Table's
+    `columns` (None for other kinds), completed, message, the format and this slidebeam's
+    version. Returns the path."""
+    fmt = format_of(path)
+    meta = {"kind": kind, "format": FORMAT, "slidebeam_version": __version__, "completed": bool(completed),
+            "message": str(message)}
+    if fmt == "npz":
+        out: Dict[str, Any] = {k: np.asarray(v) for k, v in arrays.items()}
+        for k, v in {**meta, **strings}.items():
+            out[k] = np.asarray(v)
+        if columns is not None:
+            out["columns"] = np.asarray(columns, dtype=str).reshape(-1)
+        with open(path, "wb") as f:  # a file object: np.savez would append .npz to a str path
+            np.savez_compressed(f, **out)
+        return path
+    h5py = _h5py()
+    with h5py.File(path, "w") as f:
+        for k, v in meta.items():
+            f.attrs[k] = v
+        f.attrs["source"] = strings["source"]
+        f.create_dataset("case_text", data=strings["case_text"], dtype=h5py.string_dtype())
+        for k, v in arrays.items():
+            f.create_dataset(k, data=v)
+        if columns is not None:
+            f["data"].attrs["columns"] = columns
+            g = f.create_group("columns")
+            data = np.asarray(arrays["data"])
+            for j, c in enumerate(columns):
+                g.create_dataset(c, data=data[:, j])
+    return path
+
+
+def read(path: str) -> Tuple[str, Dict[str, np.ndarray], Dict[str, Any], Optional[List[str]]]:
+    """(kind, arrays, meta, columns) of a file written by write(): meta holds format,
+    slidebeam_version, completed, message, case_text and source as stored. InputError
+    for a file that is not a slidebeam result or has a newer format."""
+    fmt = format_of(path)
+    if fmt == "npz":
+        with np.load(path, allow_pickle=False) as z:
+            if "kind" not in z.files:
+                raise _core.InputError(f"{path}: not a slidebeam result file (no 'kind' entry)")
+            kind = as_str(z["kind"])
+            names = ARRAYS.get(kind, ())
+            arrays = {n: z[n] for n in names if n in z.files}
+            meta = {k: z[k][()] for k in ("format", "slidebeam_version", "completed", "message", "case_text", "source")
+                    if k in z.files}
+            columns = [str(c) for c in z["columns"]] if "columns" in z.files else None
+    else:
+        h5py = _h5py()
+        with h5py.File(path, "r") as f:
+            if "kind" not in f.attrs:
+                raise _core.InputError(f"{path}: not a slidebeam result file (no 'kind' attribute)")
+            kind = as_str(f.attrs["kind"])
+            names = ARRAYS.get(kind, ())
+            arrays = {n: f[n][()] for n in names if n in f}
+            meta = {k: f.attrs[k] for k in ("format", "slidebeam_version", "completed", "message", "source")}
+            meta["case_text"] = f["case_text"][()]
+            columns = [as_str(c) for c in f["data"].attrs["columns"]] if kind == "Table" else None
+    if int(meta.get("format", 0)) > FORMAT:
+        raise _core.InputError(f"{path}: format {int(meta['format'])} is newer than this slidebeam reads ({FORMAT})")
+    return kind, arrays, meta, columns
