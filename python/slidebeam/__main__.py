@@ -1,21 +1,19 @@
 """The `slidebeam` console command: the same C++ CLI as the native executable, plus
 `slidebeam plot` (a thin call into slidebeam.plot; the native CLI has no plotting)."""
+import argparse
+import os
 import sys
 
 from . import _core
+from .plot import plot_history
 
 
 def plot_main(argv) -> int:
-    import argparse
-    import os
-
     p = argparse.ArgumentParser(prog="slidebeam plot", description="Plot a column of one or more result CSV files against time.")
     p.add_argument("csv", nargs="+", help="CSV files written by 'slidebeam run'")
     p.add_argument("--column", default=None, help="column to plot (default: tip_deflection, else tip_u2)")
     p.add_argument("-o", "--output", default=None, help="image file (default: the first CSV with .png)")
     a = p.parse_args(argv)
-    from .plot import plot_history
-
     out = a.output or os.path.splitext(a.csv[0])[0] + ".png"
     try:
         plot_history(a.csv, column=a.column, path=out)

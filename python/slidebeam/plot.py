@@ -9,7 +9,11 @@ from typing import Iterable, Optional, Sequence, Union
 
 import numpy as np
 
+from . import shapes
+from ._core import InputError
 from .results import Table
+from .stability import DISSERTATION_POINTS
+from .storage import load
 
 TableLike = Union[Table, str, os.PathLike]
 
@@ -40,8 +44,6 @@ def read_csv(path: Union[str, os.PathLike]) -> Table:
     with open(path, encoding="utf-8") as f:
         header = f.readline().strip()
     if not header:
-        from ._core import InputError
-
         raise InputError(f"{path}: empty CSV file")
     columns = [c.strip() for c in header.split(",")]
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
@@ -57,7 +59,7 @@ def _table(t: TableLike) -> Table:
 def _figure(ax=None):
     if ax is not None:
         return ax.figure, ax
-    from matplotlib.figure import Figure  # lazy: plotting is optional
+    from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
     fig = Figure(figsize=(7.0, 4.5), layout="constrained")
     return fig, fig.add_subplot()
@@ -133,9 +135,7 @@ def plot_stability_chart(chart, points: Optional[Iterable] = None, path=None, ax
     """The spectral radius max |mu| over (omega_ratio, a) of a stability.StabilityChart:
     unstable cells shaded by log |mu|, the boundary |mu| = 1 + tolerance drawn, and the
     dissertation's three points of section 6.5 (default) marked with its verdicts."""
-    from matplotlib.colors import LogNorm  # lazy
-
-    from .stability import DISSERTATION_POINTS
+    from matplotlib.colors import LogNorm  # lazy: matplotlib is an optional dependency
 
     if points is None:
         points = DISSERTATION_POINTS
@@ -167,8 +167,6 @@ def plot_stability_chart(chart, points: Optional[Iterable] = None, path=None, ax
 # free part from the tip columns a sliding run records) -----------------------------------
 
 def _sliding_table(result) -> Table:
-    from . import shapes
-
     tab = _table(result)
     if not shapes.is_sliding(tab):
         missing = [c for c in shapes.SLIDING_COLUMNS if c not in tab.columns]
@@ -187,9 +185,7 @@ def _channel_style(tab: Table, ch, scale: float):
 
 
 def _draw_channel(ax, tab, ch, scale):
-    from matplotlib.patches import Polygon  # lazy
-
-    from . import shapes
+    from matplotlib.patches import Polygon  # lazy: matplotlib is an optional dependency
 
     depth, hw = _channel_style(tab, ch, scale)
     patch = Polygon(shapes.channel_outline(ch, depth, hw), closed=True, fc="0.85", ec="0.35", lw=0.8, zorder=1,
@@ -223,8 +219,6 @@ def plot_shapes(result, times: Sequence[float], scale: float = 1.0, channel: boo
     solve_dynamic: the true nodal shapes, `times` being load factors or times). scale
     magnifies the transverse deflection (sliding: the channel-frame u2; models: all
     displacements). Each line is labelled with the time it shows (`line.slidebeam_time`)."""
-    from . import shapes
-
     own = ax is None
     fig, ax = _figure(ax)
     xs, ys = [], []
@@ -277,7 +271,7 @@ def plot_shapes(result, times: Sequence[float], scale: float = 1.0, channel: boo
 
 
 def _colormap():
-    from matplotlib import colormaps  # lazy
+    from matplotlib import colormaps  # lazy: matplotlib is an optional dependency
 
     return colormaps["viridis"]
 
@@ -286,10 +280,7 @@ class _SlidingFrames:
     """Frame drawer of animate_sliding (its artists are public for tests and callers)."""
 
     def __init__(self, ax, tab, rows, ch, scale, points, channel, trace, label=True):
-        from . import shapes
-
         self.tab, self.rows, self.ch, self.scale, self.points = tab, rows, ch, scale, points
-        self._shapes = shapes
         self.channel = _draw_channel(ax, tab, ch, scale) if channel else None
         (self.beam,) = ax.plot([], [], color="C0", lw=2.0, zorder=3, label="free part")
         (self.inner,) = ax.plot([], [], color="C0", lw=1.2, alpha=0.6, zorder=2, label="inside the channel") if channel \
@@ -307,11 +298,11 @@ class _SlidingFrames:
     def __call__(self, k: int):
         """Draws frame k (row self.rows[k]); returns the changed artists."""
         i = int(self.rows[k])
-        x, y = self._shapes.sliding_shape(self.tab, i, self.ch, self.points, self.scale)
+        x, y = shapes.sliding_shape(self.tab, i, self.ch, self.points, self.scale)
         self.beam.set_data(x, y)
         self.tip.set_data([x[-1]], [y[-1]])
         if self.inner is not None:
-            self.inner.set_data(*self._shapes.inner_part(self.tab, i, self.ch))
+            self.inner.set_data(*shapes.inner_part(self.tab, i, self.ch))
         if self.trace is not None:
             self.trace.set_data(self._tip_path[0][: i + 1], self._tip_path[1][: i + 1])
         t, L = float(self.tab["t"][i]), float(self.tab["L"][i])
@@ -335,15 +326,11 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
     ffmpeg, which must be installed) at `fps` (default 1000/interval) and `dpi`.
     The returned animation has `.slidebeam_rows` (row of each frame), `.slidebeam_times`
     and `.slidebeam_draw` (draws frame k and returns its artists)."""
-    from matplotlib.animation import FuncAnimation  # lazy
+    from matplotlib.animation import FuncAnimation  # lazy: matplotlib is an optional dependency
 
     if isinstance(result, (str, os.PathLike)) and os.fspath(result).lower().endswith((".npz", ".h5", ".hdf5")):
-        from .storage import load
-
         result = load(result)
     tab = _sliding_table(result)
-    from . import shapes
-
     n = len(tab)
     if every is not None:
         if int(every) < 1:
@@ -355,8 +342,8 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
     ch = shapes.channel_of(tab)
     own = ax is None
     if own:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg  # a canvas without pyplot (headless)
-        from matplotlib.figure import Figure
+        from matplotlib.backends.backend_agg import FigureCanvasAgg  # lazy (optional dependency); no pyplot: headless
+        from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
         fig = Figure(figsize=(7.0, 4.0), layout="constrained")
         FigureCanvasAgg(fig)
@@ -397,7 +384,7 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
 
 def save_animation(anim, path, fps: float = 20.0, dpi: float = 80) -> str:
     """Writes an animation: .gif with the pillow writer, .mp4 with ffmpeg (if installed)."""
-    from matplotlib import animation  # lazy
+    from matplotlib import animation  # lazy: matplotlib is an optional dependency
 
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
@@ -418,9 +405,7 @@ def plot_frame_strip(result, times: Sequence[float], scale: float = 1.0, channel
                      path=None, title: str = "", share: bool = True):
     """Frames of the animation side by side (one panel per time, the nearest recorded
     row), on common axes limits: a still of animate_sliding for documents."""
-    from matplotlib.figure import Figure  # lazy
-
-    from . import shapes
+    from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
     tab = _sliding_table(result)
     times = list(times)
@@ -454,7 +439,7 @@ def plot_energy(result, path=None, title: str = ""):
     energy and their sum E; the drive, load and damping powers. The top panel also shows
     E(0) + the integral of (drive + load - damping power) dt (trapezoidal rule), which
     equals E(t) when the energy balance holds (drive_power = drive_force V)."""
-    from matplotlib.figure import Figure  # lazy
+    from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
     tab = _table(result)
     t = tab["t"]

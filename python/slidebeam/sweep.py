@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _core
 from ._toml import dumps, loads
+from .cases import _case_text
 from .results import AnalysisError, Table
 
 OutputSpec = Union[str, Callable[[Table], Any]]
@@ -43,8 +44,6 @@ def case_text(case: Union[str, os.PathLike, dict]) -> tuple:
         return dumps(case), "case"
     if isinstance(case, str) and ("\n" in case or "=" in case):
         return case, "case"
-    from .cases import _case_text
-
     return _case_text(case)
 
 
