@@ -15,9 +15,9 @@ from Python. Quick start::
 from __future__ import annotations
 
 from ._core import InputError, Model, Section
-from ._version import __version__
+from ._version import __version__  # noqa: F401  (slidebeam.__version__)
 from .results import AnalysisError, DynamicResult, StaticResult, Table
-from .cases import examples, example_text, run_case, solve_dynamic, solve_static, validate_case
+from .cases import case_with, example_case, examples, example_text, run_case, solve_dynamic, solve_static, validate_case
 
 __all__ = [
     "AnalysisError",
@@ -27,6 +27,8 @@ __all__ = [
     "Section",
     "StaticResult",
     "Table",
+    "case_with",
+    "example_case",
     "example_text",
     "examples",
     "run_case",

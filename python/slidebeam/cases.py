@@ -1,13 +1,16 @@
-"""Running cases (files, dicts, built-in examples) and static analyses from Python."""
+"""Running cases (files, dicts, built-in examples) and static analyses from Python; the
+case dicts of the examples and their variants (case_with), and the load histories a case
+names (history_value)."""
 from __future__ import annotations
 
+import copy
 import os
-from typing import List, Tuple, Union
+from typing import List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._toml import dumps
+from ._toml import dumps, loads
 from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted
 
 
@@ -70,6 +73,94 @@ def example_text(name: str) -> str:
         if n == name:
             return text
     raise _core.InputError(f"example: unknown example '{name}'; available: {', '.join(n for n, _ in _core.examples())}")
+
+
+# --- the examples as case dicts, and their variants ---------------------------------------
+
+def _examples_dir() -> Optional[str]:
+    env = os.environ.get("SLIDEBEAM_EXAMPLES")
+    if env:
+        return env
+    here = os.path.dirname(os.path.abspath(__file__))
+    cand = os.path.normpath(os.path.join(here, "..", "..", "examples"))  # a source checkout
+    return cand if os.path.isdir(cand) else None
+
+
+def example_case(name: str) -> dict:
+    """The case dict of a built-in example (slidebeam.example_text). Falls back to
+    $SLIDEBEAM_EXAMPLES/<name>.toml or the source tree's examples/ when the installed
+    module predates the example."""
+    try:
+        return loads(example_text(name), name)
+    except Exception as err:  # InputError: not built into this module
+        d = _examples_dir()
+        path = os.path.join(d, name + ".toml") if d else None
+        if path and os.path.exists(path):
+            with open(path, "rb") as f:
+                return loads(f.read().decode("utf-8"), path)
+        raise err
+
+
+# Options that belong to one formulation only: dropped when the formulation is overridden
+# (the case parser rejects them elsewhere, io/sliding_case.hpp).
+_ONLY_FOR = {"strain": ("cc",), "membrane": ("ul", "stretched")}
+
+
+def case_with(example: str, formulation: Optional[str] = None, damping: Optional[str] = None,
+              overrides: Optional[Mapping[str, object]] = None) -> dict:
+    """The example's case dict with `formulation` ("linear", "cc", "ul", "stretched"),
+    `damping` ("none" removes the [damping] table; None keeps the example's) and dotted
+    `overrides` ({"motion.V0": -0.229, "loads.0.history": "ramp-constant"}; a value of
+    None deletes the key)."""
+    case = copy.deepcopy(example_case(example))
+    if formulation is not None:
+        s = case.setdefault("sliding", {})
+        s["formulation"] = formulation
+        for key, forms in _ONLY_FOR.items():
+            if formulation not in forms:
+                s.pop(key, None)
+    if damping == "none":
+        case.pop("damping", None)
+    elif damping is not None:
+        raise ValueError(f"damping: 'none' or None (the example's), got {damping!r}")
+    for dotted, value in (overrides or {}).items():
+        keys = dotted.split(".")
+        node = case
+        for k in keys[:-1]:
+            node = node[int(k)] if isinstance(node, list) else node.setdefault(k, {})
+        last = keys[-1]
+        if isinstance(node, list):
+            node[int(last)] = value
+        elif value is None:
+            node.pop(last, None)
+        else:
+            node[last] = value
+    return case
+
+
+# --- load histories (core/load_history.hpp) ---------------------------------------------
+
+def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0, times=None, values=None) -> np.ndarray:
+    """f(t) of a load history by name, as core/load_history.hpp evaluates it."""
+    t = np.asarray(t, dtype=float)
+    if history == "constant":
+        return (t >= 0.0).astype(float)
+    if history == "step":
+        return (t >= t1).astype(float)
+    if history == "ramp":
+        return t / t1
+    if history == "ramp-constant":
+        return np.clip(t / t1, 0.0, 1.0)
+    if history == "ramp-ramp":
+        up, down = t / t1, (t2 - t) / (t2 - t1)
+        return np.where((t <= 0.0) | (t >= t2), 0.0, np.where(t <= t1, up, down))
+    if history == "rectangular-pulse":
+        return ((t >= t1) & (t < t2)).astype(float)
+    if history == "finite-duration":
+        return ((t >= 0.0) & (t < t1)).astype(float)
+    if history == "table":
+        return np.interp(t, times, values)
+    raise ValueError(f"history: unknown load history {history!r}")
 
 
 def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",

@@ -21,25 +21,21 @@ command-line program and its CSV files instead. A run that stops early (Analysis
 is drawn up to where it stopped, labelled "(stopped at t = ...)"."""
 from __future__ import annotations
 
-import copy
 import os
 import subprocess
 import tempfile
 from typing import Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
-import numpy as np
-
 from . import plot
-from ._toml import loads
+from ._toml import dumps
+from .cases import case_with, example_case, history_value, run_case
+from .plot import plot_load_history
 from .results import AnalysisError, Table
+from .sliding import up_crossings, window_maxima
 
 Runner = Callable[[dict], Table]
 
 FORMULATION_LABELS = {"linear": "linear", "cc": "CC", "ul": "UL", "stretched": "stretched"}
-
-# Options that belong to one formulation only: dropped when the formulation is overridden
-# (the case parser rejects them elsewhere, io/sliding_case.hpp).
-_ONLY_FOR = {"strain": ("cc",), "membrane": ("ul", "stretched")}
 
 # Generalized-alpha with a little dissipation for the large-amplitude runs (see
 # examples/free-vibration-large.toml: average-acceleration Newmark diverges there).
@@ -47,67 +43,7 @@ _GA = {"analysis.integrator": "generalized-alpha", "analysis.rho_inf": 0.9}
 _LARGE = {"initial.tip_deflection": 0.1759}  # 33.5 % of L0 = 0.525 m (section 6.3.2)
 
 
-def _examples_dir() -> Optional[str]:
-    env = os.environ.get("SLIDEBEAM_EXAMPLES")
-    if env:
-        return env
-    here = os.path.dirname(os.path.abspath(__file__))
-    cand = os.path.normpath(os.path.join(here, "..", "..", "examples"))  # a source checkout
-    return cand if os.path.isdir(cand) else None
-
-
-def example_case(name: str) -> dict:
-    """The case dict of a built-in example (slidebeam.example_text). Falls back to
-    $SLIDEBEAM_EXAMPLES/<name>.toml or the source tree's examples/ when the installed
-    module predates the example."""
-    from .cases import example_text
-
-    try:
-        return loads(example_text(name), name)
-    except Exception as err:  # InputError: not built into this module
-        d = _examples_dir()
-        path = os.path.join(d, name + ".toml") if d else None
-        if path and os.path.exists(path):
-            with open(path, "rb") as f:
-                return loads(f.read().decode("utf-8"), path)
-        raise err
-
-
-def case_with(example: str, formulation: Optional[str] = None, damping: Optional[str] = None,
-              overrides: Optional[Mapping[str, object]] = None) -> dict:
-    """The example's case dict with `formulation` ("linear", "cc", "ul", "stretched"),
-    `damping` ("none" removes the [damping] table; None keeps the example's) and dotted
-    `overrides` ({"motion.V0": -0.229, "loads.0.history": "ramp-constant"}; a value of
-    None deletes the key)."""
-    case = copy.deepcopy(example_case(example))
-    if formulation is not None:
-        s = case.setdefault("sliding", {})
-        s["formulation"] = formulation
-        for key, forms in _ONLY_FOR.items():
-            if formulation not in forms:
-                s.pop(key, None)
-    if damping == "none":
-        case.pop("damping", None)
-    elif damping is not None:
-        raise ValueError(f"damping: 'none' or None (the example's), got {damping!r}")
-    for dotted, value in (overrides or {}).items():
-        keys = dotted.split(".")
-        node = case
-        for k in keys[:-1]:
-            node = node[int(k)] if isinstance(node, list) else node.setdefault(k, {})
-        last = keys[-1]
-        if isinstance(node, list):
-            node[int(last)] = value
-        elif value is None:
-            node.pop(last, None)
-        else:
-            node[last] = value
-    return case
-
-
 def _default_runner(case: dict) -> Table:
-    from .cases import run_case
-
     return run_case(case)
 
 
@@ -115,8 +51,6 @@ def cli_runner(executable: str = "slidebeam", workdir: Optional[str] = None) -> 
     """A runner through the command-line program: writes the case to a TOML file, runs
     `executable run case.toml -o case.csv` and reads the CSV (plot.read_csv). A run that
     stops early raises AnalysisError with the rows written so far."""
-    from ._toml import dumps
-
     def run(case: dict) -> Table:
         with tempfile.TemporaryDirectory(dir=workdir) as tmp:
             toml_path, csv_path = os.path.join(tmp, "case.toml"), os.path.join(tmp, "case.csv")
@@ -176,70 +110,6 @@ def compare_formulations(example: str, formulations: Sequence[str] = ("linear", 
     if column in _COLUMN_LABELS:
         (ax if ax is not None else fig.axes[0]).set_ylabel(_COLUMN_LABELS[column])
     fig.slidebeam_runs = runs
-    return plot._finish(fig, path)
-
-
-# --- measures used in docs/sliding-studies.md ------------------------------------------
-
-def window_maxima(table: Table, parts: int = 5, column: str = "tip_u2") -> np.ndarray:
-    """max |column| over each of `parts` equal time windows of the run."""
-    t, y = table["t"], np.abs(table[column])
-    edges = np.linspace(t[0], t[-1], parts + 1)
-    return np.array([y[(t >= a) & (t <= b)].max() for a, b in zip(edges[:-1], edges[1:])])
-
-
-def up_crossings(table: Table, column: str = "tip_u2") -> np.ndarray:
-    """Times where `column` crosses zero upwards (linear interpolation between rows)."""
-    t, y = table["t"], table[column]
-    i = np.where((y[:-1] < 0.0) & (y[1:] >= 0.0))[0]
-    return t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
-
-
-# --- load histories (core/load_history.hpp) ---------------------------------------------
-
-def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0, times=None, values=None) -> np.ndarray:
-    """f(t) of a load history by name, as core/load_history.hpp evaluates it."""
-    t = np.asarray(t, dtype=float)
-    if history == "constant":
-        return (t >= 0.0).astype(float)
-    if history == "step":
-        return (t >= t1).astype(float)
-    if history == "ramp":
-        return t / t1
-    if history == "ramp-constant":
-        return np.clip(t / t1, 0.0, 1.0)
-    if history == "ramp-ramp":
-        up, down = t / t1, (t2 - t) / (t2 - t1)
-        return np.where((t <= 0.0) | (t >= t2), 0.0, np.where(t <= t1, up, down))
-    if history == "rectangular-pulse":
-        return ((t >= t1) & (t < t2)).astype(float)
-    if history == "finite-duration":
-        return ((t >= 0.0) & (t < t1)).astype(float)
-    if history == "table":
-        return np.interp(t, times, values)
-    raise ValueError(f"history: unknown load history {history!r}")
-
-
-def plot_load_history(example: str, overrides: Optional[Mapping[str, object]] = None, n: int = 2001, path=None, ax=None,
-                      title: Optional[str] = None):
-    """The tip loads of an example against time (the dissertation's "Concentrated Tip
-    Load History" figures of 6.4, which are lost: these are our choices)."""
-    case = case_with(example, overrides=overrides)
-    a = case.get("analysis", {})
-    t = np.linspace(a.get("t_start", 0.0), a["t_end"], n)
-    fig, ax = plot._figure(ax)
-    for i, load in enumerate(case.get("loads", [])):
-        f = history_value(load.get("history", "constant"), t, load.get("t1", 0.0), load.get("t2", 0.0),
-                          load.get("times"), load.get("values"))
-        for key, unit in (("f1", "N"), ("f2", "N"), ("moment", "N m")):
-            if load.get(key, 0.0):
-                ax.plot(t, load[key] * f, label=f"load {i + 1}: {key} [{unit}]", lw=1.2)
-    ax.set_xlabel(plot._label("t"))
-    ax.set_ylabel("tip load")
-    ax.set_title(title or f"{example}: tip load history")
-    ax.grid(True, alpha=0.3)
-    if ax.lines:
-        ax.legend()
     return plot._finish(fig, path)
 
 

@@ -5,15 +5,15 @@ writes it to `path` when one is given."""
 from __future__ import annotations
 
 import os
-from typing import Iterable, Optional, Sequence, Union
+from typing import Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
-from . import shapes
+from . import shapes, storage
 from ._core import InputError
+from .cases import case_with, history_value
 from .results import Table
 from .stability import DISSERTATION_POINTS
-from .storage import load
 
 TableLike = Union[Table, str, os.PathLike]
 
@@ -160,6 +160,31 @@ def plot_stability_chart(chart, points: Optional[Iterable] = None, path=None, ax
     ax.set_xlabel(r"$\sqrt{\omega / (2\bar\omega_1)}$")
     ax.set_ylabel("a  (L = L0 (1 - a cos wt))")
     ax.set_title(title or f"Floquet stability of the linear Galerkin model, N = {getattr(chart, 'modes', '?')}")
+    return _finish(fig, path)
+
+
+def plot_load_history(example: str, overrides: Optional[Mapping[str, object]] = None, n: int = 2001, path=None, ax=None,
+                      title: Optional[str] = None):
+    """The tip loads of a built-in example (with dotted `overrides`, as case_with takes
+    them) against time: each nonzero f1, f2, moment of its [[loads]] times its history
+    (cases.history_value). The dissertation's "Concentrated Tip Load History" figures of
+    6.4 are lost: the forced examples' histories are our choices."""
+    case = case_with(example, overrides=overrides)
+    a = case.get("analysis", {})
+    t = np.linspace(a.get("t_start", 0.0), a["t_end"], n)
+    fig, ax = _figure(ax)
+    for i, load in enumerate(case.get("loads", [])):
+        f = history_value(load.get("history", "constant"), t, load.get("t1", 0.0), load.get("t2", 0.0),
+                          load.get("times"), load.get("values"))
+        for key, unit in (("f1", "N"), ("f2", "N"), ("moment", "N m")):
+            if load.get(key, 0.0):
+                ax.plot(t, load[key] * f, label=f"load {i + 1}: {key} [{unit}]", lw=1.2)
+    ax.set_xlabel(_label("t"))
+    ax.set_ylabel("tip load")
+    ax.set_title(title or f"{example}: tip load history")
+    ax.grid(True, alpha=0.3)
+    if ax.lines:
+        ax.legend()
     return _finish(fig, path)
 
 
@@ -329,7 +354,7 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
     from matplotlib.animation import FuncAnimation  # lazy: matplotlib is an optional dependency
 
     if isinstance(result, (str, os.PathLike)) and os.fspath(result).lower().endswith((".npz", ".h5", ".hdf5")):
-        result = load(result)
+        result = storage.load(result)
     tab = _sliding_table(result)
     n = len(tab)
     if every is not None:

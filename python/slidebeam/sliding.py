@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Dict, Optional, Sequence, Union
 
+import numpy as np
+
 from . import _core
 from ._toml import dumps
 from .results import AnalysisError, Table, interrupted
@@ -137,3 +139,19 @@ class SlidingBeam:
         if not completed:
             raise AnalysisError(message, table)
         return table
+
+
+# --- measures of a run's tip history (docs/sliding-studies.md) --------------------------
+
+def window_maxima(table: Table, parts: int = 5, column: str = "tip_u2") -> np.ndarray:
+    """max |column| over each of `parts` equal time windows of the run."""
+    t, y = table["t"], np.abs(table[column])
+    edges = np.linspace(t[0], t[-1], parts + 1)
+    return np.array([y[(t >= a) & (t <= b)].max() for a, b in zip(edges[:-1], edges[1:])])
+
+
+def up_crossings(table: Table, column: str = "tip_u2") -> np.ndarray:
+    """Times where `column` crosses zero upwards (linear interpolation between rows)."""
+    t, y = table["t"], table[column]
+    i = np.where((y[:-1] < 0.0) & (y[1:] >= 0.0))[0]
+    return t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
