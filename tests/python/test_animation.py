@@ -2,6 +2,9 @@
 shape reconstruction of slidebeam.shapes: headless (Agg canvas, no pyplot), checked
 through the artists' data."""
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -9,7 +12,9 @@ import pytest
 pytest.importorskip("matplotlib")
 
 import slidebeam as sb
-from slidebeam import figures, plot, shapes
+from slidebeam import plot, shapes
+
+TOOLS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 
 EXIT, ANGLE = (0.1, -0.2), 30.0  # a placed, tilted channel: tip_x, tip_y are global
 
@@ -17,14 +22,14 @@ EXIT, ANGLE = (0.1, -0.2), 30.0  # a placed, tilted channel: tip_x, tip_y are gl
 @pytest.fixture(scope="module")
 def deploying():
     # Reverse spaghetti (extrusion at 0.041 m/s), 2 s, channel moved and rotated.
-    return sb.run_case(figures.case_with("reverse-spaghetti", overrides={
+    return sb.run_case(sb.case_with("reverse-spaghetti", overrides={
         "analysis.t_end": 2.0, "channel.exit": list(EXIT), "channel.angle": ANGLE}))
 
 
 @pytest.fixture(scope="module")
 def retracting():
     # Free vibration at 33.5 % of L0 while retracting (the large-amplitude spaghetti case of 6.3.7).
-    return sb.run_case(figures.case_with("free-vibration-large", overrides={"analysis.t_end": 1.0}))
+    return sb.run_case(sb.case_with("free-vibration-large", overrides={"analysis.t_end": 1.0}))
 
 
 def test_tip_drawn_at_each_frame_is_the_recorded_tip(deploying):
@@ -179,11 +184,13 @@ def test_not_a_sliding_run_is_refused():
     with pytest.raises(ValueError, match="not a sliding-beam run"):
         plot.animate_sliding(t)
     with pytest.raises(ValueError, match="every"):
-        plot.animate_sliding(sb.run_case(figures.case_with("spaghetti", overrides={"analysis.t_end": 0.05})), every=0)
+        plot.animate_sliding(sb.run_case(sb.case_with("spaghetti", overrides={"analysis.t_end": 0.05})), every=0)
 
 
 def test_gallery_figures_are_small_pngs(tmp_path):
-    from slidebeam import gallery
+    if TOOLS not in sys.path:
+        sys.path.insert(0, TOOLS)
+    import make_gallery as gallery  # tools/make_gallery.py
 
     paths = gallery.make_gallery(tmp_path, ["frame-strip", "spaghetti"])
     for p in paths:
@@ -192,3 +199,18 @@ def test_gallery_figures_are_small_pngs(tmp_path):
         assert 5_000 < (tmp_path / p).stat().st_size < 150_000  # docs/gallery.md: < 150 KB each
     with pytest.raises(KeyError, match="no gallery figure"):
         gallery.make_gallery(tmp_path, ["nope"])
+
+
+def _env_with_this_slidebeam():
+    # The scripts import slidebeam: the one these tests import (a checkout's python/ or site-packages).
+    root = os.path.dirname(os.path.dirname(os.path.abspath(sb.__file__)))
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p))
+
+
+def test_make_gallery_runs_as_docs_gallery_md_shows(tmp_path):
+    out = tmp_path / "gallery"
+    proc = subprocess.run([sys.executable, os.path.join(TOOLS, "make_gallery.py"), str(out), "--only", "spaghetti",
+                           "--dpi", "90"], capture_output=True, text=True, timeout=300, env=_env_with_this_slidebeam())
+    assert proc.returncode == 0, proc.stderr
+    assert [p.name for p in out.iterdir()] == ["spaghetti.png"] and f"wrote {out / 'spaghetti.png'}" in proc.stdout
+

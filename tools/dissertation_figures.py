@@ -1,37 +1,42 @@
-"""The content of the dissertation's chapter 6 figures (sections 6.3-6.5) from our runs.
+#!/usr/bin/env python3
+"""The content of the dissertation's chapter 6 figures (sections 6.3-6.5) from our runs:
+a script of the repository (not part of the package; it uses the installed slidebeam)::
 
-Each figure overlays the tip histories of one built-in example run with several
-formulations ("linear", "cc", "ul": docs/sliding-beams.md), the way the dissertation
-compares its linear and nonlinear solvers::
+    python tools/dissertation_figures.py out/figures    # every figure as PNG (save_all)
 
-    from slidebeam import figures
+or, with tools/ on sys.path::
+
+    import dissertation_figures as figures
     fig = figures.figure_6_3_1()                        # spaghetti: linear vs CC
     fig = figures.compare_formulations("forced-spaghetti", ("linear", "cc", "ul"))
     figures.save_all("out/figures")                     # every figure as PNG
 
-The cases are the examples' TOML (slidebeam.example_text, parsed with tomllib) with a
+Each figure overlays the tip histories of one built-in example run with several
+formulations ("linear", "cc", "ul": docs/sliding-beams.md), the way the dissertation
+compares its linear and nonlinear solvers. The cases are the examples' case dicts with a
 formulation override and, for the variants of a section (doubled velocity, a second
-load history, the 33.5 % initial deflection of 6.3.2), a few more overrides: see
-FIGURES. The load-history figures of 6.4 are lost; our histories are described in each
-example (plot_load_history draws them). docs/sliding-studies.md gives the numbers and
-what we do and do not reproduce.
+load history, the 33.5 % initial deflection of 6.3.2), a few more overrides
+(slidebeam.case_with): see FIGURES. The load-history figures of 6.4 are lost; our
+histories are described in each example (slidebeam.plot.plot_load_history draws them).
+docs/sliding-studies.md gives the numbers and what we do and do not reproduce.
 
 Runs go through slidebeam.run_case by default; pass runner=cli_runner() to use the
 command-line program and its CSV files instead. A run that stops early (AnalysisError)
 is drawn up to where it stopped, labelled "(stopped at t = ...)"."""
 from __future__ import annotations
 
+import argparse
 import os
 import subprocess
+import sys
 import tempfile
 from typing import Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple
 
-from . import plot
-from ._toml import dumps
-from .cases import case_with, example_case, history_value, run_case
-from .plot import plot_load_history
-from .results import AnalysisError, Table
-from .sliding import up_crossings, window_maxima
+from slidebeam import plot
+from slidebeam._toml import dumps
+from slidebeam.cases import case_with, run_case
+from slidebeam.plot import plot_load_history
+from slidebeam.results import AnalysisError, Table
 
 Runner = Callable[[dict], Table]
 
@@ -214,30 +219,21 @@ def save_all(outdir, figures: Optional[Iterable[str]] = None, damping: Optional[
     return paths
 
 
-__all__ = ["FIGURES", "case_with", "cli_runner", "compare_formulations", "example_case", "figure", "history_value",
-           "plot_load_history", "run_formulations", "save_all", "up_crossings", "window_maxima"] + [f"figure_{f}" for f in FIGURES]
+__all__ = ["FIGURES", "cli_runner", "compare_formulations", "figure", "run_formulations", "save_all"] + [
+    f"figure_{f}" for f in FIGURES]
 
 
 def main(argv=None) -> int:
-    """python -m slidebeam.figures OUTDIR (every chapter 6 figure) or --gallery DIR (docs/gallery.md)."""
-    import argparse
-
-    p = argparse.ArgumentParser(prog="python -m slidebeam.figures", description="Write the chapter 6 figures or the docs gallery.")
-    p.add_argument("outdir", nargs="?", default=None, help="directory for the chapter 6 figures (save_all)")
-    p.add_argument("--gallery", metavar="DIR", default=None, help="write the docs gallery PNGs to DIR instead")
+    """python tools/dissertation_figures.py OUTDIR: every chapter 6 figure (save_all). The
+    docs gallery is tools/make_gallery.py."""
+    p = argparse.ArgumentParser(prog="python tools/dissertation_figures.py",
+                                description="Write the chapter 6 figures (the docs gallery: tools/make_gallery.py).")
+    p.add_argument("outdir", help="directory for the chapter 6 figures (save_all)")
     a = p.parse_args(argv)
-    if a.gallery:
-        from .gallery import main as gallery_main
-
-        return gallery_main([a.gallery])
-    if not a.outdir:
-        p.error("give OUTDIR or --gallery DIR")
     for path in save_all(a.outdir):
         print(f"wrote {path}")
     return 0
 
 
 if __name__ == "__main__":
-    import sys
-
     sys.exit(main())
