@@ -22,7 +22,8 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
-from ._toml import dumps
+from ._toml import dumps, loads
+from .cases import _case_text
 from .results import AnalysisError, Table
 
 OutputSpec = Union[str, Callable[[Table], Any]]
@@ -36,20 +37,6 @@ _REDUCERS = {
 }
 
 
-def _toml_loads(text: str, source: str) -> dict:
-    try:
-        import tomllib  # Python >= 3.11
-    except ModuleNotFoundError:  # pragma: no cover
-        try:
-            import tomli as tomllib
-        except ModuleNotFoundError:
-            raise _core.InputError("sweep: reading case files needs Python >= 3.11 (tomllib) or the 'tomli' package") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise _core.InputError(f"{source}: {e}") from None
-
-
 def case_text(case: Union[str, os.PathLike, dict]) -> tuple:
     """(TOML text, source name) of a case given as TOML text, a file path, a built-in
     example name or a dict."""
@@ -57,8 +44,6 @@ def case_text(case: Union[str, os.PathLike, dict]) -> tuple:
         return dumps(case), "case"
     if isinstance(case, str) and ("\n" in case or "=" in case):
         return case, "case"
-    from .cases import _case_text
-
     return _case_text(case)
 
 
@@ -218,7 +203,7 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
     if errors not in ("raise", "record"):
         raise _core.InputError(f"sweep.errors: '{errors}' is not allowed; choose 'raise' or 'record'")
     text, source = case_text(case)
-    base = _toml_loads(text, source)
+    base = loads(text, source)
     sets = expand(parameters)
     if not sets:
         raise _core.InputError("sweep.parameters: no parameter sets")
