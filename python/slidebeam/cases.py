@@ -138,10 +138,10 @@ def case_with(example: str, formulation: Optional[str] = None, damping: Optional
     return case
 
 
-# --- load histories (core/load_history.hpp) ---------------------------------------------
+# --- load histories (fem/load_history.hpp) ---------------------------------------------
 
 def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0, times=None, values=None) -> np.ndarray:
-    """f(t) of a load history by name, as core/load_history.hpp evaluates it."""
+    """f(t) of a load history by name, as fem/load_history.hpp evaluates it."""
     t = np.asarray(t, dtype=float)
     if history == "constant":
         return (t >= 0.0).astype(float)

@@ -50,7 +50,7 @@ def test_case_with_overrides_formulation_and_drops_formulation_only_keys():
 
 
 def test_history_values_follow_the_definitions():
-    # core/load_history.hpp: triangle 0 -> 1 at t1 -> 0 at t2; pulse 1 on [t1, t2)
+    # fem/load_history.hpp: triangle 0 -> 1 at t1 -> 0 at t2; pulse 1 on [t1, t2)
     t = np.array([0.0, 0.125, 0.25, 0.375, 0.5, 0.6])
     assert np.allclose(history_value("ramp-ramp", t, 0.25, 0.5), [0, 0.5, 1, 0.5, 0, 0])
     assert np.allclose(history_value("rectangular-pulse", t, 0.0, 0.5), [1, 1, 1, 1, 0, 0])
