@@ -1,7 +1,7 @@
 """UL vs CC: the planar cantilever under a dead tip load k = PL^2/EI = 10 computed with the
 updated Lagrangian beam (section 2.1.1, mesh formulation "ul") and the consistent
 co-rotational beam (CGSM, mesh formulation "cgsm"), same mesh, same 60 increments, both
-against the elastica (Mattiasson 1981, REFERENCES.md: v/L = 0.81060902, u/L = 0.55499559,
+against the elastica (Mattiasson 1981, tests/REFERENCES.md: v/L = 0.81060902, u/L = 0.55499559,
 theta = 1.43028553).
 
 A frame case has one mesh formulation, so one case file cannot hold both beams; the two
@@ -15,7 +15,7 @@ import sys
 
 import slidebeam as sb
 
-ELASTICA = {"v": 0.81060902, "u": 0.55499559, "theta": 1.43028553}  # k = 10, REFERENCES.md
+ELASTICA = {"v": 0.81060902, "u": 0.55499559, "theta": 1.43028553}  # k = 10, tests/REFERENCES.md
 L = 100.0
 
 

@@ -77,3 +77,29 @@ if(TARGET slidebeam_cli_exe)
     set_tests_properties(cli_ida_unavailable PROPERTIES PASS_REGULAR_EXPRESSION "analysis.integrator: .*this build has no SUNDIALS IDA")
   endif()
 endif()
+
+# The README's C++ block, compiled and run as written (docs that run).
+file(READ ${PROJECT_SOURCE_DIR}/README.md _readme)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+if(_readme MATCHES "```cpp\n([^`]*)```")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_snippet.cpp "${CMAKE_MATCH_1}")
+  add_executable(readme_cpp_snippet ${CMAKE_CURRENT_BINARY_DIR}/readme_snippet.cpp)
+  target_link_libraries(readme_cpp_snippet PRIVATE slidebeam::slidebeam)
+  add_test(NAME readme_cpp_snippet COMMAND readme_cpp_snippet)
+  # exact: the tip back at the root, rotated by 2 pi (32 CGSM elements: within 5e-5 L)
+  set_tests_properties(readme_cpp_snippet PROPERTIES PASS_REGULAR_EXPRESSION "tip at \\(-?0\\.0000, -?0\\.0000\\), rotation 6\\.2832 rad")
+else()
+  message(FATAL_ERROR "README.md has no ```cpp block for the readme_cpp_snippet test")
+endif()
+
+# Structure (docs/architecture.md): every include points down the layers; the generated
+# kernels are exactly what tools/derive writes (sympy pinned in setup.sh).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers_include_graph COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py)
+add_test(NAME layers_checker_self_test COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)
+add_test(NAME derive_corotational_inertia_check
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/derive/corotational_inertia.py --check)
+add_test(NAME derive_sliding_ul_elements_check
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/derive/sliding_ul_elements.py --check)
+set_tests_properties(derive_corotational_inertia_check derive_sliding_ul_elements_check PROPERTIES TIMEOUT 2400 LABELS derive)
+add_test(NAME architecture_equation_index COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/equation_index.py --check)

@@ -26,7 +26,7 @@
 
 #include "slidebeam/elements/corotational_beam2d_inertia.hpp"
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace {
 

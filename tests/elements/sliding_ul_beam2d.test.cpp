@@ -408,7 +408,7 @@ TEST_CASE("sliding UL element: averaged membrane strain is locking-free (cantile
   // Cantilever L = 0.4255 m, E = 68.96 GPa, A = 4.3434e-5 m^2, I = 1.059e-11 m^4 (EA L^2/EI = 7e5).
   // References (independent): linear Euler-Bernoulli P L^3 / (3 EI) and the inextensible
   // elastica (tests/reference/elastica.hpp; k = P L^2 / EI = 1: v/L = 0.30172077, Mattiasson
-  // 1981, /work/shared/REFERENCES.md). Tolerances from the mesh-convergence study of
+  // 1981, tests/REFERENCES.md). Tolerances from the mesh-convergence study of
   // docs/derivations/sliding-ul.md (n = 4 ... 64): the discretization error of the averaged
   // element is < 5e-6 at n = 4, so what remains is the model error of the 4th-order strain
   // energy (3.1.64), obtained independently by a Ritz solution of its inextensible limit

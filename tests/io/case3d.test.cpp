@@ -1,5 +1,5 @@
 // [frame3d] case files (io/case3d.hpp): the 45-degree bend example through the case runner
-// against the published tip displacement (REFERENCES.md, Bathe & Bolourchi 1979, the same
+// against the published tip displacement (tests/REFERENCES.md, Bathe & Bolourchi 1979, the same
 // reference values as tests/solvers/ul_static.test.cpp), a straight 3D cantilever loaded in
 // two planes against the planar UL frame case in each plane, and input errors naming the
 // field.
@@ -86,7 +86,7 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
   CHECK(r.table.columns == std::vector<std::string>{"load_factor", "tip_u1", "tip_u2", "tip_u3", "tip_r1", "tip_r2", "tip_r3", "iterations"});
   const double ux = col(r, "tip_u1", last), uy = col(r, "tip_u2", last), uz = col(r, "tip_u3", last);
   WARN("bend45 via the case runner: " << last + 1 << " rows, tip (" << ux << ", " << uy << ", " << uz << ")");
-  // Published (Bathe & Bolourchi 1979, REFERENCES.md) in these axes: (-23.5, -13.4, 53.4) in.
+  // Published (Bathe & Bolourchi 1979, tests/REFERENCES.md) in these axes: (-23.5, -13.4, 53.4) in.
   CHECK(col(r, "load_factor", last) == 1.0);
   CHECK(std::abs(ux + 23.5) / 23.5 < 0.01);
   CHECK(std::abs(uy + 13.4) / 13.4 < 0.01);

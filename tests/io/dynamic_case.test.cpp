@@ -38,7 +38,7 @@ TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io
     INFO("component " << k << " dynamic " << last[k] << " static " << st[k]);
     CHECK(std::abs(last[k] - st[k]) < 1e-4 * (1 + std::abs(st[k])));
   }
-  // The static answer itself is the elastica (REFERENCES.md, k = 1: v/L = 0.30172077) to the
+  // The static answer itself is the elastica (tests/REFERENCES.md, k = 1: v/L = 0.30172077) to the
   // 8-element CGSM accuracy and the axial stretch P/EA (5e-4 L covers both; measured 4e-5 L).
   CHECK(std::abs(st[2] / 100.0 - 0.30172077) < 5e-4);
 }

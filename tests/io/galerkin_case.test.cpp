@@ -1,7 +1,7 @@
 // Galerkin sliding-beam case files ([galerkin] route): the [motion] parser, every error path,
 // the motion check over the analysis span, and runs checked against independent references:
 //   - V = 0 free vibration at the exact cantilever frequency beta1^2 sqrt(EI/(rho A))/L^2
-//     (root of (4.1.31), REFERENCES.md), period from the CSV zero crossings;
+//     (root of (4.1.31), tests/REFERENCES.md), period from the CSV zero crossings;
 //   - Newmark's exact discrete solution q_n = q0 cos(w_h n dt), tan(w_h dt/2) = w dt/2;
 //   - the energy column against beam theory: mode-1 strain energy EI/2 int w''^2 and the
 //     static tip-load deflection's 3 EI d^2 / (2 L^3).
@@ -17,9 +17,9 @@ using namespace slidebeam::io;
 
 namespace {
 
-// Section of chapters 4 and 6 (REFERENCES.md "Sliding-beam properties").
+// Section of chapters 4 and 6 (tests/REFERENCES.md "Sliding-beam properties").
 constexpr double kE = 68.96e9, kI = 1.059e-11, kRho = 3144.3858, kA = 4.3434e-5;
-constexpr double kBeta1 = 1.875104068711961;  // first root of 1 + cos b cosh b = 0 (4.1.31), REFERENCES.md
+constexpr double kBeta1 = 1.875104068711961;  // first root of 1 + cos b cosh b = 0 (4.1.31), tests/REFERENCES.md
 
 const std::string kCase = R"(
 title = "test"

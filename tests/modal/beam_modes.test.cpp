@@ -1,5 +1,5 @@
 // Stable beam modes (4.1.30)-(4.1.31), (4.2.22)-(4.2.23).
-// References: eigenvalues from REFERENCES.md (roots of the characteristic equations);
+// References: eigenvalues from tests/REFERENCES.md (roots of the characteristic equations);
 // mode values and derivatives from mpmath at 50 digits of the textbook formula
 // (tools/derive/galerkin_reference_values.py prints them); exact properties (boundary
 // conditions, phi'''' = beta^4 phi, |phi(1)| = 2 for the normalized cantilever modes).
@@ -12,7 +12,7 @@
 using namespace slidebeam;
 
 TEST_CASE("beam eigenvalues are the roots of the characteristic equations", "[modal][modes]") {
-  // REFERENCES.md "Free vibration" table
+  // tests/REFERENCES.md "Free vibration" table
   const double cant[5] = {1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547, 14.13716839104647};
   const double cc[5] = {4.730040744862704, 7.853204624095838, 10.99560783800167, 14.13716549125746, 17.27875965739948};
   for (int i = 0; i < 5; ++i) {

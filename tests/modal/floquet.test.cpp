@@ -1,6 +1,6 @@
 // Floquet analysis of the linear Galerkin sliding cantilever under L = L0 (1 - a cos omega t) (6.5.1).
 // References: (a) a = 0: exact multipliers exp(+-i beta_k^2 T_tau) of the constant-length cantilever
-// (beta_k from REFERENCES.md); (b) Liouville/Abel det Y(tau) = exp(int tr S) in closed form (floquet.hpp);
+// (beta_k from tests/REFERENCES.md); (b) Liouville/Abel det Y(tau) = exp(int tr S) in closed form (floquet.hpp);
 // (c) first-order averaging (Mathieu) theory of the single-mode equation at omega = 2 omega1_bar;
 // (d) the dissertation's verdicts of section 6.5 (Zajaczkowski & Lipinski 1979, linear analysis).
 #include <catch2/catch.hpp>
@@ -26,7 +26,7 @@ FloquetSettings tight(int modes = 4) {
 }  // namespace
 
 TEST_CASE("Floquet a = 0: multipliers exp(+-i beta_k^2 T) on the unit circle", "[modal][floquet]") {
-  const double beta[4] = {1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547};  // REFERENCES.md
+  const double beta[4] = {1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547};  // tests/REFERENCES.md
   const auto p = section();
   for (double ratio : {0.67, 1.3}) {
     const double omega = omega_from_ratio(p, L0, ratio);

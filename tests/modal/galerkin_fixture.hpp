@@ -1,6 +1,6 @@
 #pragma once
 // Shared data of the Galerkin tests: the sliding-beam section of chapters 4 and 6
-// (REFERENCES.md "Sliding-beam properties") and quartic-form helpers.
+// (tests/REFERENCES.md "Sliding-beam properties") and quartic-form helpers.
 #include <Eigen/Core>
 
 #include "slidebeam/modal/galerkin_run.hpp"

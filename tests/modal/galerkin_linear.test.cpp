@@ -1,6 +1,6 @@
 // Linear Galerkin model (4.1.25)-(4.1.29) of the sliding cantilever.
 // References: (1) V = 0: exact solution q_i = q0 cos(omega_i t), omega_i = beta_i^2 sqrt(EI/(rho A L^4))
-// (REFERENCES.md eigenvalues); (2) energy balance dH/dtau = -dL/dtau|explicit of the quadratic
+// (tests/REFERENCES.md eigenvalues); (2) energy balance dH/dtau = -dL/dtau|explicit of the quadratic
 // fixed-domain Lagrangian (4.1.16)+(4.1.22) (an identity the printed (4.1.27)-(4.1.29) must satisfy
 // if it is the Lagrangian's equation); (3) the skew-symmetry of the gyroscopic part of a_ij.
 #include <catch2/catch.hpp>
@@ -19,7 +19,7 @@ TEST_CASE("linear Galerkin model with V = 0 vibrates at beta_i^2 sqrt(EI/(rho A 
   o.modes = 4;
   GalerkinSlidingBeam beam(section(), AxialMotion::constant(L), o);
   const auto p = section();
-  const double beta[3] = {1.875104068711961, 4.694091132974175, 7.854757438237613};  // REFERENCES.md
+  const double beta[3] = {1.875104068711961, 4.694091132974175, 7.854757438237613};  // tests/REFERENCES.md
   for (int mode = 0; mode < 3; mode += 2) {
     const double omega = beta[mode] * beta[mode] * std::sqrt(p.E * p.I / (p.rho * p.A * std::pow(L, 4)));
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(4), qd0 = q0;

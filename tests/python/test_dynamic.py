@@ -1,5 +1,5 @@
 """Dynamics from Python: the same integrators as the CLI. References: the cantilever
-frequency beta_1^2 sqrt(EI/(rho A L^4)) (REFERENCES.md) and the static elastica; load
+frequency beta_1^2 sqrt(EI/(rho A L^4)) (tests/REFERENCES.md) and the static elastica; load
 histories given natively and as Python callables must give bit-identical runs."""
 import math
 import os
@@ -13,7 +13,7 @@ import pytest
 
 import slidebeam as sb
 
-BETA1 = 1.875104068711961  # REFERENCES.md, cantilever
+BETA1 = 1.875104068711961  # tests/REFERENCES.md, cantilever
 
 
 def cantilever(n=8, EA=1e4):

@@ -1,7 +1,7 @@
 """[frame3d] cases from Python (the same parser and runner as the CLI): the bend45 example
-against the published tip displacement (Bathe & Bolourchi 1979, REFERENCES.md; the same
+against the published tip displacement (Bathe & Bolourchi 1979, tests/REFERENCES.md; the same
 reference values as tests/solvers/ul_static.test.cpp), validation errors, and the UL vs CC
-comparison script examples/ul_vs_cc.py against the elastica (Mattiasson 1981, REFERENCES.md)."""
+comparison script examples/ul_vs_cc.py against the elastica (Mattiasson 1981, tests/REFERENCES.md)."""
 import importlib.util
 import os
 

@@ -1,5 +1,5 @@
 """Floquet analysis from Python (slidebeam.stability). References: a = 0 multipliers
-exp(+-i beta_k^2 T) of the constant-length cantilever (REFERENCES.md beta_k); Liouville's
+exp(+-i beta_k^2 T) of the constant-length cantilever (tests/REFERENCES.md beta_k); Liouville's
 det = exp(int tr S) in closed form (floquet.hpp); the dissertation's verdicts of section
 6.5 (Zajaczkowski & Lipinski 1979 linear analysis) at a = 0.2."""
 import math
@@ -10,7 +10,7 @@ import pytest
 import slidebeam as sb
 from slidebeam import stability
 
-BETA = [1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547]  # REFERENCES.md
+BETA = [1.875104068711961, 4.694091132974175, 7.854757438237613, 10.99554073487547]  # tests/REFERENCES.md
 
 
 def test_first_natural_frequency_is_beta1_squared_sqrt_EI_over_rhoA_L4():

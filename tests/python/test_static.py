@@ -1,5 +1,5 @@
 """Python front end of the static analysis: object API, case files and dicts, the CLI,
-and bad input. Expected numbers come from ../shared/REFERENCES.md (elastica tables and
+and bad input. Expected numbers come from tests/REFERENCES.md (elastica tables and
 exact arcs), never from our own output."""
 import math
 import re
@@ -9,7 +9,7 @@ import pytest
 
 import slidebeam as sb
 
-# REFERENCES.md, transverse dead tip load (Mattiasson 1981, recomputed): k, v/L, u/L, theta
+# tests/REFERENCES.md, transverse dead tip load (Mattiasson 1981, recomputed): k, v/L, u/L, theta
 TIP_TABLE = [(1, 0.30172077, 0.05643324, 0.46135195), (10, 0.81060902, 0.55499559, 1.43028553)]
 
 

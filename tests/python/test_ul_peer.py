@@ -17,7 +17,7 @@ def test_opensees_bend_matches_published_and_recorded():
     from compare_opensees_3d import bend_tip
 
     ux, uy, uz = bend_tip(8, 60)
-    # Published (Bathe & Bolourchi 1979, REFERENCES.md): 23.5, 13.4, 53.4 in; a geometrically
+    # Published (Bathe & Bolourchi 1979, tests/REFERENCES.md): 23.5, 13.4, 53.4 in; a geometrically
     # exact code gives 23.7, 13.5, 53.4. The corotational peer lies within 2 % of both.
     assert abs(abs(uz) - 53.4) / 53.4 < 0.01
     assert abs(abs(ux) - 23.5) / 23.5 < 0.02

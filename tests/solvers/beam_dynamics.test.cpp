@@ -1,6 +1,6 @@
 // Dynamics of the co-rotational beam (section 2.2.2) through the residual-form integrators.
 // References: Euler-Bernoulli cantilever frequencies beta_i^2 sqrt(EI/(rho A L^4)) with
-// 1 + cos(beta) cosh(beta) = 0 (REFERENCES.md), energy conservation of the trapezoidal rule
+// 1 + cos(beta) cosh(beta) = 0 (tests/REFERENCES.md), energy conservation of the trapezoidal rule
 // for a conservative system, and agreement between independent integrators.
 #include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
@@ -13,7 +13,7 @@ using namespace slidebeam;
 
 namespace {
 
-const double kBeta[3] = {1.875104068711961, 4.694091132974175, 7.854757438237613};  // REFERENCES.md
+const double kBeta[3] = {1.875104068711961, 4.694091132974175, 7.854757438237613};  // tests/REFERENCES.md
 
 Model2D cantilever(int n, BeamMassModel mass, double EA = 1e4) {
   Model2D m;

@@ -2,7 +2,7 @@
 // cantilever-ramp, damped-cantilever-ramp-ramp, damped-cantilever), co-rotational (CC,
 // "cgsm") and updated Lagrangian (UL, "ul"), against independent references:
 //  * the linear clamped-clamped beam by modal superposition of its exact modes
-//    (REFERENCES.md betas, cos b cosh b = 1) at a load scaled down 1e4 times;
+//    (tests/REFERENCES.md betas, cos b cosh b = 1) at a load scaled down 1e4 times;
 //  * the static solver (load control, a different solution path) for the late time of the
 //    damped infinite-duration load and for the mean of the undamped ramp-constant response;
 //  * energy balance T + U + W_damp = W_ext;
@@ -77,7 +77,7 @@ double energy_error(const RunOutcome& r) {
 }
 
 // Exact clamped-clamped modes phi = cosh bS - cos bS - s (sinh bS - sin bS),
-// s = (cosh b - cos b)/(sinh b - sin b), on S in [0, 1] (REFERENCES.md). Only the symmetric
+// s = (cosh b - cos b)/(sinh b - sin b), on S in [0, 1] (tests/REFERENCES.md). Only the symmetric
 // ones (i odd) respond to a central load. Evaluated without cancellation as
 // phi = (1-s)/2 e^{bS} + (1+s)/2 e^{-bS} - cos bS + s sin bS with
 // (1-s)/2 e^{bS} = (cos b - sin b - e^-b) e^{b(S-1)} / (1 - e^-2b - 2 sin b e^-b), and
@@ -106,7 +106,7 @@ TEST_CASE("clamped pulse: small load, CC and UL mid-span = modal superposition o
   // rho A = 2.5e-4 * 0.125; the 640 lb pulse scaled to 0.064 lb (mid-span peak 8.3e-4 in =
   // 7e-3 h: the membrane stiffening, ~ (w/h)^2, is 5e-5).
   const double L = 20.0, EI = 30e6 * 0.125 * 0.125 * 0.125 / 12.0, rhoA = 2.5e-4 * 0.125, P = 0.064, t2 = 2.5e-3;
-  // i = 1, 3, 5 from REFERENCES.md; i = 7 ... 39 from the asymptote (2i + 1) pi / 2, whose
+  // i = 1, 3, 5 from tests/REFERENCES.md; i = 7 ... 39 from the asymptote (2i + 1) pi / 2, whose
   // error ~ 2 e^-b (< 1e-10 for i >= 7) is far below anything checked here.
   std::vector<double> betas = {4.730040744862704, 10.99560783800167, 17.27875965739948};
   for (int i = 7; i <= 39; i += 2) betas.push_back((2 * i + 1) * 3.14159265358979323846 / 2);
@@ -160,7 +160,7 @@ TEST_CASE("damped infinite-duration load: CC settles on the static solution, UL 
     INFO("component " << k << " dynamic " << last[k] << " static " << st[k]);
     CHECK(std::abs(last[k] - st[k]) < 1e-7);
   }
-  // The static answer is the elastica k = 1 (REFERENCES.md: v/L = 0.30172077, u/L = 0.05643324)
+  // The static answer is the elastica k = 1 (tests/REFERENCES.md: v/L = 0.30172077, u/L = 0.05643324)
   // up to the axial stretch (EA = 7.5e8 lb: + 4.1e-3 in measured, converged in the mesh: 4, 8,
   // 16, 32 elements give 30.17552, 30.17613, 30.17618, 30.17618 in).
   CHECK(std::abs(st[2] - 30.172077) < 6e-3);
@@ -188,7 +188,7 @@ TEST_CASE("cantilever ramp-constant: mean tip deflection = static solution, ener
   const RunOutcome r = run_ok(c);
   const RunOutcome s = static_of(c, 20);
   const double v_static = s.table.rows.back()[2];
-  // Elastica k = 2 (REFERENCES.md v/L = 0.49345748) to the 4-element CGSM accuracy.
+  // Elastica k = 2 (tests/REFERENCES.md v/L = 0.49345748) to the 4-element CGSM accuracy.
   CHECK(std::abs(v_static / 100.0 - 0.49345748) < 2e-3);
   const auto t = column(r, "t"), v = column(r, "tip_u2");
   double sum = 0.0;

@@ -1,5 +1,5 @@
 // Static verification of the co-rotational beam against exact elastica solutions
-// (../shared/REFERENCES.md, "Statics of the cantilever elastica"). Tolerances come from
+// (tests/REFERENCES.md, "Statics of the cantilever elastica"). Tolerances come from
 // the mesh-convergence study below (printed with -s): both strain measures converge at
 // second order in the element size, so the error at n elements is bounded by the change
 // from n/2 to n elements; EA = 1e9 EI/L^2 keeps the axial-strain (extensibility) error,
@@ -21,7 +21,7 @@ double order(double e_coarse, double e_fine) { return std::log2(e_coarse / e_fin
 
 TEST_CASE("end moment: the beam rolls up through a = 2 pi and a = 4 pi", "[static][end-moment]") {
   // Exact: the beam bends into an arc of radius EI/M; at a = 2 pi k the tip is back at the
-  // root with rotation a (REFERENCES.md, end moment). 20 increments = steps of pi/5 or 2 pi/5.
+  // root with rotation a (tests/REFERENCES.md, end moment). 20 increments = steps of pi/5 or 2 pi/5.
   for (auto m : {StrainMeasure::Engineering, StrainMeasure::GreenLagrange})
     for (double a : {2 * M_PI, 4 * M_PI})
       for (int n : {4, 8, 16, 32}) {
@@ -63,7 +63,7 @@ TEST_CASE("end moment: tip error vs the exact arc, second order (CESM) and fourt
 }
 
 TEST_CASE("tip load: CGSM matches the elastica table, CESM converges to it", "[static][tip-load]") {
-  // REFERENCES.md, transverse dead tip load (Mattiasson 1981, recomputed), k = PL^2/EI.
+  // tests/REFERENCES.md, transverse dead tip load (Mattiasson 1981, recomputed), k = PL^2/EI.
   struct Row { double k, v, u, theta; };
   const Row table[] = {{1, 0.30172077, 0.05643324, 0.46135195},
                        {2, 0.49345748, 0.16064172, 0.78174983},

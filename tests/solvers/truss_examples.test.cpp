@@ -196,7 +196,7 @@ TEST_CASE("two-d.o.f. truss: 70 in/s bounded, exact barrier 91.287 in/s, general
   const double vb = std::sqrt(Ks * L * L * (1 - Ks * L / EA) / m);
   CHECK(std::abs(vb - 100.0 * std::sqrt(5.0 / 6.0)) < 1e-12);
   WARN("two-dof exact barrier velocity " << vb << " in/s (dissertation: 91.269)");
-  CHECK(std::abs(vb - 91.269) < 0.03);  // REFERENCES.md; this geometry misses it by 0.02 %
+  CHECK(std::abs(vb - 91.269) < 0.03);  // tests/REFERENCES.md; this geometry misses it by 0.02 %
 
   const CaseSpec c = example("truss-2dof");
   const RunOutcome r = run_case(c);  // 70 in/s, Newmark, dt = 0.01

@@ -1,7 +1,7 @@
 // Static verification of the updated Lagrangian (UL) beams (dissertation section 2.1.1.7):
 // cantilever under an end moment and under a tip load against the exact elastica
-// (REFERENCES.md; tests/reference/elastica.hpp) and the co-rotational element (CGSM), with
-// the UL accuracy limit ML/(2 pi EI) >= 0.5 shown; the 45-degree bend (REFERENCES.md,
+// (tests/REFERENCES.md; tests/reference/elastica.hpp) and the co-rotational element (CGSM), with
+// the UL accuracy limit ML/(2 pi EI) >= 0.5 shown; the 45-degree bend (tests/REFERENCES.md,
 // Bathe & Bolourchi 1979) with the 3D UL system against the published tip displacement and
 // a peer code (OpenSeesPy 3.7.1.2, 3D corotational elasticBeamColumn,
 // benchmarks/compare_opensees_3d.py); a 3D straight cantilever loaded in two planes
@@ -107,7 +107,7 @@ Eigen::Vector3d ul_cantilever(int n, int inc, Eigen::Vector3d load, NewtonMethod
   return t;
 }
 
-/// The 45-degree bend (REFERENCES.md): arc of radius 100 in in the x-y plane from the
+/// The 45-degree bend (tests/REFERENCES.md): arc of radius 100 in in the x-y plane from the
 /// clamp at the origin (tangent +x, centre (0, 100, 0)), 1 x 1 in square, E = 1e7 psi,
 /// G = 5e6 psi, J = 0.140577 in^4 (St Venant constant of a square, 0.1406 a^4), tip load
 /// 600 lb along +z. Returns the tip displacement (ux, uy, uz).
@@ -142,7 +142,7 @@ Eigen::Vector3d bend45(int n, int inc, bool* ok, int max_iterations = 30) {
 }  // namespace
 
 TEST_CASE("UL end moment: accurate for small a, fails for ML/(2 pi EI) >= 0.5 (CC does not)", "[ul][static][end-moment]") {
-  // Exact arc: x = sin(a)/a, y = (1 - cos a)/a (REFERENCES.md). 8 elements, 60 increments
+  // Exact arc: x = sin(a)/a, y = (1 - cos a)/a (tests/REFERENCES.md). 8 elements, 60 increments
   // (the dissertation's mesh). Measured UL tip errors (|dx|, L = 1): 3.70e-4, 4.40e-3,
   // 2.93e-2, 1.15e-1 for a/2pi = 0.1, 0.25, 0.5, 1.0; CGSM co-rotational <= 2.2e-5.
   const double fr[4] = {0.1, 0.25, 0.5, 1.0}, bound[4] = {5e-4, 6e-3, 4e-2, 0.15};
@@ -184,7 +184,7 @@ TEST_CASE("UL end moment: convergence with elements and increments (4 vs 8, 30 v
 }
 
 TEST_CASE("UL tip load: vs the elastica table and the co-rotational element", "[ul][static][tip-load]") {
-  // REFERENCES.md (Mattiasson 1981), k = PL^2/EI. 8 elements, 60 increments. Measured UL
+  // tests/REFERENCES.md (Mattiasson 1981), k = PL^2/EI. 8 elements, 60 increments. Measured UL
   // relative errors of v: 2.0e-4, 7.5e-4, 2.0e-3, 3.1e-3 (k = 1, 2, 5, 10); of theta <= 1.4e-3;
   // CC (same EA = 1e4, whose extension P/EA is in both) 1e-4 .. 9.4e-4.
   struct Row { double k, v, u, theta, bound; };
@@ -239,7 +239,7 @@ TEST_CASE("UL modified Newton (tangent of the last equilibrium state) reaches th
 }
 
 TEST_CASE("UL 45-degree bend: within 1 % of the published tip displacement and near the peer", "[ul][static][bend45]") {
-  // Axes: bend in the x-y plane, load +z. Published (Bathe & Bolourchi 1979, REFERENCES.md)
+  // Axes: bend in the x-y plane, load +z. Published (Bathe & Bolourchi 1979, tests/REFERENCES.md)
   // in these axes: (-23.5, -13.4, 53.4) in. Peer (OpenSeesPy 3.7.1.2 corotational, 8 el.,
   // 60 inc., benchmarks/compare_opensees_3d.py): (-23.8198, -13.7172, 53.6779).
   // Measured UL 8 el./60 inc. (30 iterations, cutbacks): (-23.63, -13.53, 53.52).

@@ -1,5 +1,5 @@
 // The planar updated Lagrangian beam through the planar system (BeamSystem2D commits the
-// converged configuration to each element): against the elastica (REFERENCES.md) and the
+// converged configuration to each element): against the elastica (tests/REFERENCES.md) and the
 // co-rotational element on the same mesh, and its known failure for large end moments.
 #include <catch2/catch.hpp>
 #include <cmath>

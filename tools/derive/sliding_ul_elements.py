@@ -5,7 +5,7 @@ section 6.1), derived with sympy and generated into C++.
 Run:  python3 tools/derive/sliding_ul_elements.py            (derive, verify, generate)
       python3 tools/derive/sliding_ul_elements.py --no-write (derive and verify only)
 
-Kinds (all with the 6 DOFs q = [u1_a, u2_a, th_a, u1_b, u2_b, th_b] of fem/sliding_element_contract.hpp):
+Kinds (all with the 6 DOFs q = [u1_a, u2_a, th_a, u1_b, u2_b, th_b] of fem/element_contract.hpp):
   ul        variable-domain element (5.1.1); th = du2/ds (the Hermite slope of (5.1.10)).
   stretched constant-domain stretched element (5.1.2); th = du2/d(eta) = L du2/ds.
   linear    axially inextensible linear element (section 6.1); u1 are placeholders.
@@ -13,7 +13,7 @@ Kinds (all with the 6 DOFs q = [u1_a, u2_a, th_a, u1_b, u2_b, th_b] of fem/slidi
 Kinematics (derived here from the physical kinetic energy, not copied from (5.1.5)):
   element coordinate xi = (s - s_{i-1}(t)) / lo(t) in [0, 1], s = reference arc length from
   the exit; a material point moves with ds/dt = V, so d(xi)/dt = g = a + b xi
-  (a = V (n-i+1)/L, b = -V/L, see fem/sliding_element_contract.hpp).  Fields u_j(xi, t) = N_j(xi, lo) q(t)
+  (a = V (n-i+1)/L, b = -V/L, see fem/element_contract.hpp).  Fields u_j(xi, t) = N_j(xi, lo) q(t)
   (N_2 depends on lo through the slope DOFs).  Position in the channel frame
   r = (s + u1, u2); its material rate
      D r/Dt = (V + Du1/Dt, Du2/Dt),   Du/Dt = N qd + (lo_dot dN/dlo + g dN/dxi) q,
@@ -81,7 +81,7 @@ g = a + b * xi
 
 
 def motion_subs():
-    """The prescribed motion of element i of n in terms of (L, V, dV) (fem/sliding_element_contract.hpp)."""
+    """The prescribed motion of element i of n in terms of (L, V, dV) (fem/element_contract.hpp)."""
     k = n - ii + 1
     w, w_dot = V / L, dV / L - V**2 / L**2
     return {lo: L / n, lod: V / n, lodd: dV / n, a: k * w, b: -w, ad: k * w_dot, bd: -w_dot,
@@ -594,7 +594,7 @@ def generated_text(kind, fns, variants=False):
                  "//   %s_avg_*: element-averaged membrane strain (effective strain (2.1.110)-(2.1.111))." % kind]
     head += ["#include <Eigen/Core>",
             "",
-            "#include \"slidebeam/fem/sliding_element_contract.hpp\"",
+            "#include \"slidebeam/fem/element_contract.hpp\"",
             "",
             "namespace slidebeam {",
             "namespace sliding_gen {",

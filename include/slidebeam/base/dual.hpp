@@ -14,8 +14,8 @@
 #if defined(__GNUC__)
 #define SLIDEBEAM_DUAL_INLINE inline __attribute__((always_inline))
 // For a kernel built on Dual: inline everything it calls. GCC keeps Eigen's 8-wide gradient
-// constructors (Matrix from a.d * b.v + b.d * a.v) out of line otherwise: 23 % of a
-// sliding-beam run was those calls (docs/performance-sliding.md, session 4).
+// constructors (Matrix from a.d * b.v + b.d * a.v) out of line otherwise, and the calls
+// dominate a sliding-beam run (docs/performance-sliding.md).
 #define SLIDEBEAM_FLATTEN __attribute__((flatten))
 #else
 #define SLIDEBEAM_DUAL_INLINE inline

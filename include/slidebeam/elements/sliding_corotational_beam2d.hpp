@@ -1,7 +1,7 @@
 #pragma once
 // Consistent co-rotational variable-domain sliding beam element (dissertation section 5.2).
 //
-// Frame, DOFs and the flow rate g = a + b xi: fem/sliding_element_contract.hpp.
+// Frame, DOFs and the flow rate g = a + b xi: fem/element_contract.hpp.
 //
 // Kinematics ((5.2.8)-(5.2.15), (5.2.22)-(5.2.24)). With x1 = node a's position, d = chord,
 // phi = chord angle, e2 = (-sin phi, cos phi) and the local rotations thbar_k = th_k - phi
@@ -47,7 +47,7 @@
 #include "slidebeam/base/hyper_dual.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

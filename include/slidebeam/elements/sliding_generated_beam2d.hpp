@@ -17,7 +17,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/membrane_strain.hpp"
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

@@ -19,7 +19,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/elements/generated/sliding_linear_beam2d.hpp"
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 

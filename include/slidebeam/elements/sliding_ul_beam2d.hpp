@@ -1,6 +1,6 @@
 #pragma once
 // Variable-domain updated Lagrangian sliding-beam element (dissertation section 5.1.1),
-// displacement form. Frame and DOFs: fem/sliding_element_contract.hpp; here the 3rd nodal DOF is the
+// displacement form. Frame and DOFs: fem/element_contract.hpp; here the 3rd nodal DOF is the
 // slope du2/ds (the Hermite DOF of (5.1.10)). q = [u1_a, u2_a, th_a, u1_b, u2_b, th_b].
 //
 // Derived in tools/derive/sliding_ul_elements.py (docs/derivations/sliding-ul.md) from

@@ -1,6 +1,6 @@
 #pragma once
 // DOF map: node-major global indices, supports, and the equation numbering that
-// eliminates prescribed DOFs (DESIGN.md: "prescribed DOFs are eliminated through the
+// eliminates prescribed DOFs (docs/architecture.md: "prescribed DOFs are eliminated through the
 // DOF map, not by big numbers").
 #include <Eigen/Core>
 #include <algorithm>

@@ -7,55 +7,19 @@
 // and allocation.
 #include <Eigen/Core>
 #include <array>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
+#include "slidebeam/fem/element_contract.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
-#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 
-namespace detail {
-/// Elements may offer `bool evaluate_combined(in, cK, cC, cM, R, Je*)`: the residual and
-/// cK K + cC C + cM M in one call (returns false when it cannot: then evaluate is used).
-template <class E, class = void>
-struct has_evaluate_combined : std::false_type {};
-template <class E>
-struct has_evaluate_combined<
-    E, std::void_t<decltype(std::declval<const E&>().evaluate_combined(
-           std::declval<const ElementInput<double, E::num_dofs>&>(), 0.0, 0.0, 0.0,
-           std::declval<Eigen::Matrix<double, E::num_dofs, 1>&>(),
-           static_cast<Eigen::Matrix<double, E::num_dofs, E::num_dofs>*>(nullptr)))>> : std::true_type {};
-
-/// Elements may split evaluate_combined in two: `LocalState local_state(q)` and
-/// `evaluate_combined(in, state, cK, cC, cM, R, Je*)` when `combined_applies(in)`. The group
-/// then computes every element's local state in a first pass (independent iterations the
-/// processor overlaps: the co-rotational chord length and angle are a long chain of sqrt,
-/// divisions and atan2 that one element at a time leaves waiting) and the rest in a second.
-template <class E, class = void>
-struct has_local_state_pass : std::false_type {};
-template <class E>
-struct has_local_state_pass<
-    E, std::void_t<typename E::LocalState,
-                   decltype(std::declval<const E&>().combined_applies(std::declval<const ElementInput<double, E::num_dofs>&>())),
-                   decltype(std::declval<const E&>().evaluate_combined(
-                       std::declval<const ElementInput<double, E::num_dofs>&>(), std::declval<const typename E::LocalState&>(),
-                       0.0, 0.0, 0.0, std::declval<Eigen::Matrix<double, E::num_dofs, 1>&>(),
-                       static_cast<Eigen::Matrix<double, E::num_dofs, E::num_dofs>*>(nullptr)))>> : std::true_type {};
-template <class E, bool has_pass>
-struct local_state_of {
-  struct type {};
-};
-template <class E>
-struct local_state_of<E, true> {
-  using type = typename E::LocalState;
-};
-}  // namespace detail
-
 template <class E>
 class ElementGroup {
+  static_assert(is_fixed_length_element_v<E>,
+                "E breaks the fixed-length element contract (fem/element_contract.hpp): num_dofs and evaluate(ElementInput, ElementOutput)");
+
  public:
   static constexpr int N = E::num_dofs;
   using Dofs = std::array<int, N>;

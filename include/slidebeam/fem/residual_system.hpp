@@ -1,5 +1,5 @@
 #pragma once
-// The one seam every integrator shares (DESIGN.md "residual form"): given time and
+// The one seam every integrator shares (docs/architecture.md "The residual-form seam"): given time and
 // state, a system returns
 //   R(t, u, v, a) = inertia + internal + damping - external
 // and the combined Jacobian  J = cK dR/du + cC dR/dv + cM dR/da  on one fixed sparse
@@ -51,7 +51,7 @@ class ResidualSystem {
   }
   /// As evaluate, with the Jacobian written into `band` (LinearSolver::band_storage(),
   /// after prepare_band_assembly returned true) instead of a sparse matrix. Saves the
-  /// upper triangle and the sparse-to-band copy (issue #8).
+  /// upper triangle and the sparse-to-band copy (docs/performance.md).
   virtual void evaluate_band(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic,
                              const JacobianCoefficients& coeffs, Vector* R, double* band) {
     (void)t, (void)u, (void)v, (void)a, (void)dynamic, (void)coeffs, (void)R, (void)band;

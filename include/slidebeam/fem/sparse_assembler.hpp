@@ -1,5 +1,5 @@
 #pragma once
-// The cached-pattern sparse tangent assembler (DESIGN.md). Built once per mesh: from
+// The cached-pattern sparse tangent assembler (docs/architecture.md "The assembler"). Built once per mesh: from
 // the element equation lists it computes one CSC pattern shared by K, C, M (and any
 // combination a K + b C + c M) and, per element, the position of each of its entries
 // in the value array. Assembly then writes values in place: no triplets, no sorting,

@@ -1,5 +1,5 @@
 #pragma once
-// BeamSystem2D: a planar model compiled into the residual form (DESIGN.md). Owns the DOF
+// BeamSystem2D: a planar model compiled into the residual form (docs/architecture.md "Systems"). Owns the DOF
 // map, one element group per kernel type (co-rotational beams, point masses, springs),
 // the cached-pattern assembler shared by all groups, and the load vectors.
 #include <Eigen/Core>

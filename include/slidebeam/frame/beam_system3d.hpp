@@ -1,5 +1,5 @@
 #pragma once
-// BeamSystem3D: a Model3D compiled into the residual form (DESIGN.md), 6 DOFs per node
+// BeamSystem3D: a Model3D compiled into the residual form (docs/architecture.md "Systems"), 6 DOFs per node
 // [ux, uy, uz, rx, ry, rz], with updated Lagrangian 3D beams (ul_beam3d.hpp).
 //
 // State: u holds total displacements and, for rotations, the SUM of the converged

@@ -63,11 +63,7 @@ struct Frame3DCase {
   std::vector<int> record_nodes;
 };
 
-struct Frame3DRunStatus {
-  bool completed = false;
-  bool interrupted = false;
-  std::string message;
-};
+using Frame3DRunStatus = RunStatus;
 
 namespace detail3d {
 
@@ -373,11 +369,7 @@ inline Frame3DRunStatus run_frame3d_case(const Frame3DCase& c, ResultTable& tabl
     if (on_row) on_row(row);
   };
   const StaticResult r = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
-  Frame3DRunStatus st;
-  st.completed = r.completed;
-  st.interrupted = r.interrupted;
-  st.message = r.message;
-  return st;
+  return r.status();
 }
 
 }  // namespace slidebeam::io

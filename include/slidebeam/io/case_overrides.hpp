@@ -1,5 +1,5 @@
 #pragma once
-// Overrides of case-file fields before validation (the CLI's `--set key=value`, issue #7):
+// Overrides of case-file fields before validation (the CLI's `--set key=value`):
 // a dotted key into the TOML tree (`sliding.elements`, `analysis.dt`, `motion.V0`; an
 // integer component indexes an array, `loads.0.f2`) and a value read as a TOML value
 // (numbers, booleans, "quoted strings", arrays, inline tables); anything that is not a

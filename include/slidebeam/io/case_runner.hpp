@@ -13,11 +13,9 @@
 
 namespace slidebeam::io {
 
-struct RunOutcome {
+/// A case's result: the table of converged states and how the run ended.
+struct RunOutcome : RunStatus {
   ResultTable table;
-  bool completed = false;
-  bool interrupted = false;  ///< stopped by a cancellation request (Ctrl-C); `table` holds the converged states
-  std::string message;       ///< why the run stopped early
 };
 
 inline std::vector<std::string> result_columns(const CaseSpec& c) {
@@ -110,9 +108,7 @@ inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std:
   // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
   const DynamicResult r = c.dyn.ida.enabled ? run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer)
                                             : TimeIntegrator(system, s).run(u0, v0, observer);
-  out.completed = r.completed;
-  out.interrupted = r.interrupted;
-  out.message = r.message;
+  out.status() = r.status();
 }
 
 inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header,
@@ -141,12 +137,9 @@ inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
   out.interrupted = false;
   out.message = os.str();
 }
-// Copies a model runner's status (completed, interrupted, message) into the outcome.
-template <class Status>
-RunOutcome& finished(RunOutcome& out, const Status& st) {
-  out.completed = st.completed;
-  out.interrupted = st.interrupted;
-  out.message = st.message;
+// Passes a model runner's status on to the outcome.
+inline RunOutcome& finished(RunOutcome& out, const RunStatus& st) {
+  out.status() = st;
   return out;
 }
 }  // namespace detail
@@ -187,9 +180,7 @@ inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std
       if (on_row) on_row(row);
     };
     const StaticResult res = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
-    out.completed = res.completed;
-    out.interrupted = res.interrupted;
-    out.message = res.message;
+    out.status() = res.status();
   } catch (const AnalysisError& e) {
     detail::stopped_by(out, e);
   }

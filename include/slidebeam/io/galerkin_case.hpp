@@ -38,10 +38,7 @@ struct GalerkinCase {
   std::string shape = "static";    ///< "static" (point-load deflection) or "mode1"
 };
 
-struct GalerkinRunStatus {
-  bool completed = false, interrupted = false;
-  std::string message;
-};
+using GalerkinRunStatus = RunStatus;
 
 namespace detail {
 

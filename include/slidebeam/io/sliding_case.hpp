@@ -56,10 +56,7 @@ struct SlidingCase {
   std::optional<double> initial_tip_deflection;  ///< solve the preload f2 for this deflection
 };
 
-struct SlidingRunStatus {
-  bool completed = false;
-  bool interrupted = false;
-  std::string message;
+struct SlidingRunStatus : RunStatus {
   long steps = 0;
   long total_iterations = 0;
   double preload = 0.0;  ///< the tip load of the initial static deflection [N]
@@ -282,9 +279,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           if (on_row) on_row(row);
         },
         integrate);
-    st.completed = out.result.completed;
-    st.interrupted = out.result.interrupted;
-    st.message = out.result.message;
+    st.status() = out.result.status();
     st.steps = out.result.steps;
     st.total_iterations = out.result.total_iterations;
   } catch (const AnalysisError& e) {

@@ -29,8 +29,8 @@
 #include "slidebeam/base/error.hpp"
 
 // GCC vectorizes the band update into 16-byte reloads of values stored as 8-byte scalars
-// one column earlier: every such reload misses store forwarding (measured 47 vs 37 ns per
-// element and factorization at n = 1000). Scalar code for that one kernel.
+// one column earlier: every such reload misses store forwarding (docs/performance.md).
+// Scalar code for that one kernel.
 #if defined(__GNUC__) && !defined(__clang__)
 #define SLIDEBEAM_NO_VECTORIZE __attribute__((optimize("no-tree-vectorize")))
 #else

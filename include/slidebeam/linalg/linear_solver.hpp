@@ -277,9 +277,8 @@ class LinearSolver {
   // Dense path of the unsymmetric solver (n <= kDenseLimit).
   static constexpr Eigen::Index kDenseLimit = 60;
   // Narrow-banded unsymmetric systems (bandwidth at most half the size) above this size
-  // take the band LU even below kDenseLimit (dense modal matrices keep the dense LU):
-  // sliding beam, 16 elements (48 equations): 104 -> 73 us per step; the fixed beam with
-  // the co-rotational mass 84 -> 47 us (helper measurement, session 4, same iterations).
+  // take the band LU even below kDenseLimit (dense modal matrices keep the dense LU): it is
+  // faster from about this size on (measurements in docs/performance.md).
   static constexpr Eigen::Index kBandLuMin = 12;
   Eigen::MatrixXd dense_;
   Eigen::VectorXd colmax_;

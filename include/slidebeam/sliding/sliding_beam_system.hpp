@@ -2,9 +2,9 @@
 // A sliding beam (dissertation chapters 5 and 6): a flexible beam deployed from, or
 // retracted into, a rigid channel with a prescribed axial motion L(t), meshed on its free
 // part with a fixed number n of variable-domain elements (section 5.1.1, (5.1.3)-(5.1.4)),
-// as one system in the residual form shared by all integrators (DESIGN.md).
+// as one system in the residual form shared by all integrators (docs/architecture.md "Systems").
 //
-//  * Frame and DOFs: fem/sliding_element_contract.hpp (channel frame, displacements of the
+//  * Frame and DOFs: fem/element_contract.hpp (channel frame, displacements of the
 //    material at the mesh points s_k = k L(t)/n). Node 0 sits at the channel exit and is
 //    clamped there (the beam inside the channel is rigid). Optionally the far end is held
 //    by a second channel moving with the same motion: its transverse displacement and
@@ -38,7 +38,7 @@
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
 #include "slidebeam/fem/axial_motion.hpp"
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 
@@ -93,6 +93,8 @@ inline int sliding_free_dofs(const SlidingBeamOptions& options) {
 
 template <class E>
 class SlidingBeamSystem : public ResidualSystem {
+  static_assert(is_sliding_element_v<E>, "E breaks the sliding element contract (fem/element_contract.hpp, part 2)");
+
  public:
   static constexpr int kDofsPerNode = 3;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -284,7 +286,7 @@ class SlidingBeamSystem : public ResidualSystem {
       gather(e, full_v_, qd);
       gather(e, full_a_, qdd);
       const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
-      if constexpr (HasEnergies<E>::value) {
+      if constexpr (detail::has_sliding_energies<E>::value) {
         const SlidingElementEnergies en = element_.energies(m, q, qd, qdd);  // one pass, closed forms
         o.kinetic += en.kinetic;
         o.strain += en.strain;
@@ -318,24 +320,8 @@ class SlidingBeamSystem : public ResidualSystem {
   void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
     for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
   }
-  /// Elements whose deformations depend on lo explicitly (co-rotational) supply the lo_dot
-  /// part of their deformation rates (stiffness_damping_rate_offset); others have none.
-  template <class T, class = void>
-  struct HasRateOffset : std::false_type {};
-  template <class T>
-  struct HasRateOffset<T, std::void_t<decltype(std::declval<const T&>().stiffness_damping_rate_offset(
-                              std::declval<const SlidingElementMotion&>(), std::declval<const Vec6&>()))>>
-      : std::true_type {};
-  /// Elements with a fused energies(m, q, qdot, qddot) (kinetic, strain, gravity, drive
-  /// force in one pass) use it for the outputs; others the four separate functions.
-  template <class T, class = void>
-  struct HasEnergies : std::false_type {};
-  template <class T>
-  struct HasEnergies<T, std::void_t<decltype(std::declval<const T&>().energies(
-                            std::declval<const SlidingElementMotion&>(), std::declval<const Vec6&>(),
-                            std::declval<const Vec6&>(), std::declval<const Vec6&>()))>> : std::true_type {};
   void add_damping_rate_offset(const SlidingElementMotion& m, const Vec6& q, double beta, Vec6& f) const {
-    if constexpr (HasRateOffset<E>::value) f.noalias() += beta * element_.stiffness_damping_rate_offset(m, q);
+    if constexpr (detail::has_rate_offset<E>::value) f.noalias() += beta * element_.stiffness_damping_rate_offset(m, q);
   }
   Mat6 damping_matrix(const SlidingElementMotion& m, const Vec6& q, double alpha, double beta) const {
     Mat6 Cd = Mat6::Zero();

@@ -1,6 +1,6 @@
 #pragma once
 // Variable-order, variable-step BDF integration of any residual-form system with
-// SUNDIALS IDA (dynamics issue #3, docs/ida.md). The second-order system
+// SUNDIALS IDA (docs/ida.md). The second-order system
 // R(t, u, v, a) = 0 is written in first-order implicit form with y = [u; v]:
 //
 //   F(t, y, y') = [ u' - v             ]  = 0,

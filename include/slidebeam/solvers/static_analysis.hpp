@@ -15,6 +15,7 @@
 #include "slidebeam/linalg/linear_solver.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/solvers/newton.hpp"
+#include "slidebeam/solvers/run_status.hpp"
 
 namespace slidebeam {
 
@@ -37,12 +38,9 @@ struct StaticStep {
   Eigen::VectorXd u;        ///< free-DOF displacement vector
 };
 
-struct StaticResult {
+struct StaticResult : RunStatus {
   std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state
-  bool completed = false;
-  bool interrupted = false;       ///< stopped by a cancellation request (Ctrl-C)
   bool band_assembly = false;     ///< the tangent went straight into the band storage (StaticSettings::band_assembly)
-  std::string message;            ///< why the analysis stopped early (empty if completed)
   int total_iterations() const {
     int n = 0;
     for (const auto& s : steps) n += s.iterations;

@@ -1,6 +1,6 @@
 #pragma once
 // Implicit time integration of any residual-form system R(t, u, v, a) = 0
-// (DESIGN.md): Newmark-beta for nonlinear systems (dissertation 2.2.1)-(2.2.7) and the
+// (docs/architecture.md): Newmark-beta for nonlinear systems (dissertation 2.2.1)-(2.2.7) and the
 // generalized-alpha method of Chung & Hulbert (1993), both with full or modified Newton
 // on the displacement increment and the residual-energy criterion of 2.1.35.
 //
@@ -24,6 +24,7 @@
 #include "slidebeam/linalg/linear_solver.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/solvers/newton.hpp"
+#include "slidebeam/solvers/run_status.hpp"
 
 namespace slidebeam {
 
@@ -85,11 +86,8 @@ struct DynamicState {
   Eigen::VectorXd u, v, a;
 };
 
-struct DynamicResult {
+struct DynamicResult : RunStatus {
   std::vector<DynamicState> states;  ///< recorded states, the first is the initial state
-  bool completed = false;
-  bool interrupted = false;  ///< stopped by a cancellation request (Ctrl-C)
-  std::string message;
   long total_iterations = 0;
   long steps = 0;
 };

@@ -7,7 +7,7 @@
 //   *_kinetic, *_strain, *_gravity_energy: T_e, Pi_e, G_e;  *_drive: F_e = d/dt dL/dV - dL/dL.
 #include <Eigen/Core>
 
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 namespace sliding_gen {

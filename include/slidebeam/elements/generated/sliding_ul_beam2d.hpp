@@ -9,7 +9,7 @@
 //   ul_avg_*: element-averaged membrane strain (effective strain (2.1.110)-(2.1.111)).
 #include <Eigen/Core>
 
-#include "slidebeam/fem/sliding_element_contract.hpp"
+#include "slidebeam/fem/element_contract.hpp"
 
 namespace slidebeam {
 namespace sliding_gen {
