@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -111,27 +112,11 @@ SlidingBeamOptions options(int n) {
   return o;
 }
 
-double static_tip(const Element& e, int n, double f2, const NewtonSettings& ns) {
-  SlidingBeamSystem<Element> s(e, AxialMotion::quadratic(kL0, kV), options(n));
-  SlidingTipLoad load;
-  load.f2 = f2;
-  const Eigen::VectorXd u = static_preload_state(s, 0.0, load, 10, ns);
-  return s.full(u)[s.dofs().index(n, 1)];
-}
-
 /// Transverse tip preload giving the static tip deflection kDeflection (secant, from the
 /// linear cantilever P L^3 / (3 EI)).
 double preload_for_deflection(const Element& e, int n, const NewtonSettings& ns) {
-  double fa = 3.0 * e.section().EI() * kDeflection / (kL0 * kL0 * kL0), da = static_tip(e, n, fa, ns);
-  double fb = fa * kDeflection / da, db = static_tip(e, n, fb, ns);
-  for (int it = 0; it < 30 && std::abs(db - kDeflection) > 1e-12 * kDeflection; ++it) {
-    const double fc = fb + (kDeflection - db) * (fb - fa) / (db - da);
-    fa = fb;
-    da = db;
-    fb = fc;
-    db = static_tip(e, n, fb, ns);
-  }
-  return fb;
+  const std::function<SlidingBeamSystem<Element>()> make = [&] { return SlidingBeamSystem<Element>(e, AxialMotion::quadratic(kL0, kV), options(n)); };
+  return find_tip_preload<Element>(make, 0.0, kDeflection, 10, ns, 1e-12, "deflection").f2;
 }
 
 struct RunRow {
@@ -191,8 +176,9 @@ int main(int argc, char** argv) {
       std::vector<std::array<double, 3>> tip;
       tip.reserve(static_cast<std::size_t>((t_end / dt) * 1.01) + 8);
       const double w0 = wall_seconds(), c0 = cpu_seconds();
-      const SlidingRunOutcome out =
-          run_sliding(sys, rs, ChannelPlacement{}, [&](const std::vector<double>& row) { tip.push_back({row[0], row[6], row[16]}); });
+      const SlidingRunOutcome out = run_sliding(sys, rs, [&](const DynamicState& s, const SlidingOutputs& o) {
+        tip.push_back({s.t, o.tip_deflection, static_cast<double>(s.iterations)});
+      });
       const double w1 = wall_seconds(), c1 = cpu_seconds();
       RunRow row;
       row.n = n;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "slidebeam/frame/beam_system.hpp"
+#include "slidebeam/frame/energy_balance.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -62,20 +63,11 @@ inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std:
   TimeIntegrationSettings s = c.dyn.settings;
   s.record_every = 1;
   s.store_states = false;
-  double W_ext = 0.0, W_damp = 0.0, t_prev = 0.0, P_prev = 0.0;
-  Eigen::VectorXd F_prev, F, u_prev, full_u, full_v, full_a;
+  FrameEnergyBalance balance(system);
+  Eigen::VectorXd full_u, full_v, full_a;
   bool first = true;
   auto observer = [&](const DynamicState& st) {
-    system.external_load(st.t, F);
-    const double P = system.damping_power(st.u, st.v);
-    if (!first) {
-      W_ext += 0.5 * (F + F_prev).dot(st.u - u_prev);
-      W_damp += 0.5 * (P + P_prev) * (st.t - t_prev);
-    }
-    F_prev = F;
-    u_prev = st.u;
-    P_prev = P;
-    t_prev = st.t;
+    balance.add(st);
     const bool last = st.t >= s.t_end - 1e-12 * s.dt;
     if (first || last || st.step % c.record_every == 0) {
       full_u = system.expand(st.u);
@@ -94,8 +86,8 @@ inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std:
                                  full_a[tip + 2],
                                  system.kinetic_energy(st.u, st.v),
                                  system.strain_energy(st.u),
-                                 W_ext,
-                                 W_damp,
+                                 balance.external_work(),
+                                 balance.damping_work(),
                                  static_cast<double>(st.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);

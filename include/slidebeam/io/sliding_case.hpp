@@ -219,6 +219,13 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   return c;
 }
 
+/// Column names of a sliding run's rows, in order (the row is made in run_sliding_with).
+inline std::vector<std::string> sliding_columns() {
+  return {"t",           "L",           "V",         "tip_u1",          "tip_u2",      "tip_theta",   "tip_deflection",
+          "tip_x",       "tip_y",       "kinetic_energy", "strain_energy", "gravity_energy", "drive_force", "drive_power",
+          "load_power",  "damping_power", "iterations"};
+}
+
 namespace detail {
 
 template <class E>
@@ -228,42 +235,11 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
   SlidingRunSettings rs = c.run;
   try {
     if (c.initial_tip_deflection) {
-      // Secant iteration on the transverse preload f2 for the requested static tip deflection.
-      const double target = *c.initial_tip_deflection;
-      const double L0 = c.motion.motion.at(rs.time.t_start).L;
-      double theta = 0.0;  // tip rotation of the last static solution
-      auto deflection = [&](double f2) {
-        if (!std::isfinite(f2))
-          throw AnalysisError("initial.tip_deflection: the secant iteration for the tip preload broke down (load " +
-                              slidebeam::detail::format_value(f2) + " N) for a deflection of " + slidebeam::detail::format_value(target) + " m");
-        SlidingBeamSystem<E> s(element, c.motion.motion, c.options, {});
-        SlidingTipLoad load;
-        load.f2 = f2;
-        const Eigen::VectorXd u = static_preload_state(s, rs.time.t_start, load, rs.initial.preload_increments, rs.time.newton);
-        const Eigen::VectorXd z = Eigen::VectorXd::Zero(u.size());
-        theta = s.outputs(rs.time.t_start, u, z, z).tip_theta;
-        return s.full(u)[s.dofs().index(s.elements(), 1)];
-      };
-      double f_a = 3.0 * c.section.EI() * target / (L0 * L0 * L0);  // linear cantilever PL^3/(3EI)
-      double d_a = deflection(f_a);
-      double f_b = f_a * target / d_a, d_b = deflection(f_b);
-      for (int it = 0; it < 30 && std::abs(d_b - target) > 1e-10 * std::abs(target) && d_b != d_a; ++it) {
-        const double f_c = f_b + (target - d_b) * (f_b - f_a) / (d_b - d_a);
-        f_a = f_b;
-        d_a = d_b;
-        f_b = f_c;
-        d_b = deflection(f_b);
-      }
-      if (std::abs(d_b - target) > 1e-8 * std::abs(target))
-        throw AnalysisError("initial.tip_deflection: no static tip load found that gives a deflection of " +
-                            slidebeam::detail::format_value(target) + " m (reached " + slidebeam::detail::format_value(d_b) + ")");
-      // On the physical branch a transverse tip load turns the tip by less than pi/2; a
-      // solution past half a turn is a looped mesh (seen for d > ~0.9 L with 8 elements).
-      if (!(std::abs(theta) < 3.14159265358979323846))
-        throw AnalysisError("initial.tip_deflection: the static solution for a deflection of " + slidebeam::detail::format_value(target) +
-                            " m has a tip rotation of " + slidebeam::detail::format_value(theta) +
-                            " rad (the beam loops): no physical tip-load deflection; use a smaller tip_deflection");
-      rs.initial.preload.f2 = f_b;
+      const std::function<SlidingBeamSystem<E>()> make = [&] { return SlidingBeamSystem<E>(element, c.motion.motion, c.options, {}); };
+      const TipPreload p = find_tip_preload<E>(make, rs.time.t_start, *c.initial_tip_deflection, rs.initial.preload_increments, rs.time.newton);
+      rs.initial.preload.f2 = p.f2;
+      // The same static problem as the run's when no other load acts: solved once.
+      if (c.loads.empty() && rs.initial.preload.f1 == 0.0 && rs.initial.preload.moment == 0.0) rs.initial.preload_state = p.state;
     }
     SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
     st.preload = rs.initial.preload.f2;
@@ -273,8 +249,12 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
         return run_ida_backend(sys, c.ida, rs.time, rs.time.record_every, u0, v0, obs);
       };
     auto out = run_sliding(
-        sys, rs, c.channel,
-        [&](const std::vector<double>& row) {
+        sys, rs,
+        [&](const DynamicState& s, const SlidingOutputs& o) {
+          const Eigen::Vector2d tip = c.channel.tip_position(o);
+          std::vector<double> row = {s.t,        o.L,         o.V,           o.tip_u1,      o.tip_u2,       o.tip_theta,
+                                     o.tip_deflection, tip.x(), tip.y(),     o.kinetic,     o.strain,       o.gravity,
+                                     o.drive_force, o.drive_power, o.load_power, o.damping_power, static_cast<double>(s.iterations)};
           table.rows.push_back(row);
           if (on_row) on_row(row);
         },

@@ -1,7 +1,7 @@
 #pragma once
 // Running a sliding beam in time: initial conditions (at rest, or the static deflection
 // under a tip load released at t_start, section 6.3), time integration with any of the
-// residual-form integrators, and one output row per recorded step.
+// residual-form integrators, and the outputs of every recorded step for an observer.
 //
 // Initial velocity conventions (the nodes of the variable-domain mesh are not material
 // points, so "at rest" needs saying):
@@ -14,12 +14,13 @@
 //    then has du_k/dt = -(V - ds_k/dt) du/ds = -V (1 - k/n) du/ds; du/ds at the nodes by
 //    central differences on the mesh (one-sided at the tip, where the rate is zero anyway).
 #include <Eigen/Core>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
-#include "slidebeam/solvers/static_analysis.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
 namespace slidebeam {
@@ -29,6 +30,7 @@ enum class InitialVelocity { Mesh, Material };
 struct SlidingInitialCondition {
   bool static_preload = false;   ///< start from the static deflection under `preload`, released at t_start
   SlidingTipLoad preload{};      ///< f1, f2, moment (its history is ignored)
+  Eigen::VectorXd preload_state; ///< that deflection when already solved (find_tip_preload); empty: solved here
   int preload_increments = 10;
   InitialVelocity velocity = InitialVelocity::Mesh;
 };
@@ -38,77 +40,25 @@ struct SlidingRunSettings {
   SlidingInitialCondition initial{};
 };
 
-/// Column names of the output rows, in order.
-inline std::vector<std::string> sliding_columns() {
-  return {"t",           "L",           "V",         "tip_u1",          "tip_u2",      "tip_theta",   "tip_deflection",
-          "tip_x",       "tip_y",       "kinetic_energy", "strain_energy", "gravity_energy", "drive_force", "drive_power",
-          "load_power",  "damping_power", "iterations"};
-}
-
 struct SlidingRunOutcome {
-  DynamicResult result;           ///< states are not stored (rows are streamed)
-  std::vector<double> last_row;
+  DynamicResult result;  ///< states are not stored (they are streamed to the observer)
   double preload_tip_deflection = 0.0;
 };
 
-namespace detail {
-
-/// The sliding system frozen at t0 with a load factor on an extra tip load (statics).
-template <class E>
-class SlidingPreload : public ResidualSystem {
- public:
-  SlidingPreload(SlidingBeamSystem<E>& s, double t0, const SlidingTipLoad& load) : s_(s), t0_(t0), load_(load) {
-    const auto& d = s.dofs();
-    for (int k = 0; k < 3; ++k) eq_[k] = d.equation(d.index(s.elements(), k));
-  }
-  int size() const override { return s_.size(); }
-  bool symmetric() const override { return true; }
-  Matrix make_jacobian() const override { return s_.make_jacobian(); }
-  void evaluate(double lambda, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& c,
-                Vector* R, Matrix* J) override {
-    s_.evaluate(t0_, u, v, a, false, c, R, J);
-    // The moment's generalized force M dtheta/ddof3 (sliding_beam_system.hpp), with its tangent.
-    Eigen::Vector2d dth(1.0, 0.0);
-    if (eq_[2] >= 0 && load_.moment != 0.0)
-      dth = E::rotation_derivatives(SlidingElementMotion::at(s_.motion().at(t0_), s_.elements(), s_.elements()), u[eq_[2]]);
-    if (J && c.K != 0.0 && eq_[2] >= 0 && dth[1] != 0.0) J->coeffRef(eq_[2], eq_[2]) -= c.K * lambda * load_.moment * dth[1];
-    if (R) {
-      const double P[3] = {load_.f1, load_.f2, load_.moment * dth[0]};
-      for (int k = 0; k < 3; ++k)
-        if (eq_[k] >= 0) (*R)[eq_[k]] -= lambda * P[k];
-    }
-  }
-  double scale() const { return std::sqrt(load_.f1 * load_.f1 + load_.f2 * load_.f2 + load_.moment * load_.moment); }
-
- private:
-  SlidingBeamSystem<E>& s_;
-  double t0_;
-  SlidingTipLoad load_;
-  int eq_[3] = {-1, -1, -1};
-};
-
-}  // namespace detail
-
-/// Static equilibrium at t0 (the motion frozen, no inertia) under the tip load `load`
-/// applied in `increments` equal steps: the "static deflection released at t = 0" of 6.3.
-template <class E>
-Eigen::VectorXd static_preload_state(SlidingBeamSystem<E>& sys, double t0, const SlidingTipLoad& load, int increments,
-                                     const NewtonSettings& newton) {
-  detail::SlidingPreload<E> pre(sys, t0, load);
-  StaticSettings ss;
-  ss.increments = increments;
-  ss.newton = newton;
-  ss.max_cutbacks = 8;
-  const double scale = pre.scale();
-  const StaticResult sr = solve_static(pre, ss, {}, [&](double l) { return std::abs(l) * scale; });
-  if (!sr.completed) throw AnalysisError("initial static deflection under the tip preload did not converge: " + sr.message);
-  return sr.steps.back().u;
-}
+/// A converged state of a sliding run with its outputs (energies, drive force, tip).
+using SlidingObserver = std::function<void(const DynamicState&, const SlidingOutputs&)>;
 
 /// Channel geometry for global output: exit point and the angle of J1 from the global x axis.
 struct ChannelPlacement {
   Eigen::Vector2d exit = Eigen::Vector2d::Zero();
   double angle = 0.0;  ///< [rad]
+
+  /// Global position of the tip (the tip material point at s = L in the channel frame).
+  Eigen::Vector2d tip_position(const SlidingOutputs& o) const {
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    const double x = o.L + o.tip_u1, y = o.tip_u2;
+    return {exit.x() + ca * x - sa * y, exit.y() + sa * x + ca * y};
+  }
 };
 
 /// Another integrator for run_sliding: (u0, v0, observer) -> result, e.g. SUNDIALS IDA
@@ -117,8 +67,7 @@ using SlidingIntegrate = std::function<DynamicResult(const Eigen::VectorXd&, con
                                                      const std::function<void(const DynamicState&)>&)>;
 
 template <class E>
-SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSettings& rs, const ChannelPlacement& place,
-                              const std::function<void(const std::vector<double>&)>& on_row = {},
+SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSettings& rs, const SlidingObserver& on_state = {},
                               const SlidingIntegrate& integrate = {}) {
   validate(rs.time);
   sys.check_motion(rs.time.t_start, rs.time.t_end);
@@ -126,7 +75,9 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(n), v0 = Eigen::VectorXd::Zero(n);
   SlidingRunOutcome out;
   if (rs.initial.static_preload) {
-    u0 = static_preload_state(sys, rs.time.t_start, rs.initial.preload, rs.initial.preload_increments, rs.time.newton);
+    u0 = rs.initial.preload_state.size() == n
+             ? rs.initial.preload_state
+             : static_preload_state(sys, rs.time.t_start, rs.initial.preload, rs.initial.preload_increments, rs.time.newton);
     out.preload_tip_deflection = sys.full(u0)[sys.dofs().index(sys.elements(), 1)];
   }
   if (rs.initial.velocity == InitialVelocity::Material) {
@@ -146,29 +97,9 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
   }
   TimeIntegrationSettings ts = rs.time;
   ts.store_states = false;
-  const double ca = std::cos(place.angle), sa = std::sin(place.angle);
   auto observer = [&](const DynamicState& s) {
     const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
-    const double x = o.L + o.tip_u1, y = o.tip_u2;
-    std::vector<double> row = {s.t,
-                               o.L,
-                               o.V,
-                               o.tip_u1,
-                               o.tip_u2,
-                               o.tip_theta,
-                               o.tip_deflection,
-                               place.exit.x() + ca * x - sa * y,
-                               place.exit.y() + sa * x + ca * y,
-                               o.kinetic,
-                               o.strain,
-                               o.gravity,
-                               o.drive_force,
-                               o.drive_power,
-                               o.load_power,
-                               o.damping_power,
-                               static_cast<double>(s.iterations)};
-    out.last_row = row;
-    if (on_row) on_row(row);
+    if (on_state) on_state(s, o);
   };
   out.result = integrate ? integrate(u0, v0, observer) : TimeIntegrator(sys, ts).run(u0, v0, observer);
   return out;
