@@ -24,7 +24,9 @@ class PointMass2D {
     out.residual << m_ * in.a[0], m_ * in.a[1], J_ * in.a[2];
     if (in.request.M) out.M.diagonal() << m_, m_, J_;
   }
-  double kinetic_energy(const Eigen::Vector3d& v) const { return 0.5 * (m_ * (v[0] * v[0] + v[1] * v[1]) + J_ * v[2] * v[2]); }
+  double kinetic_energy(const Eigen::Vector3d& /*u*/, const Eigen::Vector3d& v) const {
+    return 0.5 * (m_ * (v[0] * v[0] + v[1] * v[1]) + J_ * v[2] * v[2]);
+  }
   double mass() const noexcept { return m_; }
 
  private:
@@ -46,7 +48,9 @@ class GroundSpring {
     if (in.request.C) out.C(0, 0) = in.request.inertia ? c_ : 0.0;
     if (in.request.M) out.M(0, 0) = 0.0;
   }
-  double strain_energy(double u) const { return 0.5 * k_ * u * u; }
+  double strain_energy(const Eigen::Matrix<double, 1, 1>& u) const { return 0.5 * k_ * u[0] * u[0]; }
+  /// Power dissipated by the damper, c v^2.
+  double damping_power(const Eigen::Matrix<double, 1, 1>& /*u*/, const Eigen::Matrix<double, 1, 1>& v) const { return c_ * v[0] * v[0]; }
   double damping() const noexcept { return c_; }
 
  private:

@@ -22,7 +22,8 @@
 //      void evaluate_combined(in, state, cK, cC, cM, R, Je*) const;
 //        the same split in two passes over all elements (the local states first).
 //      S strain_energy(const Vec<N>& u) const;   double kinetic_energy(u, v) const;
-//        energies for the run's energy columns (default: the element stores none).
+//      double damping_power(u, v) const;
+//        energies and dissipated power for the run's energy columns (default: none).
 //
 // 2. Variable-domain sliding elements (sliding/: SlidingBeamSystem<E>, one kernel for
 //    every element of the free part, DOFs of the channel frame below)
@@ -161,7 +162,7 @@ struct local_state_of<E, true> {
   using type = typename E::LocalState;
 };
 
-/// Optional: `strain_energy(u)` and `kinetic_energy(u, v)` on the element's DOF vectors.
+/// Optional: `strain_energy(u)`, `kinetic_energy(u, v)` and `damping_power(u, v)` on the element's DOF vectors.
 template <class E, class = void>
 struct has_strain_energy : std::false_type {};
 template <class E>
@@ -173,6 +174,12 @@ template <class E>
 struct has_kinetic_energy<E, std::void_t<decltype(std::declval<const E&>().kinetic_energy(
                                  std::declval<const Eigen::Matrix<double, E::num_dofs, 1>&>(),
                                  std::declval<const Eigen::Matrix<double, E::num_dofs, 1>&>()))>> : std::true_type {};
+template <class E, class = void>
+struct has_damping_power : std::false_type {};
+template <class E>
+struct has_damping_power<E, std::void_t<decltype(std::declval<const E&>().damping_power(
+                                std::declval<const Eigen::Matrix<double, E::num_dofs, 1>&>(),
+                                std::declval<const Eigen::Matrix<double, E::num_dofs, 1>&>()))>> : std::true_type {};
 }  // namespace detail
 
 template <class E>

@@ -44,6 +44,27 @@ class ElementGroup {
   }
   void set_first_index(int first) noexcept { first_ = first; }
 
+  /// Add the optional energy hooks of every element to the running sums (nothing where the
+  /// kernel has none), from full-length state vectors.
+  void add_strain_energy(const Eigen::VectorXd& full_u, double& U) const {
+    if constexpr (detail::has_strain_energy<E>::value)
+      for (std::size_t e = 0; e < elements_.size(); ++e) U += elements_[e].strain_energy(gather(e, full_u));
+  }
+  void add_kinetic_energy(const Eigen::VectorXd& full_u, const Eigen::VectorXd& full_v, double& T) const {
+    if constexpr (detail::has_kinetic_energy<E>::value)
+      for (std::size_t e = 0; e < elements_.size(); ++e) T += elements_[e].kinetic_energy(gather(e, full_u), gather(e, full_v));
+  }
+  void add_damping_power(const Eigen::VectorXd& full_u, const Eigen::VectorXd& full_v, double& P) const {
+    if constexpr (detail::has_damping_power<E>::value)
+      for (std::size_t e = 0; e < elements_.size(); ++e) P += elements_[e].damping_power(gather(e, full_u), gather(e, full_v));
+  }
+  /// The element's slice of a full-length vector.
+  Eigen::Matrix<double, N, 1> gather(std::size_t e, const Eigen::VectorXd& full) const {
+    Eigen::Matrix<double, N, 1> x;
+    for (int i = 0; i < N; ++i) x[i] = full[dofs_[e][i]];
+    return x;
+  }
+
   /// Adds the group's residual into `full_R` (full-length) and its Jacobian into `J`.
   /// `ordered`: J was not zeroed and every group of the assembler is assembled, in element
   /// index order (SparseAssembler::scatter_ordered: first contributions assign).

@@ -4,6 +4,7 @@
 // the cached-pattern assembler shared by all groups, and the load vectors.
 #include <Eigen/Core>
 #include <array>
+#include <tuple>
 #include <vector>
 
 #include "slidebeam/fem/dof_map.hpp"
@@ -49,32 +50,26 @@ class BeamSystem2D : public ResidualSystem {
           throw InputError("damping", "Rayleigh damping is not available for updated Lagrangian beams; use springs with damping");
         if (model_.rotary_inertia())
           throw InputError("mass.rotary_inertia", "rotary inertia is not available for updated Lagrangian beams");
-        ul_beams_.add(UpdatedLagrangianBeam2D(X[b.node1], X[b.node2], b.section), g);
+        group<UpdatedLagrangianBeam2D>().add(UpdatedLagrangianBeam2D(X[b.node1], X[b.node2], b.section), g);
         continue;
       }
       CorotationalBeam2D beam(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia());
       beam.set_rayleigh(model_.rayleigh_alpha(), model_.rayleigh_beta());
-      beams_.add(beam, g);
+      group<CorotationalBeam2D>().add(beam, g);
     }
     for (const auto& t : model_.trusses())
-      trusses_.add(Truss2D(X[t.node1], X[t.node2], t.E, t.A, t.rho, t.lumped_mass),
+      group<Truss2D>().add(Truss2D(X[t.node1], X[t.node2], t.E, t.A, t.rho, t.lumped_mass),
                    {dofs_.index(t.node1, 0), dofs_.index(t.node1, 1), dofs_.index(t.node2, 0), dofs_.index(t.node2, 1)});
     for (const auto& m : model_.point_masses())
-      masses_.add(PointMass2D(m.mass, m.rotary_inertia), {dofs_.index(m.node, 0), dofs_.index(m.node, 1), dofs_.index(m.node, 2)});
-    for (const auto& s : model_.springs()) springs_.add(GroundSpring(s.stiffness, s.damping), {dofs_.index(s.node, s.dof)});
+      group<PointMass2D>().add(PointMass2D(m.mass, m.rotary_inertia), {dofs_.index(m.node, 0), dofs_.index(m.node, 1), dofs_.index(m.node, 2)});
+    for (const auto& s : model_.springs()) group<GroundSpring>().add(GroundSpring(s.stiffness, s.damping), {dofs_.index(s.node, s.dof)});
 
     std::vector<std::vector<int>> eqs;
     auto eq = [&](int g) { return dofs_.equation(g); };
-    beams_.set_first_index(0);
-    beams_.append_equations(eqs, eq);
-    ul_beams_.set_first_index(static_cast<int>(eqs.size()));
-    ul_beams_.append_equations(eqs, eq);
-    trusses_.set_first_index(static_cast<int>(eqs.size()));
-    trusses_.append_equations(eqs, eq);
-    masses_.set_first_index(static_cast<int>(eqs.size()));
-    masses_.append_equations(eqs, eq);
-    springs_.set_first_index(static_cast<int>(eqs.size()));
-    springs_.append_equations(eqs, eq);
+    for_each_group([&](auto& group) {
+      group.set_first_index(static_cast<int>(eqs.size()));
+      group.append_equations(eqs, eq);
+    });
     assembler_ = SparseAssembler(dofs_.num_free(), eqs);
 
     // Gravity as lumped nodal dead loads: half of each element's weight at each end.
@@ -102,12 +97,12 @@ class BeamSystem2D : public ResidualSystem {
 
   int size() const override { return dofs_.num_free(); }
   bool symmetric() const override { return true; }  // conservative: dead loads, hyperelastic beams
-  bool symmetric_dynamic() const override { return model_.mass_model() == BeamMassModel::Lumped || beams_.size() == 0; }
+  bool symmetric_dynamic() const override { return model_.mass_model() == BeamMassModel::Lumped || group<CorotationalBeam2D>().size() == 0; }
   Matrix make_jacobian() const override { return assembler_.make_matrix(); }
 
   const DofMap& dofs() const noexcept { return dofs_; }
   const Model2D& model() const noexcept { return model_; }
-  const std::vector<CorotationalBeam2D>& beams() const noexcept { return beams_.elements(); }
+  const std::vector<CorotationalBeam2D>& beams() const noexcept { return group<CorotationalBeam2D>().elements(); }
 
   /// Full-length vector (all nodes x 3) from a free-DOF vector; prescribed DOFs are zero.
   Vector expand(const Vector& free) const { return dofs_.expand(free); }
@@ -120,16 +115,12 @@ class BeamSystem2D : public ResidualSystem {
     for (int eq = 0; eq < size(); ++eq) F[eq] = full_F_[dofs_.global_of_equation(eq)];
   }
 
-  /// Total strain energy (beams and springs) at the free-DOF state u.
+  /// Total strain energy at the free-DOF state u (updated Lagrangian beams: the energy
+  /// stored in the current stresses, path dependent).
   double strain_energy(const Vector& u) {
     scatter_free(u, full_u_);
     double U = 0.0;
-    const auto& g = beams_.dofs();
-    for (std::size_t e = 0; e < beams_.size(); ++e) U += beams_.elements()[e].strain_energy(gather6(g[e], full_u_));
-    for (std::size_t e = 0; e < springs_.size(); ++e) U += springs_.elements()[e].strain_energy(full_u_[springs_.dofs()[e][0]]);
-    for (std::size_t e = 0; e < trusses_.size(); ++e) U += trusses_.elements()[e].strain_energy(gather4(trusses_.dofs()[e], full_u_));
-    // Updated Lagrangian: the energy stored in the current stresses (path dependent).
-    for (std::size_t e = 0; e < ul_beams_.size(); ++e) U += ul_beams_.elements()[e].strain_energy(gather6(ul_beams_.dofs()[e], full_u_));
+    for_each_group([&](const auto& group) { group.add_strain_energy(full_u_, U); });
     return U;
   }
 
@@ -138,16 +129,7 @@ class BeamSystem2D : public ResidualSystem {
     scatter_free(u, full_u_);
     scatter_free(v, full_v_);
     double T = 0.0;
-    const auto& g = beams_.dofs();
-    for (std::size_t e = 0; e < beams_.size(); ++e)
-      T += beams_.elements()[e].kinetic_energy(gather6(g[e], full_u_), gather6(g[e], full_v_));
-    for (std::size_t e = 0; e < trusses_.size(); ++e) T += trusses_.elements()[e].kinetic_energy(gather4(trusses_.dofs()[e], full_v_));
-    for (std::size_t e = 0; e < ul_beams_.size(); ++e)
-      T += ul_beams_.elements()[e].kinetic_energy(gather6(ul_beams_.dofs()[e], full_u_), gather6(ul_beams_.dofs()[e], full_v_));
-    for (std::size_t e = 0; e < masses_.size(); ++e) {
-      const auto& d = masses_.dofs()[e];
-      T += masses_.elements()[e].kinetic_energy(Eigen::Vector3d(full_v_[d[0]], full_v_[d[1]], full_v_[d[2]]));
-    }
+    for_each_group([&](const auto& group) { group.add_kinetic_energy(full_u_, full_v_, T); });
     return T;
   }
 
@@ -156,39 +138,33 @@ class BeamSystem2D : public ResidualSystem {
     scatter_free(u, full_u_);
     scatter_free(v, full_v_);
     double P = 0.0;
-    const auto& g = beams_.dofs();
-    for (std::size_t e = 0; e < beams_.size(); ++e)
-      P += beams_.elements()[e].damping_power(gather6(g[e], full_u_), gather6(g[e], full_v_));
-    for (std::size_t e = 0; e < springs_.size(); ++e) {
-      const double ve = full_v_[springs_.dofs()[e][0]];
-      P += springs_.elements()[e].damping() * ve * ve;
-    }
+    for_each_group([&](const auto& group) { group.add_damping_power(full_u_, full_v_, P); });
     return P;
   }
 
   /// Updated Lagrangian elements take the converged state as their new reference
   /// configuration (with its stresses), section 2.1.1; co-rotational elements keep none.
   void commit_state(double, const Vector& u, const Vector&, const Vector&) override {
-    if (ul_beams_.size() == 0) return;
+    if (group<UpdatedLagrangianBeam2D>().size() == 0) return;
     scatter_free(u, full_u_);
-    const auto& g = ul_beams_.dofs();
-    for (std::size_t e = 0; e < ul_beams_.size(); ++e) ul_beams_.elements()[e].commit(gather6(g[e], full_u_));
+    auto& ul = group<UpdatedLagrangianBeam2D>();
+    for (std::size_t e = 0; e < ul.size(); ++e) ul.elements()[e].commit(ul.gather(e, full_u_));
   }
   /// The Jacobian is a function of u alone unless an element has a state-dependent mass
   /// (co-rotational conventional/consistent masses: M(u) and gyroscopic C(u, v)), stiffness
   /// damping (beta K(u) v) or a committed reference (updated Lagrangian); trusses, lumped
   /// masses, point masses and springs have constant M and C.
   bool jacobian_depends_on_u_only() const override {
-    if (ul_beams_.size() > 0) return false;
-    for (const auto& b : beams_.elements())
+    if (group<UpdatedLagrangianBeam2D>().size() > 0) return false;
+    for (const auto& b : group<CorotationalBeam2D>().elements())
       if (b.rayleigh_beta() > 0.0 || (b.section().rho > 0.0 && b.mass_model() != BeamMassModel::Lumped)) return false;
     return true;
   }
   /// True when the system carries path state (updated Lagrangian elements): use a new
   /// system (or reset()) for a new analysis.
-  bool path_dependent() const noexcept { return ul_beams_.size() > 0; }
+  bool path_dependent() const noexcept { return group<UpdatedLagrangianBeam2D>().size() > 0; }
   void reset() {
-    for (auto& e : ul_beams_.elements()) e.reset();
+    for (auto& e : group<UpdatedLagrangianBeam2D>().elements()) e.reset();
   }
 
   void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic, const JacobianCoefficients& coeffs,
@@ -220,11 +196,7 @@ class BeamSystem2D : public ResidualSystem {
       full_R_.setZero();
       fullR = &full_R_;
     }
-    beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
-    ul_beams_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
-    trusses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
-    masses_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
-    springs_.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band);
+    for_each_group([&](const auto& group) { group.assemble(t, full_u_, full_v_, full_a_, dynamic, coeffs, fullR, Jp, assembler_, true, band); });
     if (R) {
       full_F_.setZero(dofs_.num_total());
       add_external(t, full_F_);
@@ -241,23 +213,30 @@ class BeamSystem2D : public ResidualSystem {
       full.noalias() += s * gravity_nodal_;
     }
   }
-  static Eigen::Vector4d gather4(const std::array<int, 4>& g, const Vector& full) {
-    return Eigen::Vector4d(full[g[0]], full[g[1]], full[g[2]], full[g[3]]);
-  }
-  static Eigen::Matrix<double, 6, 1> gather6(const std::array<int, 6>& g, const Vector& full) {
-    Eigen::Matrix<double, 6, 1> x;
-    for (int i = 0; i < 6; ++i) x[i] = full[g[i]];
-    return x;
-  }
   void scatter_free(const Vector& free, Vector& full) const { dofs_.scatter_free(free, full); }
+
+  /// Every group, in assembly order (the element numbering of the assembler).
+  template <class F>
+  void for_each_group(F&& f) {
+    std::apply([&](auto&... group) { (f(group), ...); }, groups_);
+  }
+  template <class E>
+  ElementGroup<E>& group() noexcept {
+    return std::get<ElementGroup<E>>(groups_);
+  }
+  template <class E>
+  const ElementGroup<E>& group() const noexcept {
+    return std::get<ElementGroup<E>>(groups_);
+  }
 
   Model2D model_;
   DofMap dofs_;
-  ElementGroup<CorotationalBeam2D> beams_;
-  ElementGroup<UpdatedLagrangianBeam2D> ul_beams_;
-  ElementGroup<Truss2D> trusses_;
-  ElementGroup<PointMass2D> masses_;
-  ElementGroup<GroundSpring> springs_;
+  // The registration point of the planar element kinds: one group per kernel type
+  // (docs/architecture.md "Adding an element kind").
+  std::tuple<ElementGroup<CorotationalBeam2D>, ElementGroup<UpdatedLagrangianBeam2D>, ElementGroup<Truss2D>, ElementGroup<PointMass2D>,
+             ElementGroup<GroundSpring>>
+      groups_;
+
   SparseAssembler assembler_;
   Vector gravity_nodal_;
   Vector full_u_, full_v_, full_a_, full_R_;

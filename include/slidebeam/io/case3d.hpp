@@ -34,6 +34,7 @@
 #include "slidebeam/frame/model3d.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/newton_keys.hpp"
+#include "slidebeam/io/node_ref.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 
@@ -97,28 +98,15 @@ inline double model_size(const Frame3DCase& c) {
 }
 
 inline int node_ref(const TableReader& r, const std::string& key, const Frame3DCase& c) {
-  const toml::node* n = r.node(key);
-  if (!n) throw InputError(r.field(key), "is required (a node index, \"start\"/\"end\" or a point [x, y, z])");
-  const int count = static_cast<int>(c.nodes.size());
-  if (auto s = n->value_exact<std::string>()) {
-    if (*s == "start") return c.start_node;
-    if (*s == "end" || *s == "tip") return c.end_node;
-    throw InputError(r.field(key), "unknown node name '" + *s + "'" + did_you_mean(*s, {"start", "end", "tip"}) +
-                                       "; use an index, start/end or a point [x, y, z]");
-  }
-  if (auto i = n->value_exact<int64_t>()) {
-    if (*i < 0 || *i >= count)
-      throw InputError(r.field(key), "node " + std::to_string(*i) + " does not exist (the mesh has nodes 0.." + std::to_string(count - 1) + ")");
-    return static_cast<int>(*i);
-  }
-  if (n->is_array()) {
-    const Eigen::Vector3d p = point3(r, key);
+  const auto at_point = [&c](const TableReader& rr, const std::string& k) {
+    const Eigen::Vector3d p = point3(rr, k);
     const int id = node_at(c.nodes, p, 1e-9 * model_size(c));
     if (id < 0)
-      throw InputError(r.field(key), "no node at [" + slidebeam::detail::format_value(p.x()) + ", " + slidebeam::detail::format_value(p.y()) + ", " + slidebeam::detail::format_value(p.z()) + "]");
+      throw InputError(rr.field(k), "no node at [" + slidebeam::detail::format_value(p.x()) + ", " + slidebeam::detail::format_value(p.y()) +
+                                        ", " + slidebeam::detail::format_value(p.z()) + "]");
     return id;
-  }
-  throw InputError(r.field(key), "must be a node index, \"start\"/\"end\" or a point [x, y, z], got " + TableReader::describe(*n));
+  };
+  return read_node_ref(r, key, NodeNaming{static_cast<int>(c.nodes.size()), c.start_node, c.end_node, at_point});
 }
 
 inline int dof_from_name(const std::string& field, const std::string& name) {
@@ -285,7 +273,7 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
     s.increments = a.integer("increments", 10);
     if (s.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(s.increments));
     s.final_load_factor = a.number("load_factor", 1.0);
-    s.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+    s.newton.method = read_newton_method(a);
     s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
     s.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
     s.newton.energy_residual = read_energy_residual(a);

@@ -85,7 +85,7 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
   s.beta = a.number("beta", 0.25);
   s.gamma = a.number("gamma", 0.5);
   s.rho_inf = a.number("rho_inf", 1.0);
-  s.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+  s.newton.method = read_newton_method(a);
   s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
   s.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
   s.newton.energy_residual = read_energy_residual(a);

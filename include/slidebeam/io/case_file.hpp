@@ -11,6 +11,7 @@
 #include "slidebeam/frame/model.hpp"
 #include "slidebeam/io/case3d.hpp"
 #include "slidebeam/io/case_dynamic.hpp"
+#include "slidebeam/io/node_ref.hpp"
 #include "slidebeam/io/galerkin_case.hpp"
 #include "slidebeam/io/sliding_case.hpp"
 #include "slidebeam/io/toml_reader.hpp"
@@ -65,22 +66,8 @@ namespace detail {
 
 /// A node reference: an index, or "start"/"end"/"tip" for a straight beam.
 inline int node_ref(const TableReader& r, const std::string& key, const CaseSpec& c) {
-  const toml::node* n = r.node(key);
-  if (!n) throw InputError(r.field(key), "is required (a node index, or \"start\"/\"end\")");
   const int count = c.num_nodes();
-  int id;
-  if (auto s = n->value_exact<std::string>()) {
-    if (*s == "start") id = 0;
-    else if (*s == "end" || *s == "tip") id = count - 1;
-    else throw InputError(r.field(key), "unknown node name '" + *s + "'" + did_you_mean(*s, {"start", "end", "tip"}) + "; use an index or start/end");
-  } else if (auto i = n->value_exact<int64_t>()) {
-    id = static_cast<int>(*i);
-  } else {
-    throw InputError(r.field(key), "must be a node index or \"start\"/\"end\", got " + TableReader::describe(*n));
-  }
-  if (id < 0 || id >= count)
-    throw InputError(r.field(key), "node " + std::to_string(id) + " does not exist (the mesh has nodes 0.." + std::to_string(count - 1) + ")");
-  return id;
+  return read_node_ref(r, key, NodeNaming{count, 0, count - 1, {}});
 }
 
 inline int dof_from_name(const std::string& field, const std::string& name) {
@@ -271,7 +258,7 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
                                             "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual"});
       c.analysis.increments = a.integer("increments", 10);
       c.analysis.final_load_factor = a.number("load_factor", 1.0);
-      c.analysis.newton.method = a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
+      c.analysis.newton.method = read_newton_method(a);
       c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
       c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
       c.analysis.newton.energy_residual = read_energy_residual(a);

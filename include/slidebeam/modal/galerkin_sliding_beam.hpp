@@ -37,6 +37,7 @@
 #include "slidebeam/modal/beam_modes.hpp"
 #include "slidebeam/modal/mode_integrals.hpp"
 #include "slidebeam/modal/tensor_contraction.hpp"
+#include "slidebeam/modal/yuh_young.hpp"
 #include "slidebeam/fem/axial_motion.hpp"
 
 namespace slidebeam {
@@ -59,7 +60,7 @@ struct ModalDamping {
   std::vector<double> zeta;  ///< Constant: zeta_i (the last value repeats for higher modes); c_i = 2 zeta_i beta_i^2 / l^2
   /// YuhYoung (6.1.1): zeta_i = k_i / (4 L^2 omega_i), i.e. 2 zeta_i omega_i = k_i / (2 L^2) [1/s, L in m];
   /// k_1 = 0.4874, k_2 = 3.124 m^2/s; modes >= 3 use k_higher (default: k_2).
-  double k1 = 0.4874, k2 = 3.124, k_higher = 3.124;
+  double k1 = kYuhYoungK1, k2 = kYuhYoungK2, k_higher = kYuhYoungK2;
 };
 
 struct GalerkinOptions {
@@ -237,7 +238,7 @@ class GalerkinSlidingBeam : public ResidualSystem {
         const double L = l * L0_;
         for (int i = 0; i < N_; ++i) {
           const double k = i == 0 ? d.k1 : (i == 1 ? d.k2 : d.k_higher);
-          Cd_(i) = k / (2.0 * L * L) / c_;  // 2 zeta omega [1/s] -> per unit tau
+          Cd_(i) = yuh_young_rate(k, L) / c_;  // 2 zeta omega [1/s] -> per unit tau
         }
         break;
       }

@@ -37,6 +37,8 @@
 #include "slidebeam/fem/load_history.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
+#include "slidebeam/modal/beam_modes.hpp"
+#include "slidebeam/modal/yuh_young.hpp"
 #include "slidebeam/fem/axial_motion.hpp"
 #include "slidebeam/fem/element_contract.hpp"
 
@@ -58,7 +60,7 @@ struct SlidingBeamOptions {
   bool axially_rigid = false;       ///< fix the axial DOFs (the linear inextensible element)
   SlidingDamping damping = SlidingDamping::None;
   double alpha = 0.0, beta = 0.0;   ///< Rayleigh coefficients [1/s], [s]
-  double yuh_young_k1 = 0.4874, yuh_young_k2 = 3.124;  ///< (6.1.1) [m^2/s]
+  double yuh_young_k1 = kYuhYoungK1, yuh_young_k2 = kYuhYoungK2;  ///< (6.1.1) [m^2/s]
 };
 
 /// Per-step quantities written to the output (channel frame unless named otherwise).
@@ -237,10 +239,9 @@ class SlidingBeamSystem : public ResidualSystem {
       // omega_i = beta_i^2 c / L^2, c = sqrt(EI / rhoA); 2 zeta_i omega_i = k_i / (2 L^2) = alpha + beta omega_i^2
       const auto& s = element_.section();
       const double cc = std::sqrt(s.EI() / (s.rho * s.A));
-      const double b1 = 1.8751040687119611, b2 = 4.6940911329741746;  // cantilever roots of cos b cosh b = -1
       const double L2 = st.L * st.L;
-      const double w1 = b1 * b1 * cc / L2, w2 = b2 * b2 * cc / L2;
-      const double r1 = opt_.yuh_young_k1 / (2.0 * L2), r2 = opt_.yuh_young_k2 / (2.0 * L2);
+      const double w1 = beta1_ * beta1_ * cc / L2, w2 = beta2_ * beta2_ * cc / L2;
+      const double r1 = yuh_young_rate(opt_.yuh_young_k1, st.L), r2 = yuh_young_rate(opt_.yuh_young_k2, st.L);
       beta = (r2 - r1) / (w2 * w2 - w1 * w1);
       alpha = r1 - beta * w1 * w1;
       if (alpha < 0.0) {  // keep the damping dissipative: fall back to stiffness-proportional
@@ -337,6 +338,8 @@ class SlidingBeamSystem : public ResidualSystem {
 
   E element_;
   AxialMotion motion_;
+  // cantilever eigenvalues of modes 1, 2 (the Rayleigh pair of Yuh & Young's law)
+  double beta1_ = beam_eigenvalue(BeamSupport::Cantilever, 1), beta2_ = beam_eigenvalue(BeamSupport::Cantilever, 2);
   SlidingBeamOptions opt_;
   std::vector<SlidingTipLoad> loads_;
   DofMap dofs_;
