@@ -188,24 +188,25 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     for (const auto& s : set_args) overrides.push_back(io::parse_override(s));
     if (*validate) {
       const io::CaseSpec c = io::load_case_file(validate_path, overrides);
-      if (c.model == io::CaseModel::Galerkin) {  // parsing checked every key and the motion over the span
-        out << validate_path << ": ok (Galerkin modal model, " << c.galerkin.options.modes << " modes, motion " << c.galerkin.motion.kind << ")\n";
-        return kOk;
-      }
-      if (c.model == io::CaseModel::Sliding) {
-        static const char* names[] = {"cc", "ul", "stretched", "linear"};
-        out << validate_path << ": ok (sliding beam, formulation " << names[static_cast<int>(c.sliding.formulation)] << ", "
-            << c.sliding.options.elements << " elements, " << sliding_free_dofs(c.sliding.options) << " free DOFs, motion "
-            << c.sliding.motion.kind << ")\n";
-        return kOk;
-      }
-      if (c.model == io::CaseModel::Frame3D) {  // building the system checks supports and connectivity
-        out << validate_path << ": ok (3D frame, " << c.frame3d.nodes.size() << " nodes, " << c.frame3d.elements.size()
-            << " updated Lagrangian elements, " << io::frame3d_free_dofs(c.frame3d) << " free DOFs)\n";
-        return kOk;
-      }
-      BeamSystem2D system(io::build_model(c));  // also checks supports and connectivity
-      out << validate_path << ": ok (" << c.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
+      std::visit(overloaded{
+                     [&](const io::GalerkinCase& g) {  // parsing checked every key and the motion over the span
+                       out << validate_path << ": ok (Galerkin modal model, " << g.options.modes << " modes, motion " << g.motion.kind << ")\n";
+                     },
+                     [&](const io::SlidingCase& s) {
+                       static const char* names[] = {"cc", "ul", "stretched", "linear"};
+                       out << validate_path << ": ok (sliding beam, formulation " << names[static_cast<int>(s.formulation)] << ", "
+                           << s.options.elements << " elements, " << sliding_free_dofs(s.options) << " free DOFs, motion " << s.motion.kind
+                           << ")\n";
+                     },
+                     [&](const io::Frame3DCase& f) {  // building the system checks supports and connectivity
+                       out << validate_path << ": ok (3D frame, " << f.nodes.size() << " nodes, " << f.elements.size()
+                           << " updated Lagrangian elements, " << io::frame3d_free_dofs(f) << " free DOFs)\n";
+                     },
+                     [&](const io::FrameCase& f) {
+                       BeamSystem2D system(io::build_model(f));  // also checks supports and connectivity
+                       out << validate_path << ": ok (" << f.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
+                     }},
+                 c.model);
       return kOk;
     }
     // run
@@ -263,7 +264,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     }
     open_csv();  // a run that failed or was interrupted before its first row: the header
     if (!quiet) {
-      if (c.model == io::CaseModel::Sliding)
+      if (c.kind() == io::CaseModel::Sliding)
         print_sliding_summary(out, r.table);
       else
         print_table(out, r.table);

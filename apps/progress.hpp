@@ -145,28 +145,32 @@ class ProgressMeter {
 inline ProgressMeter::Span progress_span(const io::CaseSpec& c) {
   ProgressMeter::Span s;
   s.known = true;
-  if (c.model == io::CaseModel::Sliding) {
-    const TimeIntegrationSettings& t = c.sliding.run.time;
-    s.t0 = t.t_start;
-    s.t1 = t.t_end;
-    s.dt = t.dt;
-    s.adaptive = c.sliding.ida.enabled;
-  } else if (c.model == io::CaseModel::Galerkin) {
-    s.t0 = c.galerkin.run.t_start;
-    s.t1 = c.galerkin.run.t_end;
-    s.dt = c.galerkin.run.dt;  // 0 for the adaptive Runge-Kutta solver
-  } else if (c.model == io::CaseModel::Frame && c.dynamic) {
-    s.t0 = c.dyn.settings.t_start;
-    s.t1 = c.dyn.settings.t_end;
-    s.dt = c.dyn.settings.dt;
-    s.adaptive = c.dyn.ida.enabled;
-  } else if (c.model == io::CaseModel::Frame) {
-    s.load_factor = true;
-    s.t1 = c.analysis.final_load_factor;
-    s.dt = c.analysis.increments > 0 ? s.t1 / c.analysis.increments : 0.0;
-  } else {
-    s.known = false;  // other models: rows and elapsed time only
-  }
+  std::visit(overloaded{[&](const io::SlidingCase& m) {
+                          const TimeIntegrationSettings& t = m.run.time;
+                          s.t0 = t.t_start;
+                          s.t1 = t.t_end;
+                          s.dt = t.dt;
+                          s.adaptive = m.ida.enabled;
+                        },
+                        [&](const io::GalerkinCase& m) {
+                          s.t0 = m.run.t_start;
+                          s.t1 = m.run.t_end;
+                          s.dt = m.run.dt;  // 0 for the adaptive Runge-Kutta solver
+                        },
+                        [&](const io::FrameCase& m) {
+                          if (m.dynamic) {
+                            s.t0 = m.dyn.settings.t_start;
+                            s.t1 = m.dyn.settings.t_end;
+                            s.dt = m.dyn.settings.dt;
+                            s.adaptive = m.dyn.ida.enabled;
+                          } else {
+                            s.load_factor = true;
+                            s.t1 = m.analysis.final_load_factor;
+                            s.dt = m.analysis.increments > 0 ? s.t1 / m.analysis.increments : 0.0;
+                          }
+                        },
+                        [&](const io::Frame3DCase&) { s.known = false; }},  // rows and elapsed time only
+             c.model);
   return s;
 }
 

@@ -374,14 +374,15 @@ PYBIND11_MODULE(_core, m) {
         // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
         // (pybind11 re-acquires the GIL for each call); the [motion] table of `text` is replaced.
         io::CaseSpec c = io::parse_case(text, source);
-        if (c.model != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
-        c.sliding.motion.kind = "user";
-        c.sliding.motion.motion = AxialMotion::user(std::move(L), std::move(V), std::move(dV));
-        const double L0 = c.sliding.motion.motion.at(c.sliding.run.time.t_start).L;
+        if (c.kind() != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
+        io::SlidingCase& sc = c.sliding();
+        sc.motion.kind = "user";
+        sc.motion.motion = AxialMotion::user(std::move(L), std::move(V), std::move(dV));
+        const double L0 = sc.motion.motion.at(sc.run.time.t_start).L;
         require_positive("motion.L(t_start)", L0);
         std::optional<double> LB;
-        if (c.sliding.options.total_length > 0.0) LB = c.sliding.options.total_length;
-        io::validate_motion(c.sliding.motion, c.sliding.run.time.t_start, c.sliding.run.time.t_end, 1e-3 * L0, LB);
+        if (sc.options.total_length > 0.0) LB = sc.options.total_length;
+        io::validate_motion(sc.motion, sc.run.time.t_start, sc.run.time.t_end, 1e-3 * L0, LB);
         return run_case_polling(c);
       },
       py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"));
@@ -389,11 +390,14 @@ PYBIND11_MODULE(_core, m) {
       "validate_case_text",
       [](const std::string& text, const std::string& source) {
         const io::CaseSpec c = io::parse_case(text, source);
-        if (c.model == io::CaseModel::Galerkin) return c.galerkin.options.modes;  // parsing validated the case
-        if (c.model == io::CaseModel::Sliding) return sliding_free_dofs(c.sliding.options);
-        if (c.model == io::CaseModel::Frame3D) return io::frame3d_free_dofs(c.frame3d);
-        BeamSystem2D system(io::build_model(c));
-        return system.size();
+        return std::visit(overloaded{[](const io::GalerkinCase& g) { return g.options.modes; },  // parsing validated the case
+                                     [](const io::SlidingCase& s) { return sliding_free_dofs(s.options); },
+                                     [](const io::Frame3DCase& f) { return io::frame3d_free_dofs(f); },
+                                     [](const io::FrameCase& f) {
+                                       BeamSystem2D system(io::build_model(f));
+                                       return system.size();
+                                     }},
+                          c.model);
       },
       py::arg("text"), py::arg("source") = "case");
   m.def("examples", []() {

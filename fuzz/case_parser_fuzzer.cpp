@@ -51,7 +51,7 @@ void evaluate_at_zero(sb::ResidualSystem& sys, double t, bool dynamic) {
   if (dynamic) sys.evaluate(t, z, z, z, true, kDynamic, &R, &J);
 }
 
-void check_frame(const io::CaseSpec& c) {
+void check_frame(const io::FrameCase& c) {
   if (c.num_nodes() > kMaxNodes) return;
   (void)io::result_columns(c);
   sb::BeamSystem2D system(io::build_model(c));
@@ -118,11 +118,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     const io::CaseSpec c = io::parse_case(text, "fuzz.toml");
-    switch (c.model) {
-      case io::CaseModel::Frame: check_frame(c); break;
-      case io::CaseModel::Frame3D: check_frame3d(c.frame3d); break;
-      case io::CaseModel::Sliding: check_sliding(c.sliding); break;
-      case io::CaseModel::Galerkin: check_galerkin(c.galerkin); break;
+    switch (c.kind()) {
+      case io::CaseModel::Frame: check_frame(c.frame()); break;
+      case io::CaseModel::Frame3D: check_frame3d(c.frame3d()); break;
+      case io::CaseModel::Sliding: check_sliding(c.sliding()); break;
+      case io::CaseModel::Galerkin: check_galerkin(c.galerkin()); break;
     }
   } catch (const sb::InputError&) {
     // rejected input: the expected outcome for almost every mutation

@@ -24,7 +24,7 @@ double col(const RunOutcome& r, const char* name, std::size_t row) {
 std::string error_of(const std::string& text) {
   try {
     const CaseSpec c = parse_case(text, "t.toml");
-    if (c.model == CaseModel::Frame3D) (void)frame3d_free_dofs(c.frame3d);
+    if (c.kind() == CaseModel::Frame3D) (void)frame3d_free_dofs(c.frame3d());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -66,12 +66,12 @@ std::string planar(double I, double fy) {
 
 TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 1 %", "[ul3d][io][bend45]") {
   const CaseSpec c = load_case_file(example_path("bend45"));
-  REQUIRE(c.model == CaseModel::Frame3D);
-  CHECK(c.frame3d.nodes.size() == 9);
-  CHECK(c.frame3d.elements.size() == 8);
+  REQUIRE(c.kind() == CaseModel::Frame3D);
+  CHECK(c.frame3d().nodes.size() == 9);
+  CHECK(c.frame3d().elements.size() == 8);
   // The arc: node 8 at (100 sin 45, 100 (1 - cos 45), 0).
-  CHECK(c.frame3d.nodes[8].x() == Approx(100 * std::sin(M_PI / 4)).epsilon(1e-14));
-  CHECK(c.frame3d.nodes[8].y() == Approx(100 * (1 - std::cos(M_PI / 4))).epsilon(1e-13));
+  CHECK(c.frame3d().nodes[8].x() == Approx(100 * std::sin(M_PI / 4)).epsilon(1e-14));
+  CHECK(c.frame3d().nodes[8].y() == Approx(100 * (1 - std::cos(M_PI / 4))).epsilon(1e-13));
   int header_calls = 0;
   std::size_t streamed = 0;
   const RunOutcome r = run_case(c, [&](const std::vector<std::string>&) { ++header_calls; },
@@ -107,7 +107,7 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
   CaseSpec p = c;
   for (int i = 0; i <= 8; ++i) {
     const double ph = M_PI / 4 * i / 8;
-    p.frame3d.nodes[static_cast<std::size_t>(i)] = Eigen::Vector3d(100 * std::sin(ph), 100 * (1 - std::cos(ph)), 0);
+    p.frame3d().nodes[static_cast<std::size_t>(i)] = Eigen::Vector3d(100 * std::sin(ph), 100 * (1 - std::cos(ph)), 0);
   }
   const RunOutcome rp = run_case(p);
   REQUIRE(rp.completed);
@@ -168,12 +168,12 @@ increments = 2
 nodes = [4]
 )";
   const CaseSpec c = parse_case(L, "L.toml");
-  REQUIRE(c.model == CaseModel::Frame3D);
-  CHECK(c.frame3d.nodes.size() == 8);  // 5 + 4 - 1 shared corner
-  CHECK(c.frame3d.elements[4][0] == 4);
-  CHECK(c.frame3d.tip_node == 7);
-  CHECK(c.frame3d.section.G == Approx(1.0 / 2.6));
-  CHECK(frame3d_free_dofs(c.frame3d) == 42);
+  REQUIRE(c.kind() == CaseModel::Frame3D);
+  CHECK(c.frame3d().nodes.size() == 8);  // 5 + 4 - 1 shared corner
+  CHECK(c.frame3d().elements[4][0] == 4);
+  CHECK(c.frame3d().tip_node == 7);
+  CHECK(c.frame3d().section.G == Approx(1.0 / 2.6));
+  CHECK(frame3d_free_dofs(c.frame3d()) == 42);
   CHECK(result_columns(c).size() == 14);
   CHECK(result_columns(c)[8] == "n4_u1");
   const RunOutcome r = run_case(c);

@@ -54,8 +54,8 @@ std::string error_of(const std::string& text) {
 
 TEST_CASE("case file: a valid case runs and matches the exact arc", "[io]") {
   const CaseSpec c = parse_case(kGood);
-  CHECK(c.elements == 8);
-  CHECK(c.tip_node == 8);
+  CHECK(c.frame().elements == 8);
+  CHECK(c.frame().tip_node == 8);
   const RunOutcome r = run_case(c);
   REQUIRE(r.completed);
   REQUIRE(r.table.rows.size() == 5);
@@ -105,8 +105,8 @@ TEST_CASE("case file: explicit nodes and connectivity", "[io]") {
                              "nodes = [[0.0, 0.0], [0.5, 0.0], [1.0, 0.0]]\nconnectivity = [[0, 1], [1, 2]]");
   text = replace(text, "nodes = [4]", "nodes = [1]");
   const CaseSpec c = parse_case(text);
-  CHECK_FALSE(c.straight);
-  CHECK(c.num_nodes() == 3);
+  CHECK_FALSE(c.frame().straight);
+  CHECK(c.frame().num_nodes() == 3);
   const RunOutcome r = run_case(c);
   REQUIRE(r.completed);
   CHECK(r.table.rows.back()[3] == Approx(M_PI / 2).epsilon(1e-12));

@@ -96,40 +96,40 @@ TEST_CASE("case overrides (--set): values are TOML values, bare words are string
 TEST_CASE("case overrides (--set): overrides reach the sliding case (reverse spaghetti)", "[io][overrides]") {
   const std::string text = overrides_example_text("reverse-spaghetti");
   const CaseSpec base = parse_case(text, "reverse-spaghetti");
-  REQUIRE(base.sliding.options.elements == 8);
+  REQUIRE(base.sliding().options.elements == 8);
   const CaseSpec c = parse_case_with_overrides(
       text, "reverse-spaghetti",
       sets({"sliding.elements=16", "analysis.dt=5e-4", "motion.V0=0.1", "analysis.t_end=0.5", "analysis.integrator=generalized-alpha",
             "analysis.rho_inf=0.9", "title=\"short run\"", "output.every=5"}));
-  REQUIRE(c.model == CaseModel::Sliding);
-  CHECK(c.sliding.options.elements == 16);
-  CHECK(c.sliding.run.time.dt == 5e-4);
-  CHECK(c.sliding.run.time.t_end == 0.5);
-  CHECK(c.sliding.run.time.scheme == TimeScheme::GeneralizedAlpha);
-  CHECK(c.sliding.run.time.rho_inf == 0.9);
-  CHECK(c.sliding.run.time.record_every == 5);
+  REQUIRE(c.kind() == CaseModel::Sliding);
+  CHECK(c.sliding().options.elements == 16);
+  CHECK(c.sliding().run.time.dt == 5e-4);
+  CHECK(c.sliding().run.time.t_end == 0.5);
+  CHECK(c.sliding().run.time.scheme == TimeScheme::GeneralizedAlpha);
+  CHECK(c.sliding().run.time.rho_inf == 0.9);
+  CHECK(c.sliding().run.time.record_every == 5);
   CHECK(c.title == "short run");
   // quadratic motion with A0 = 0: V(t) = V0 (4.1.32)
-  CHECK(c.sliding.motion.motion.at(0.3).V == Approx(0.1).epsilon(1e-15));
-  CHECK(c.sliding.motion.motion.at(0.0).L == Approx(0.4255).epsilon(1e-15));
+  CHECK(c.sliding().motion.motion.at(0.3).V == Approx(0.1).epsilon(1e-15));
+  CHECK(c.sliding().motion.motion.at(0.0).L == Approx(0.4255).epsilon(1e-15));
   // Later overrides win.
-  CHECK(parse_case_with_overrides(text, "rs", sets({"sliding.elements=16", "sliding.elements=4"})).sliding.options.elements == 4);
+  CHECK(parse_case_with_overrides(text, "rs", sets({"sliding.elements=16", "sliding.elements=4"})).sliding().options.elements == 4);
 }
 
 TEST_CASE("case overrides (--set): array-of-tables indices, appending, created tables", "[io][overrides]") {
   const CaseSpec c = parse_case_with_overrides(kFrame, "frame", sets({"loads.0.force=[0.0, 2.0]", "loads.1.node=2", "loads.1.moment=0.5",
                                                                        "mass.rotary_inertia=true", "output.every=10"}));
-  REQUIRE(c.loads.size() == 2);
-  CHECK(c.loads[0].fy == 2.0);
-  CHECK(c.loads[1].node == 2);
-  CHECK(c.loads[1].moment == 0.5);
-  CHECK(c.dyn.rotary_inertia);
-  CHECK(c.record_every == 10);  // [output] did not exist: created
+  REQUIRE(c.frame().loads.size() == 2);
+  CHECK(c.frame().loads[0].fy == 2.0);
+  CHECK(c.frame().loads[1].node == 2);
+  CHECK(c.frame().loads[1].moment == 0.5);
+  CHECK(c.frame().dyn.rotary_inertia);
+  CHECK(c.frame().record_every == 10);  // [output] did not exist: created
   // A whole entry as an inline table, and an element of a plain array.
   const CaseSpec d = parse_case_with_overrides(kFrame, "frame", sets({"loads.0={ node = 1, moment = 3.0 }", "mesh.end.0=2.0"}));
-  CHECK(d.loads[0].node == 1);
-  CHECK(d.loads[0].moment == 3.0);
-  CHECK(d.end.x() == 2.0);
+  CHECK(d.frame().loads[0].node == 1);
+  CHECK(d.frame().loads[0].moment == 3.0);
+  CHECK(d.frame().end.x() == 2.0);
 }
 
 TEST_CASE("case overrides (--set): errors name the --set", "[io][overrides]") {
@@ -164,5 +164,5 @@ TEST_CASE("case overrides (--set): errors name the --set", "[io][overrides]") {
     CHECK_THAT(e.what(), Catch::Contains("--set loads.0.forse=[1.0, 0.0]"));
   }
   // Without overrides: exactly parse_case.
-  CHECK(parse_case_with_overrides(text, "rs", {}).sliding.options.elements == 8);
+  CHECK(parse_case_with_overrides(text, "rs", {}).sliding().options.elements == 8);
 }

@@ -16,7 +16,7 @@ std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE
 
 TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io][dynamics]") {
   const CaseSpec dyn = load_case_file(example_path("damped-cantilever"));
-  REQUIRE(dyn.dynamic);
+  REQUIRE(dyn.frame().dynamic);
   const RunOutcome r = run_case(dyn);
   INFO(r.message);
   REQUIRE(r.completed);
@@ -25,9 +25,9 @@ TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io
 
   // The same model, statically: strip the dynamic sections and solve by load control.
   CaseSpec stat = dyn;
-  stat.dynamic = false;
-  stat.analysis.increments = 10;
-  stat.analysis.max_cutbacks = 6;
+  stat.frame().dynamic = false;
+  stat.frame().analysis.increments = 10;
+  stat.frame().analysis.max_cutbacks = 6;
   const RunOutcome s = run_case(stat);
   REQUIRE(s.completed);
   const auto& st = s.table.rows.back();
@@ -47,10 +47,10 @@ TEST_CASE("dynamic case: energy balance T + U = W_ext - W_damp", "[io][dynamics]
   // A smooth load (ramp over 1 s, then held) keeps the unresolved axial modes quiet, so the
   // trapezoidal rule (Newmark average acceleration) is stable and nearly conservative.
   CaseSpec c = load_case_file(example_path("damped-cantilever"));
-  c.dyn.settings.t_end = 2.0;
-  c.dyn.settings.scheme = TimeScheme::Newmark;
-  c.record_every = 1;
-  for (auto& l : c.loads) {
+  c.frame().dyn.settings.t_end = 2.0;
+  c.frame().dyn.settings.scheme = TimeScheme::Newmark;
+  c.frame().record_every = 1;
+  for (auto& l : c.frame().loads) {
     l.history.kind = HistoryKind::RampConstant;
     l.history.t1 = 1.0;
   }

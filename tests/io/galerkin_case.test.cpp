@@ -186,9 +186,9 @@ TEST_CASE("motion validation names the time at which L(t) leaves its bounds", "[
 
 TEST_CASE("galerkin case: parsing routes the galerkin table and keeps every setting", "[galerkin][io]") {
   const CaseSpec c = parse_case(kCase);
-  REQUIRE(c.model == CaseModel::Galerkin);
+  REQUIRE(c.kind() == CaseModel::Galerkin);
   CHECK(c.title == "test");
-  const GalerkinCase& g = c.galerkin;
+  const GalerkinCase& g = c.galerkin();
   CHECK(g.options.modes == 4);
   CHECK(g.options.model == GalerkinModel::Linear);
   CHECK(g.motion.kind == "quadratic");
@@ -199,13 +199,13 @@ TEST_CASE("galerkin case: parsing routes the galerkin table and keeps every sett
   CHECK_THROWS_WITH(build_model(c), Catch::StartsWith("galerkin: a Galerkin modal case has no finite-element model"));
 
   const CaseSpec s = load_case_file(example_path("galerkin-spaghetti"));
-  CHECK(s.galerkin.options.damping.kind == ModalDamping::Kind::YuhYoung);
-  CHECK(s.galerkin.motion.motion.V(2.0) == -0.1145);
+  CHECK(s.galerkin().options.damping.kind == ModalDamping::Kind::YuhYoung);
+  CHECK(s.galerkin().motion.motion.V(2.0) == -0.1145);
   const CaseSpec p = load_case_file(example_path("galerkin-parametric"));
-  CHECK(p.galerkin.options.model == GalerkinModel::Nonlinear);
+  CHECK(p.galerkin().options.model == GalerkinModel::Nonlinear);
   const double w1 = kBeta1 * kBeta1 * std::sqrt(kE * kI / (kRho * kA)) / (0.525 * 0.525);
-  CHECK(p.galerkin.motion.motion.at(0.01).dV == Approx(0.525 * 0.2 * std::pow(2 * w1, 2) * std::cos(2 * w1 * 0.01)).epsilon(1e-12));
-  CHECK(load_case_file(example_path("galerkin-reverse-spaghetti")).galerkin.motion.motion.L(10.0) == Approx(0.8355).epsilon(1e-15));
+  CHECK(p.galerkin().motion.motion.at(0.01).dV == Approx(0.525 * 0.2 * std::pow(2 * w1, 2) * std::cos(2 * w1 * 0.01)).epsilon(1e-12));
+  CHECK(load_case_file(example_path("galerkin-reverse-spaghetti")).galerkin().motion.motion.L(10.0) == Approx(0.8355).epsilon(1e-15));
   // A misspelt [galerkin] falls to the frame parser, which still points at it.
   CHECK(error_of(replace(kCase, "[galerkin]", "[galerkn]")).find("galerkn: unknown key (did you mean 'galerkin'?)") == 0);
   CHECK(error_of(replace(kCase, "[galerkin]", "[other]")).find("beam: [beam] belongs to a sliding-beam model: add a [galerkin] table") == 0);
@@ -270,7 +270,7 @@ TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][
   std::string par = replace(kCase, "kind = \"quadratic\"\nL0 = 0.525\nV0 = -0.1145", "kind = \"parabolic\"\nalpha = 0.3");
   CHECK(error_of(par).find("analysis.t_start: must be > 0 for kind = \"parabolic\"") == 0);
   const CaseSpec pc = parse_case(replace(par, "t_end = 1.0", "t_start = 0.25\nt_end = 1.0"));
-  CHECK(pc.galerkin.min_length == Approx(1e-3 * 0.3 * 0.5));  // default: 1e-3 L(t_start), L(0.25) = 0.15 m
+  CHECK(pc.galerkin().min_length == Approx(1e-3 * 0.3 * 0.5));  // default: 1e-3 L(t_start), L(0.25) = 0.15 m
 }
 
 TEST_CASE("galerkin case: V = 0 free vibration at the exact cantilever frequency (CSV zero crossings)", "[galerkin][io]") {
@@ -356,9 +356,9 @@ TEST_CASE("galerkin case: examples run and stream every row through the callback
     REQUIRE(r.completed);
     CHECK(header == r.table.columns);
     CHECK(streamed == r.table.rows.size());
-    CHECK(r.table.rows.back()[0] == Approx(c.galerkin.run.t_end).epsilon(1e-14));
-    CHECK(r.table.rows.front()[2] == Approx(c.galerkin.tip_deflection).epsilon(1e-14));
-    CHECK(r.table.rows.back()[1] == Approx(c.galerkin.motion.motion.L(c.galerkin.run.t_end)).epsilon(1e-14));
+    CHECK(r.table.rows.back()[0] == Approx(c.galerkin().run.t_end).epsilon(1e-14));
+    CHECK(r.table.rows.front()[2] == Approx(c.galerkin().tip_deflection).epsilon(1e-14));
+    CHECK(r.table.rows.back()[1] == Approx(c.galerkin().motion.motion.L(c.galerkin().run.t_end)).epsilon(1e-14));
   }
 }
 

@@ -60,8 +60,8 @@ TEST_CASE("ida case: rtol, atol, max_order need integrator = \"ida\"", "[io][ida
 
 TEST_CASE("ida case: the analysis keys reach the IDA settings", "[io][ida]") {
   const CaseSpec c = ida_example("bathe-pendulum", {"analysis.integrator=ida", "analysis.rtol=1e-7", "analysis.atol=1e-9", "analysis.max_order=3"});
-  REQUIRE(c.dyn.ida.enabled);
-  const IdaSettings s = ida_settings(c.dyn.ida, c.dyn.settings);
+  REQUIRE(c.frame().dyn.ida.enabled);
+  const IdaSettings s = ida_settings(c.frame().dyn.ida, c.frame().dyn.settings);
   CHECK(s.rtol == 1e-7);
   CHECK(s.atol == 1e-9);
   CHECK(s.max_order == 3);
@@ -72,8 +72,8 @@ TEST_CASE("ida case: the analysis keys reach the IDA settings", "[io][ida]") {
     CHECK_THROWS_AS(ida_example("bathe-pendulum", {"analysis.integrator=ida", bad}), InputError);
   }
   const CaseSpec s2 = ida_example("reverse-spaghetti", {"analysis.integrator=ida", "analysis.rtol=1e-7"});
-  CHECK(s2.sliding.ida.enabled);
-  CHECK(s2.sliding.ida.rtol == 1e-7);
+  CHECK(s2.sliding().ida.enabled);
+  CHECK(s2.sliding().ida.rtol == 1e-7);
 }
 
 TEST_CASE("ida case: Bathe pendulum (frame dynamics) agrees with trapezoidal Newmark as dt -> 0", "[io][ida]") {

@@ -25,8 +25,8 @@ TEST_CASE("energy_residual is read by static, dynamic, 3D and sliding cases", "[
   CHECK(with("end-moment", "\"current\"").analysis.newton.energy_residual == EnergyResidual::Current);
   CHECK(parse_case(example_text("end-moment"), "end-moment").analysis.newton.energy_residual == EnergyResidual::Current);
   CHECK(with("cantilever-ramp", "\"updated\"").dyn.settings.newton.energy_residual == EnergyResidual::Updated);
-  CHECK(with("bend45", "\"updated\"").frame3d.analysis.newton.energy_residual == EnergyResidual::Updated);
-  CHECK(with("reverse-spaghetti", "\"updated\"").sliding.run.time.newton.energy_residual == EnergyResidual::Updated);
+  CHECK(with("bend45", "\"updated\"").frame3d().analysis.newton.energy_residual == EnergyResidual::Updated);
+  CHECK(with("reverse-spaghetti", "\"updated\"").sliding().run.time.newton.energy_residual == EnergyResidual::Updated);
   try {
     with("cantilever-ramp", "\"updatd\"");
     FAIL("a misspelt energy_residual was accepted");

@@ -127,12 +127,12 @@ double time_in(const std::string& what) {
 
 TEST_CASE("sliding case: the test cases parse and route to the sliding model", "[sliding][io]") {
   const CaseSpec full = parse_case(kFull, "full.toml");
-  REQUIRE(full.model == CaseModel::Sliding);
-  CHECK(full.sliding.options.elements == 4);
-  CHECK(full.sliding.loads.size() == 1);
-  REQUIRE(full.sliding.initial_tip_deflection);
-  CHECK(*full.sliding.initial_tip_deflection == 0.01);
-  CHECK(parse_case(kMin).model == CaseModel::Sliding);
+  REQUIRE(full.kind() == CaseModel::Sliding);
+  CHECK(full.sliding().options.elements == 4);
+  CHECK(full.sliding().loads.size() == 1);
+  REQUIRE(full.sliding().initial_tip_deflection);
+  CHECK(*full.sliding().initial_tip_deflection == 0.01);
+  CHECK(parse_case(kMin).kind() == CaseModel::Sliding);
 }
 
 TEST_CASE("sliding case: an unknown key in any table is named, with a did-you-mean", "[sliding][io]") {

@@ -67,7 +67,7 @@ TEST_CASE("Galerkin examples carry the parameters of chapter 4", "[galerkin][io]
   for (const Expect& e : cases) {
     INFO(e.name);
     const CaseSpec s = load_case_file(path_of(e.name));
-    const GalerkinCase& g = s.galerkin;
+    const GalerkinCase& g = s.galerkin();
     CHECK(g.options.support == e.support);
     CHECK(g.options.model == e.model);
     CHECK(g.options.damping.kind == e.damping);
@@ -94,9 +94,9 @@ TEST_CASE("cheap Galerkin examples run to t_end from the stated initial deflecti
     INFO(name);
     const CaseSpec s = load_case_file(path_of(name));
     ResultTable table;
-    const GalerkinRunStatus st = run_galerkin_case(s.galerkin, table, {}, {});
+    const GalerkinRunStatus st = run_galerkin_case(s.galerkin(), table, {}, {});
     REQUIRE(st.completed);
-    CHECK(table.rows.front()[2] == Approx(s.galerkin.tip_deflection).epsilon(1e-12));
-    CHECK(table.rows.back()[0] == Approx(s.galerkin.run.t_end).margin(1e-9));
+    CHECK(table.rows.front()[2] == Approx(s.galerkin().tip_deflection).epsilon(1e-12));
+    CHECK(table.rows.back()[0] == Approx(s.galerkin().run.t_end).margin(1e-9));
   }
 }

@@ -61,9 +61,9 @@ double rel_diff(const RunOutcome& a, const RunOutcome& b, const char* col, doubl
 
 /// Static solution of a dynamic case (same model and loads at load factor 1).
 RunOutcome static_of(CaseSpec c, int increments) {
-  c.dynamic = false;
-  c.analysis.increments = increments;
-  c.analysis.max_cutbacks = 6;
+  c.frame().dynamic = false;
+  c.frame().analysis.increments = increments;
+  c.frame().analysis.max_cutbacks = 6;
   return run_ok(c);
 }
 
@@ -194,7 +194,7 @@ TEST_CASE("cantilever ramp-constant: mean tip deflection = static solution, ener
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > c.loads[0].history.t1) {
+    if (t[i] > c.frame().loads[0].history.t1) {
       sum += v[i];
       ++n;
     }

@@ -49,8 +49,8 @@ double elliptic_K(double k) {  // complete elliptic integral of the first kind, 
 TEST_CASE("Bathe pendulum: energy, elliptic quarter period, tension; large step and no iteration go wrong", "[dynamics][truss][examples]") {
   const CaseSpec c = example("bathe-pendulum");
   const double L = 3.0443, m = 6.57, g = 9.81, EA = 1.0e8;
-  REQUIRE(c.dyn.trusses.size() == 1);
-  REQUIRE(c.dyn.trusses[0].E * c.dyn.trusses[0].A == EA);
+  REQUIRE(c.frame().dyn.trusses.size() == 1);
+  REQUIRE(c.frame().dyn.trusses[0].E * c.frame().dyn.trusses[0].A == EA);
   const RunOutcome r = run_case(c);  // dt = 0.01 s, full Newton, tight tolerance
   INFO(r.message);
   REQUIRE(r.completed);
@@ -85,7 +85,7 @@ TEST_CASE("Bathe pendulum: energy, elliptic quarter period, tension; large step 
 
   SECTION("dt = 0.05 s: the solution converges to a wrong path (energy no longer conserved)") {
     CaseSpec big = c;
-    big.dyn.settings.dt = 0.05;
+    big.frame().dyn.settings.dt = 0.05;
     const RunOutcome rb = run_case(big);
     const double eb = max_energy_error(rb);
     WARN("dt = 0.05: completed " << rb.completed << ", max energy error " << eb << " J, max u2 " << max_col(rb, cU2) << " m; " << rb.message);
@@ -96,9 +96,9 @@ TEST_CASE("Bathe pendulum: energy, elliptic quarter period, tension; large step 
   }
   SECTION("no iteration (one Newton correction per step): the swing decays, energy is lost") {
     CaseSpec one = c;
-    one.dyn.settings.newton.max_iterations = 1;
-    one.dyn.settings.newton.energy_tolerance = 1.0;    // the first correction is accepted
-    one.dyn.settings.newton.residual_tolerance = 100;  // (not huge: see the docs on the equilibrium shortcut)
+    one.frame().dyn.settings.newton.max_iterations = 1;
+    one.frame().dyn.settings.newton.energy_tolerance = 1.0;    // the first correction is accepted
+    one.frame().dyn.settings.newton.residual_tolerance = 100;  // (not huge: see the docs on the equilibrium shortcut)
     const RunOutcome r1 = run_case(one);
     REQUIRE(r1.completed);
     const double e1 = max_energy_error(r1);
@@ -113,11 +113,11 @@ namespace {
 double snap_Pi(double Y, double K) { return 0.5 * (Y * Y + Y * Y * Y + 0.25 * Y * Y * Y * Y) + 0.5 * K * Y * Y; }
 RunOutcome snap_run(double K, double T0, double t_end = 30.0) {
   CaseSpec c = example("snap-through");
-  REQUIRE(c.dyn.springs.size() == 1);
-  c.dyn.springs[0].stiffness = K;
-  REQUIRE(c.dyn.initial_velocity.size() == 1);
-  c.dyn.initial_velocity[0].value = -std::sqrt(2.0 * T0);
-  c.dyn.settings.t_end = t_end;
+  REQUIRE(c.frame().dyn.springs.size() == 1);
+  c.frame().dyn.springs[0].stiffness = K;
+  REQUIRE(c.frame().dyn.initial_velocity.size() == 1);
+  c.frame().dyn.initial_velocity[0].value = -std::sqrt(2.0 * T0);
+  c.frame().dyn.settings.t_end = t_end;
   return run_case(c);
 }
 }  // namespace
@@ -171,7 +171,7 @@ TEST_CASE("one-d.o.f. bifurcation: critical kinetic energy 1.0 of (2.2.44)", "[d
   const double L = 10.0, vc = 100.0;
   for (double f : {0.98, 1.02}) {
     CaseSpec c = example("bifurcation-1dof");
-    c.dyn.initial_velocity[0].value = f * vc;
+    c.frame().dyn.initial_velocity[0].value = f * vc;
     const RunOutcome r = run_case(c);
     INFO(r.message);
     REQUIRE(r.completed);
@@ -208,9 +208,9 @@ TEST_CASE("two-d.o.f. truss: 70 in/s bounded, exact barrier 91.287 in/s, general
   SECTION("91.0 in/s (below the exact barrier) stays; 100 in/s escapes") {
     for (double v : {91.0, 100.0}) {
       CaseSpec k = c;
-      k.dyn.initial_velocity[0].value = v;
-      k.dyn.settings.dt = 0.002;
-      k.dyn.settings.t_end = 8.0;
+      k.frame().dyn.initial_velocity[0].value = v;
+      k.frame().dyn.settings.dt = 0.002;
+      k.frame().dyn.settings.t_end = 8.0;
       const RunOutcome rk = run_case(k);
       REQUIRE(rk.completed);
       WARN("v = " << v << ": min tip y " << L + min_col(rk, cU2));
@@ -220,10 +220,10 @@ TEST_CASE("two-d.o.f. truss: 70 in/s bounded, exact barrier 91.287 in/s, general
   }
   SECTION("generalized-alpha (rho_inf = 0.85) at dt = 0.1 does not escape") {
     CaseSpec k = c;
-    k.dyn.settings.dt = 0.1;
-    k.dyn.settings.t_end = 40.0;
-    k.dyn.settings.scheme = TimeScheme::GeneralizedAlpha;
-    k.dyn.settings.rho_inf = 0.85;
+    k.frame().dyn.settings.dt = 0.1;
+    k.frame().dyn.settings.t_end = 40.0;
+    k.frame().dyn.settings.scheme = TimeScheme::GeneralizedAlpha;
+    k.frame().dyn.settings.rho_inf = 0.85;
     const RunOutcome rk = run_case(k);
     REQUIRE(rk.completed);
     CHECK(L + min_col(rk, cU2) > 0.0);

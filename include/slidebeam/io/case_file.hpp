@@ -6,8 +6,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "slidebeam/base/overloaded.hpp"
 #include "slidebeam/frame/model.hpp"
 #include "slidebeam/io/case3d.hpp"
 #include "slidebeam/io/case_dynamic.hpp"
@@ -34,13 +36,9 @@ struct LoadSpec {
 /// [frame3d]; default: a planar frame mesh).
 enum class CaseModel { Frame, Galerkin, Sliding, Frame3D };
 
-struct CaseSpec {
-  CaseModel model = CaseModel::Frame;
-  GalerkinCase galerkin;           ///< model == Galerkin: the whole case (the fields below are unused)
-  SlidingCase sliding;             ///< model == Sliding: the whole case (finite-element sliding beam)
-  Frame3DCase frame3d;             ///< model == Frame3D: the whole case (3D updated Lagrangian frame)
-  std::string title;
-  std::string description;
+/// A planar frame (the default model of a case file): mesh, section, supports, loads and
+/// the analysis, static or dynamic.
+struct FrameCase {
   BeamSection2D section;
   StrainMeasure formulation = StrainMeasure::GreenLagrange;
   BeamFormulation beam_formulation = BeamFormulation::Corotational;
@@ -62,10 +60,28 @@ struct CaseSpec {
   int num_nodes() const { return straight ? elements + 1 : static_cast<int>(nodes.size()); }
 };
 
+/// A parsed, validated case: its title and one of the four models (the alternatives in
+/// the order of CaseModel). Runners dispatch with one std::visit (io/case_runner.hpp).
+struct CaseSpec {
+  std::string title;
+  std::string description;
+  std::variant<FrameCase, GalerkinCase, SlidingCase, Frame3DCase> model;
+
+  CaseModel kind() const noexcept { return static_cast<CaseModel>(model.index()); }
+  FrameCase& frame() { return std::get<FrameCase>(model); }
+  const FrameCase& frame() const { return std::get<FrameCase>(model); }
+  GalerkinCase& galerkin() { return std::get<GalerkinCase>(model); }
+  const GalerkinCase& galerkin() const { return std::get<GalerkinCase>(model); }
+  SlidingCase& sliding() { return std::get<SlidingCase>(model); }
+  const SlidingCase& sliding() const { return std::get<SlidingCase>(model); }
+  Frame3DCase& frame3d() { return std::get<Frame3DCase>(model); }
+  const Frame3DCase& frame3d() const { return std::get<Frame3DCase>(model); }
+};
+
 namespace detail {
 
 /// A node reference: an index, or "start"/"end"/"tip" for a straight beam.
-inline int node_ref(const TableReader& r, const std::string& key, const CaseSpec& c) {
+inline int node_ref(const TableReader& r, const std::string& key, const FrameCase& c) {
   const int count = c.num_nodes();
   return read_node_ref(r, key, NodeNaming{count, 0, count - 1, {}});
 }
@@ -105,29 +121,17 @@ inline CaseSpec parse_case(const std::string& text, const std::string& source = 
 
 /// Validates a case from its TOML tree (e.g. after io/case_overrides.hpp changed it).
 inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
-  CaseSpec c;
+  CaseSpec spec;
+  auto titled = [&spec](auto&& model) {
+    spec.title = model.title;
+    spec.description = model.description;
+    spec.model = std::move(model);
+    return spec;
+  };
   // Model routes: a top-level table names a model with its own keys (docs/galerkin.md).
-  if (root.contains("galerkin")) {
-    c.model = CaseModel::Galerkin;
-    c.galerkin = parse_galerkin_case(root, source);
-    c.title = c.galerkin.title;
-    c.description = c.galerkin.description;
-    return c;
-  }
-  if (root.contains("sliding")) {
-    c.model = CaseModel::Sliding;
-    c.sliding = parse_sliding_case(root);
-    c.title = c.sliding.title;
-    c.description = c.sliding.description;
-    return c;
-  }
-  if (root.contains("frame3d")) {
-    c.model = CaseModel::Frame3D;
-    c.frame3d = parse_frame3d_case(root);
-    c.title = c.frame3d.title;
-    c.description = c.frame3d.description;
-    return c;
-  }
+  if (root.contains("galerkin")) return titled(parse_galerkin_case(root, source));
+  if (root.contains("sliding")) return titled(parse_sliding_case(root));
+  if (root.contains("frame3d")) return titled(parse_frame3d_case(root));
   for (const auto& kv : root) {  // a misspelt model table
     const std::string k(kv.first.str());
     const std::string dym = did_you_mean(k, {"galerkin", "sliding", "frame3d"});
@@ -139,8 +143,9 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
                                                  "docs/galerkin.md) or a [sliding] table (finite elements, docs/sliding-beams.md)");
   const TableReader top(root, "", {"title", "description", "material", "section", "mesh", "supports", "loads", "analysis", "output",
                                    "mass", "damping", "gravity", "point_masses", "springs", "trusses", "initial"});
-  c.title = top.string("title", std::string());
-  c.description = top.string("description", std::string());
+  spec.title = top.string("title", std::string());
+  spec.description = top.string("description", std::string());
+  FrameCase& c = spec.model.emplace<FrameCase>();
 
   {
     const TableReader m(*top.subtable("material", true), "material", {"E", "rho", "name"});
@@ -392,7 +397,7 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       }
     }
   }
-  return c;
+  return spec;
 }
 
 inline std::string read_text_file(const std::string& path) {
@@ -405,13 +410,8 @@ inline std::string read_text_file(const std::string& path) {
 
 inline CaseSpec load_case_file(const std::string& path) { return parse_case(read_text_file(path), path); }
 
-/// The model a case describes.
-inline Model2D build_model(const CaseSpec& c) {
-  if (c.model == CaseModel::Frame3D) throw InputError("frame3d", "a [frame3d] case has a 3D model: use build_model3d(c.frame3d)");
-  if (c.model != CaseModel::Frame)
-    throw InputError(c.model == CaseModel::Galerkin ? "galerkin" : "sliding",
-                     c.model == CaseModel::Galerkin ? "a Galerkin modal case has no finite-element model"
-                                                    : "a finite-element sliding-beam case has no frame model");
+/// The model a frame case describes.
+inline Model2D build_model(const FrameCase& c) {
   Model2D m;
   if (c.straight) {
     m.add_straight_beam(c.start, c.end, c.elements, c.section, c.formulation, c.beam_formulation);
@@ -438,6 +438,16 @@ inline Model2D build_model(const CaseSpec& c) {
   for (const auto& s : c.dyn.springs) m.add_spring(s.node, s.dof, s.stiffness, s.damping);
   for (const auto& t : c.dyn.trusses) m.add_truss(t.node1, t.node2, t.E, t.A, t.rho, t.lumped);
   return m;
+}
+
+/// The planar model of a case (InputError for the other kinds of model).
+inline Model2D build_model(const CaseSpec& c) {
+  if (c.kind() == CaseModel::Frame3D) throw InputError("frame3d", "a [frame3d] case has a 3D model: use build_model3d(c.frame3d())");
+  if (c.kind() != CaseModel::Frame)
+    throw InputError(c.kind() == CaseModel::Galerkin ? "galerkin" : "sliding",
+                     c.kind() == CaseModel::Galerkin ? "a Galerkin modal case has no finite-element model"
+                                                     : "a finite-element sliding-beam case has no frame model");
+  return build_model(c.frame());
 }
 
 }  // namespace slidebeam::io

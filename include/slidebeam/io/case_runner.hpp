@@ -19,10 +19,10 @@ struct RunOutcome : RunStatus {
   ResultTable table;
 };
 
-inline std::vector<std::string> result_columns(const CaseSpec& c) {
-  if (c.model == CaseModel::Galerkin) return galerkin_columns(c.galerkin);
-  if (c.model == CaseModel::Sliding) return sliding_columns();
-  if (c.model == CaseModel::Frame3D) return frame3d_columns(c.frame3d);
+inline std::vector<std::string> result_columns(const GalerkinCase& c) { return galerkin_columns(c); }
+inline std::vector<std::string> result_columns(const SlidingCase&) { return sliding_columns(); }
+inline std::vector<std::string> result_columns(const Frame3DCase& c) { return frame3d_columns(c); }
+inline std::vector<std::string> result_columns(const FrameCase& c) {
   if (c.dynamic) {
     std::vector<std::string> cols = {"t",      "tip_u1", "tip_u2", "tip_theta", "tip_v1", "tip_v2", "tip_vtheta", "tip_a1", "tip_a2",
                                      "tip_atheta", "kinetic_energy", "strain_energy", "external_work", "damping_work", "iterations"};
@@ -34,6 +34,10 @@ inline std::vector<std::string> result_columns(const CaseSpec& c) {
   for (int n : c.record_nodes)
     for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
   return cols;
+}
+/// Column names of a case's rows, in order.
+inline std::vector<std::string> result_columns(const CaseSpec& c) {
+  return std::visit([](const auto& model) { return result_columns(model); }, c.model);
 }
 
 /// Free-DOF vector from nodal values; a value on a support is an input error.
@@ -52,7 +56,7 @@ inline Eigen::VectorXd initial_vector(const BeamSystem2D& system, const std::vec
 /// Dynamic run: time history with energies and the work of external and damping forces,
 /// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
 /// Fills `out` as it goes, so that the rows survive an AnalysisError (see run_case).
-inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std::function<void(const std::vector<std::string>&)>& on_header,
+inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std::function<void(const std::vector<std::string>&)>& on_header,
                                   const std::function<void(const std::vector<double>&)>& on_row) {
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);
@@ -103,7 +107,7 @@ inline void run_dynamic_case_into(const CaseSpec& c, RunOutcome& out, const std:
   out.status() = r.status();
 }
 
-inline RunOutcome run_dynamic_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header,
+inline RunOutcome run_dynamic_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
                                    const std::function<void(const std::vector<double>&)>& on_row) {
   RunOutcome out;
   run_dynamic_case_into(c, out, on_header, on_row);
@@ -129,26 +133,13 @@ inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
   out.interrupted = false;
   out.message = os.str();
 }
-// Passes a model runner's status on to the outcome.
-inline RunOutcome& finished(RunOutcome& out, const RunStatus& st) {
-  out.status() = st;
-  return out;
-}
 }  // namespace detail
 
-inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
-                           const std::function<void(const std::vector<double>&)>& on_row = {}) {
+/// A static or dynamic run of a planar frame case.
+inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
+                                 const std::function<void(const std::vector<double>&)>& on_row) {
   RunOutcome out;
   try {
-    if (c.model == CaseModel::Galerkin) {
-      return detail::finished(out, run_galerkin_case(c.galerkin, out.table, on_header, on_row));
-    }
-    if (c.model == CaseModel::Sliding) {
-      return detail::finished(out, run_sliding_case(c.sliding, out.table, on_header, on_row));
-    }
-    if (c.model == CaseModel::Frame3D) {
-      return detail::finished(out, run_frame3d_case(c.frame3d, out.table, on_header, on_row));
-    }
     if (c.dynamic) {
       run_dynamic_case_into(c, out, on_header, on_row);
       return out;
@@ -177,6 +168,32 @@ inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std
     detail::stopped_by(out, e);
   }
   return out;
+}
+
+namespace detail {
+/// A model runner's run as an outcome; an AnalysisError before the first step (a failed
+/// preload, a singular start) ends it like a failed step, with the rows so far.
+template <class Model, class Runner>
+RunOutcome model_run(const Model& m, Runner&& runner, const std::function<void(const std::vector<std::string>&)>& on_header,
+                     const std::function<void(const std::vector<double>&)>& on_row) {
+  RunOutcome out;
+  try {
+    out.status() = runner(m, out.table, on_header, on_row);
+  } catch (const AnalysisError& e) {
+    stopped_by(out, e);
+  }
+  return out;
+}
+}  // namespace detail
+
+/// Runs a parsed case: rows reach `on_row` as soon as a state has converged.
+inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
+                           const std::function<void(const std::vector<double>&)>& on_row = {}) {
+  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row); },
+                               [&](const GalerkinCase& m) { return detail::model_run(m, run_galerkin_case, on_header, on_row); },
+                               [&](const SlidingCase& m) { return detail::model_run(m, run_sliding_case, on_header, on_row); },
+                               [&](const Frame3DCase& m) { return detail::model_run(m, run_frame3d_case, on_header, on_row); }},
+                    c.model);
 }
 
 }  // namespace slidebeam::io
