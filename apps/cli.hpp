@@ -270,6 +270,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
         print_table(out, r.table);
       out << r.table.rows.size() << " states written to " << csv_path << "\n";
     }
+    for (const auto& w : r.warnings) err << "slidebeam: warning: " << w << "\n";
     if (r.interrupted) {
       err << "slidebeam: " << r.message << "\n";
       return kInterrupted;

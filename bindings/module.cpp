@@ -12,6 +12,7 @@
 
 #include "cli.hpp"
 #include "slidebeam/frame/beam_system.hpp"
+#include "slidebeam/frame/frame_dynamics.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/fem/load_history.hpp"
@@ -122,7 +123,7 @@ py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, 
 }
 
 // Runs a parsed case with the GIL released, polling Ctrl-C at every converged row;
-// returns (columns, rows, completed, message, interrupted) (Python raises
+// returns (columns, rows, completed, message, interrupted, warnings) (Python raises
 // KeyboardInterrupt with the rows as .partial when interrupted).
 py::tuple run_case_polling(const io::CaseSpec& c) {
   io::RunOutcome r;
@@ -134,7 +135,7 @@ py::tuple run_case_polling(const io::CaseSpec& c) {
   }
   clear_cancel();
   return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message,
-                        r.interrupted || poller.interrupted);
+                        r.interrupted || poller.interrupted, r.warnings);
 }
 
 }  // namespace
@@ -273,9 +274,9 @@ PYBIND11_MODULE(_core, m) {
          int record_every, const py::object& u0_obj, const py::object& v0_obj, double absolute_energy_tolerance,
          const std::string& energy_residual) {
         TimeIntegrationSettings s;
-        if (integrator != "newmark" && integrator != "generalized-alpha")
-          throw InputError("integrator", "'" + integrator + "' is not allowed; choose 'newmark' or 'generalized-alpha'");
-        s.scheme = integrator == "newmark" ? TimeScheme::Newmark : TimeScheme::GeneralizedAlpha;
+        if (integrator != "newmark" && integrator != "generalized-alpha" && integrator != "energy-conserving")
+          throw InputError("integrator", "'" + integrator + "' is not allowed; choose 'newmark', 'generalized-alpha' or 'energy-conserving'");
+        s.scheme = integrator == "newmark" ? TimeScheme::Newmark : integrator == "generalized-alpha" ? TimeScheme::GeneralizedAlpha : TimeScheme::EnergyConserving;
         s.dt = dt;
         s.t_end = t_end;
         s.rho_inf = rho_inf;
@@ -319,8 +320,7 @@ PYBIND11_MODULE(_core, m) {
         clear_cancel();
         {
           py::gil_scoped_release release;
-          TimeIntegrator ti(system, s);
-          r = ti.run(u0, v0, [&](const DynamicState& st) {
+          r = run_frame_dynamics(system, s, u0, v0, [&](const DynamicState& st) {
             t.push_back(st.t);
             iters.push_back(st.iterations);
             U.push_back(system.expand(st.u));

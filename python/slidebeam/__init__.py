@@ -16,11 +16,12 @@ from __future__ import annotations
 
 from ._core import InputError, Model, Section
 from ._version import __version__  # noqa: F401  (slidebeam.__version__)
-from .results import AnalysisError, DynamicResult, StaticResult, Table
+from .results import AnalysisError, BalanceWarning, DynamicResult, StaticResult, Table
 from .cases import case_with, example_case, examples, example_text, run_case, solve_dynamic, solve_static, validate_case
 
 __all__ = [
     "AnalysisError",
+    "BalanceWarning",
     "DynamicResult",
     "InputError",
     "Model",

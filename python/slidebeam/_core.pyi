@@ -51,7 +51,7 @@ class _FloquetOutput(TypedDict):
     steps: int
 
 # (columns, rows (n, columns), completed, message): the table the CLI writes to CSV.
-_RunOutput = tuple[list[str], _Array, bool, str, bool]
+_RunOutput = tuple[list[str], _Array, bool, str, bool, list[str]]
 
 class InputError(ValueError):
     """Invalid input; the message starts with the field, e.g. 'material.E: must be ... got -1'."""
@@ -131,7 +131,7 @@ def solve_dynamic(model: Model, dt: float, t_end: float, integrator: str = 'newm
     """Newmark or generalized-alpha time integration; the recorded states (use slidebeam.solve_dynamic)."""
 
 def run_case_text(text: str, source: str = 'case') -> _RunOutput:
-    """Parses and runs a TOML case (GIL released, Ctrl-C polled); returns (columns, rows, completed, message, interrupted)."""
+    """Parses and runs a TOML case (GIL released, Ctrl-C polled); returns (columns, rows, completed, message, interrupted, warnings)."""
 
 def run_sliding_case_text(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
                           dV: Callable[[float], float]) -> _RunOutput:

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _core
 from ._toml import dumps, loads
-from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted
+from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted, warn_balances
 
 
 def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
@@ -39,8 +39,9 @@ def run_case(case: Union[str, os.PathLike, dict]) -> Table:
     computed so far) when the analysis stops early; Ctrl-C raises KeyboardInterrupt with
     `.partial`."""
     text, source = _case_text(case)
-    columns, rows, completed, message, stopped = _core.run_case_text(text, source)
+    columns, rows, completed, message, stopped, warned = _core.run_case_text(text, source)
     table = Table(columns, rows, completed, message, case_text=text, source=source)
+    warn_balances(table, warned)
     if stopped:
         raise interrupted(message, table)
     if not completed:
@@ -196,8 +197,11 @@ def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str
     """Implicit time integration of the model from rest (or from `u0`, `v0`, arrays of
     shape (nodes, 3)) to `t_end` [s] with step `dt` [s].
 
-    integrator: "newmark" (beta, gamma; default average acceleration, the trapezoidal rule)
-    or "generalized-alpha" (Chung & Hulbert, spectral radius `rho_inf` in [0, 1]). Newton:
+    integrator: "newmark" (beta, gamma; default average acceleration, the trapezoidal rule),
+    "generalized-alpha" (Chung & Hulbert, spectral radius `rho_inf` in [0, 1]) or
+    "energy-conserving" (discrete gradients: T + U kept to the Newton tolerance at any dt
+    when undamped and unloaded; `rho_inf` < 1 only removes energy; co-rotational beams with
+    the lumped mass, trusses, point masses, springs). Newton:
     "full" or "modified" (tangent kept from the start of the step), residual-energy
     convergence (the tolerances and `energy_residual` as in solve_static). A failing step is halved up to `max_cutbacks` times; then AnalysisError
     (with `.partial`). Ctrl-C raises KeyboardInterrupt with `.partial`. Loads follow the

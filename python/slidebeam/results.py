@@ -29,6 +29,7 @@ class Table:
         self.case_text = case_text
         self.source = source
         self.metadata: Dict[str, object] = {}  # slidebeam.load: version and format of the file
+        self.warnings: List[str] = []  # balances violated in a run told to go on (BalanceWarning)
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:
@@ -130,6 +131,20 @@ class DynamicResult:
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
         return write_result(self, path)
+
+
+class BalanceWarning(RuntimeWarning):
+    """A run told to go on past a violated balance (analysis.balance_check = "warn"): the
+    energy balance or the reach of a sliding beam; the table's `.warnings` lists them."""
+
+
+def warn_balances(table: "Table", messages) -> None:
+    """Attaches the run's balance warnings to `table` and issues each as a BalanceWarning."""
+    import warnings  # noqa: PLC0415  (standard library; kept local to leave the module namespace clean)
+
+    table.warnings = [str(m) for m in messages]
+    for m in table.warnings:
+        warnings.warn(m, BalanceWarning, stacklevel=3)
 
 
 def interrupted(message: str, partial) -> KeyboardInterrupt:

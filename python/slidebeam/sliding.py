@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _core
 from ._toml import dumps
-from .results import AnalysisError, Table, interrupted
+from .results import AnalysisError, Table, interrupted, warn_balances
 
 
 @dataclass
@@ -126,11 +126,12 @@ class SlidingBeam:
         when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
         text = dumps(self.case(motion, t_end, dt, **kwargs))
         if isinstance(motion, UserMotion):
-            columns, rows, completed, message, stopped = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V,
-                                                                                      motion.dV)
+            columns, rows, completed, message, stopped, warned = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V,
+                                                                                              motion.dV)
         else:
-            columns, rows, completed, message, stopped = _core.run_case_text(text, "sliding")
+            columns, rows, completed, message, stopped, warned = _core.run_case_text(text, "sliding")
         table = Table(columns, rows, completed, message)
+        warn_balances(table, warned)
         table.case_text, table.source = text, "sliding"  # the case that produced the run (Table.save keeps it)
         if isinstance(motion, UserMotion):
             table.source = "sliding (user-defined motion: Python callables replace [motion], which is a placeholder)"

@@ -96,9 +96,11 @@ def expand(parameters: Union[Mapping[str, Sequence[Any]], Sequence[Mapping[str, 
 
 def _run_text(text: str, source: str):
     # Module-level so that process pools can pickle it; returns plain data.
-    columns, rows, completed, message, stopped = _core.run_case_text(text, source)
+    columns, rows, completed, message, stopped, warned = _core.run_case_text(text, source)
     if stopped:  # Ctrl-C in this process: stop the sweep
         raise KeyboardInterrupt(message or "interrupted")
+    if warned and not message:  # analysis.balance_check = "warn": the row records the violation
+        message = "; ".join(warned)
     return list(columns), np.asarray(rows), bool(completed), str(message)
 
 

@@ -21,10 +21,10 @@ CaseSpec with(const char* example, const std::string& value) {
 }  // namespace
 
 TEST_CASE("energy_residual is read by static, dynamic, 3D and sliding cases", "[io][newton]") {
-  CHECK(with("end-moment", "\"updated\"").analysis.newton.energy_residual == EnergyResidual::Updated);
-  CHECK(with("end-moment", "\"current\"").analysis.newton.energy_residual == EnergyResidual::Current);
-  CHECK(parse_case(example_text("end-moment"), "end-moment").analysis.newton.energy_residual == EnergyResidual::Current);
-  CHECK(with("cantilever-ramp", "\"updated\"").dyn.settings.newton.energy_residual == EnergyResidual::Updated);
+  CHECK(with("end-moment", "\"updated\"").frame().analysis.newton.energy_residual == EnergyResidual::Updated);
+  CHECK(with("end-moment", "\"current\"").frame().analysis.newton.energy_residual == EnergyResidual::Current);
+  CHECK(parse_case(example_text("end-moment"), "end-moment").frame().analysis.newton.energy_residual == EnergyResidual::Current);
+  CHECK(with("cantilever-ramp", "\"updated\"").frame().dyn.settings.newton.energy_residual == EnergyResidual::Updated);
   CHECK(with("bend45", "\"updated\"").frame3d().analysis.newton.energy_residual == EnergyResidual::Updated);
   CHECK(with("reverse-spaghetti", "\"updated\"").sliding().run.time.newton.energy_residual == EnergyResidual::Updated);
   try {

@@ -75,6 +75,9 @@ class CorotationalBeam2D {
   double initial_length() const noexcept { return lo_; }
   double initial_angle() const noexcept { return phi0_; }
   const Eigen::Vector2d& initial_chord() const noexcept { return x21_; }
+  /// Lumped nodal mass and rotary inertia (the Lumped mass model).
+  double lumped_mass() const noexcept { return lumped_mass_; }
+  double lumped_rotary_inertia() const noexcept { return lumped_rotary_; }
   const BeamSection2D& section() const noexcept { return section_; }
   StrainMeasure strain_measure() const noexcept { return measure_; }
 

@@ -28,6 +28,7 @@ class PointMass2D {
     return 0.5 * (m_ * (v[0] * v[0] + v[1] * v[1]) + J_ * v[2] * v[2]);
   }
   double mass() const noexcept { return m_; }
+  double rotary_inertia() const noexcept { return J_; }
 
  private:
   double m_, J_;
@@ -51,6 +52,7 @@ class GroundSpring {
   double strain_energy(const Eigen::Matrix<double, 1, 1>& u) const { return 0.5 * k_ * u[0] * u[0]; }
   /// Power dissipated by the damper, c v^2.
   double damping_power(const Eigen::Matrix<double, 1, 1>& /*u*/, const Eigen::Matrix<double, 1, 1>& v) const { return c_ * v[0] * v[0]; }
+  double stiffness() const noexcept { return k_; }
   double damping() const noexcept { return c_; }
 
  private:

@@ -59,6 +59,8 @@ class Truss2D {
     const double eps = (d.squaredNorm() - L_ * L_) / (2.0 * L_ * L_);
     return 0.5 * EA_ * L_ * eps * eps;
   }
+  const Eigen::Vector2d& initial_chord() const noexcept { return x21_; }
+  double axial_stiffness() const noexcept { return EA_; }
   double kinetic_energy(const Eigen::Vector4d& /*u*/, const Eigen::Vector4d& v) const { return 0.5 * v.dot(mass_matrix() * v); }
   double axial_force(const Eigen::Vector4d& u) const {  // current (Cauchy-like) force S A l / L
     const Eigen::Vector2d d(x21_.x() + u[2] - u[0], x21_.y() + u[3] - u[1]);

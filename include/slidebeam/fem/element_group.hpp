@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "slidebeam/fem/discrete_step.hpp"
 #include "slidebeam/fem/element_contract.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
@@ -22,6 +23,7 @@ class ElementGroup {
 
  public:
   static constexpr int N = E::num_dofs;
+  using element_type = E;
   using Dofs = std::array<int, N>;
 
   void add(const E& element, const Dofs& dofs) {
@@ -58,6 +60,39 @@ class ElementGroup {
     if constexpr (detail::has_damping_power<E>::value)
       for (std::size_t e = 0; e < elements_.size(); ++e) P += elements_[e].damping_power(gather(e, full_u), gather(e, full_v));
   }
+  /// Adds the group's part of a discrete step (fem/discrete_step.hpp) t0 -> t0 + h from the
+  /// full-length end states: residual into full_R, dR/du1 into J (added: J zeroed by the
+  /// caller), the energy audit into `audit`. The element hook `evaluate_step(element, in,
+  /// out)` is found by argument-dependent lookup (elements/discrete_gradient2d.hpp).
+  void assemble_step(const Eigen::VectorXd& fu0, const Eigen::VectorXd& fu1, const Eigen::VectorXd& fv0, const Eigen::VectorXd& fv1,
+                     double h, double xi, const JacobianCoefficients& c, Eigen::VectorXd* full_R, ResidualSystem::Matrix* J,
+                     const SparseAssembler& assembler, StepBalance* audit) const {
+    ElementStepInput<N> in;
+    in.h = h;
+    in.xi = xi;
+    in.c = c;
+    in.jacobian = J != nullptr;
+    in.balance = audit != nullptr;
+    ElementStepOutput<N> out;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      in.q0 = gather(e, fu0);
+      in.q1 = gather(e, fu1);
+      in.v0 = gather(e, fv0);
+      in.v1 = gather(e, fv1);
+      out = ElementStepOutput<N>{};
+      evaluate_step(elements_[e], in, out);
+      if (full_R)
+        for (int i = 0; i < N; ++i) (*full_R)[dofs_[e][i]] += out.residual[i];
+      if (J) assembler.scatter(first_ + static_cast<int>(e), out.J, *J);
+      if (audit) {
+        audit->E0 += out.T0 + out.U0;
+        audit->E1 += out.T1 + out.U1;
+        audit->damping_work += out.damping_work;
+        audit->numerical_dissipation += out.numerical_dissipation;
+      }
+    }
+  }
+
   /// The element's slice of a full-length vector.
   Eigen::Matrix<double, N, 1> gather(std::size_t e, const Eigen::VectorXd& full) const {
     Eigen::Matrix<double, N, 1> x;

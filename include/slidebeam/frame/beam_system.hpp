@@ -4,23 +4,31 @@
 // the cached-pattern assembler shared by all groups, and the load vectors.
 #include <Eigen/Core>
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
+#include "slidebeam/fem/discrete_step.hpp"
 #include "slidebeam/fem/dof_map.hpp"
 #include "slidebeam/fem/element_group.hpp"
 #include "slidebeam/frame/model.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
 #include "slidebeam/elements/corotational_beam2d.hpp"
+#include "slidebeam/elements/discrete_gradient2d.hpp"
 #include "slidebeam/elements/point_mass.hpp"
 #include "slidebeam/elements/truss2d.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {
 
-class BeamSystem2D : public ResidualSystem {
+class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
  public:
+  using Vector = ResidualSystem::Vector;
+  using Matrix = ResidualSystem::Matrix;
+
   explicit BeamSystem2D(const Model2D& model) : model_(model) {
     model_.validate();
     dofs_ = DofMap(model_.num_nodes(), 3);
@@ -142,6 +150,27 @@ class BeamSystem2D : public ResidualSystem {
     return P;
   }
 
+  // ---- the discrete-step seam (fem/discrete_step.hpp): the energy-conserving integrator ----
+  int step_size() const override { return size(); }
+  Matrix make_step_jacobian() const override { return assembler_.make_matrix(); }
+  std::string discrete_step_unsupported() const override {
+    if (group<UpdatedLagrangianBeam2D>().size() > 0)
+      return "updated Lagrangian beams are path dependent and store no energy function; use the co-rotational formulation";
+    for (const auto& b : group<CorotationalBeam2D>().elements())
+      if (b.section().rho > 0.0 && b.mass_model() != BeamMassModel::Lumped)
+        return "it needs mass.model = \"lumped\" for beams (the configuration-dependent co-rotational and conventional masses are "
+               "not yet integrated; docs/derivations/energy-conserving.md section 3)";
+    return {};
+  }
+  void evaluate_step(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients& c, Vector* R, Matrix* J) override {
+    step_pass(st, u1, c, R, J, nullptr);
+  }
+  StepBalance step_balance(const DiscreteStep& st, const Vector& u1) override {
+    StepBalance b;
+    step_pass(st, u1, st.coefficients(), nullptr, nullptr, &b);
+    return b;
+  }
+
   /// Updated Lagrangian elements take the converged state as their new reference
   /// configuration (with its stresses), section 2.1.1; co-rotational elements keep none.
   void commit_state(double, const Vector& u, const Vector&, const Vector&) override {
@@ -206,6 +235,33 @@ class BeamSystem2D : public ResidualSystem {
   }
 
  private:
+  /// One pass over every group for the step residual and Jacobian (R, J) or the audit (D2), (D3).
+  void step_pass(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients& c, Vector* R, Matrix* J, StepBalance* audit) {
+    const double h = st.h;
+    scatter_free(*st.u0, step_u0_);
+    scatter_free(u1, full_u_);
+    scatter_free(*st.v0, step_v0_);
+    step_v1_ = ((full_u_ - step_u0_) / h - (0.5 - st.xi) * step_v0_) / st.a();  // (D1); prescribed DOFs stay 0
+    if (R) full_R_.setZero();
+    if (J) SparseAssembler::set_zero(*J);
+    for_each_group([&](const auto& group) {
+      using E = typename std::decay_t<decltype(group)>::element_type;
+      if constexpr (has_discrete_step<E>::value)
+        group.assemble_step(step_u0_, full_u_, step_v0_, step_v1_, h, st.xi, c, R ? &full_R_ : nullptr, J, assembler_, audit);
+      else if (group.size() > 0)
+        throw std::logic_error("BeamSystem2D::evaluate_step: an element kind without a discrete step (see discrete_step_unsupported)");
+    });
+    if (R || audit) {
+      external_load(st.t0, F0_);  // dead loads: the step average (D2)
+      external_load(st.t0 + h, F1_);
+      if (R) {
+        R->resize(size());
+        for (int eq = 0; eq < size(); ++eq) (*R)[eq] = full_R_[dofs_.global_of_equation(eq)] - 0.5 * (F0_[eq] + F1_[eq]);
+      }
+      if (audit) audit->load_work = 0.5 * (F0_ + F1_).dot(u1 - *st.u0);
+    }
+  }
+
   void add_external(double t, Vector& full) const {
     for (const auto& l : model_.loads()) full[dofs_.index(l.node, l.dof)] += l.value * (l.scale ? l.scale(t) : t);
     if (model_.gravity().squaredNorm() > 0.0) {
@@ -240,6 +296,7 @@ class BeamSystem2D : public ResidualSystem {
   SparseAssembler assembler_;
   Vector gravity_nodal_;
   Vector full_u_, full_v_, full_a_, full_R_;
+  Vector step_u0_, step_v0_, step_v1_, F0_, F1_;  ///< scratch of the discrete step
   mutable Vector full_F_;
   Matrix band_dummy_;  ///< stands for "Jacobian requested" in band assembly (never written)
 };

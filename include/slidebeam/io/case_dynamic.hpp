@@ -9,6 +9,7 @@
 #include "slidebeam/io/ida_backend.hpp"
 #include "slidebeam/io/newton_keys.hpp"
 #include "slidebeam/io/toml_reader.hpp"
+#include "slidebeam/solvers/balance_check.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
 namespace slidebeam::io {
@@ -21,6 +22,7 @@ struct InitialValue { int node = 0, dof = 0; double value = 0; };
 struct DynamicCase {
   TimeIntegrationSettings settings;
   IdaCaseSettings ida;
+  BalanceCheckSettings balance;  ///< [analysis] balance_check, balance_tolerance
   BeamMassModel mass_model = BeamMassModel::Corotational;
   bool rotary_inertia = false;
   double rayleigh_alpha = 0, rayleigh_beta = 0;
@@ -60,11 +62,26 @@ inline LoadHistory read_history(const TableReader& r, const std::string& default
 
 /// The [analysis] time-integration keys. With `ida` given, integrator = "ida" and its keys
 /// rtol, atol, max_order are accepted (the Newmark/generalized-alpha keys are then ignored).
+/// [analysis] balance_check = "stop" (default) | "warn" | "off", balance_tolerance (energy
+/// created, fraction of the energy scale; default 0.05), reach_tolerance (sliding runs).
+inline void read_balance_check(const TableReader& a, BalanceCheckSettings& b, bool reach) {
+  const std::string action = a.choice("balance_check", {"stop", "warn", "off"}, std::string("stop"));
+  b.action = action == "stop" ? BalanceAction::Stop : action == "warn" ? BalanceAction::Warn : BalanceAction::Off;
+  b.energy_tolerance = a.number("balance_tolerance", b.energy_tolerance);
+  require_positive(a.field("balance_tolerance"), b.energy_tolerance);
+  if (reach) {
+    b.reach_tolerance = a.number("reach_tolerance", b.reach_tolerance);
+    require_positive(a.field("reach_tolerance"), b.reach_tolerance);
+  }
+}
+
 inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s, IdaCaseSettings* ida = nullptr) {
-  std::vector<std::string> schemes = {"newmark", "generalized-alpha"};
+  std::vector<std::string> schemes = {"newmark", "generalized-alpha", "energy-conserving"};
   if (ida) schemes.push_back("ida");
   const std::string integrator = a.choice("integrator", schemes, std::string("newmark"));
-  s.scheme = integrator == "generalized-alpha" ? TimeScheme::GeneralizedAlpha : TimeScheme::Newmark;
+  s.scheme = integrator == "generalized-alpha"   ? TimeScheme::GeneralizedAlpha
+             : integrator == "energy-conserving" ? TimeScheme::EnergyConserving
+                                                 : TimeScheme::Newmark;
   if (ida) {
     ida->enabled = integrator == "ida";
     if (ida->enabled && !case_ida_available())

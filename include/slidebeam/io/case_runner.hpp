@@ -7,6 +7,7 @@
 
 #include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/frame/energy_balance.hpp"
+#include "slidebeam/frame/frame_dynamics.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -68,6 +69,7 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   s.record_every = 1;
   s.store_states = false;
   FrameEnergyBalance balance(system);
+  BalanceMonitor monitor(c.dyn.balance);
   Eigen::VectorXd full_u, full_v, full_a;
   bool first = true;
   auto observer = [&](const DynamicState& st) {
@@ -97,14 +99,21 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
       out.table.rows.push_back(row);
       if (on_row) on_row(row);
+      // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it)
+      monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
     }
     first = false;
   };
   // integrator = "ida": the observer sees the output grid k dt (st.step = k) and the work
   // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
-  const DynamicResult r = c.dyn.ida.enabled ? run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer)
-                                            : TimeIntegrator(system, s).run(u0, v0, observer);
+  DynamicResult r;
+  if (c.dyn.ida.enabled) {
+    r = run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer);
+  } else {
+    r = run_frame_dynamics(system, s, u0, v0, observer, [&](double, const StepBalance& b) { balance.add_step(b); });
+  }
   out.status() = r.status();
+  out.warnings = monitor.warnings();
 }
 
 inline RunOutcome run_dynamic_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,

@@ -33,7 +33,9 @@
 #include "slidebeam/io/motion_spec.hpp"
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/toml_reader.hpp"
+#include "slidebeam/sliding/energy_balance.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
+#include "slidebeam/solvers/balance_check.hpp"
 #include "slidebeam/io/ida_backend.hpp"
 
 namespace slidebeam::io {
@@ -53,6 +55,7 @@ struct SlidingCase {
   std::vector<SlidingTipLoad> loads;
   SlidingRunSettings run;
   IdaCaseSettings ida;                           ///< integrator = "ida" (run.time.dt: the output interval)
+  BalanceCheckSettings balance;                  ///< [analysis] balance_check, balance_tolerance, reach_tolerance
   std::optional<double> initial_tip_deflection;  ///< solve the preload f2 for this deflection
 };
 
@@ -180,9 +183,13 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     const TableReader a(*top.subtable("analysis", true), "analysis",
                         {"t_start", "t_end", "dt", "integrator", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
                          "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "rtol",
-                         "atol", "max_order"});
+                         "atol", "max_order", "balance_check", "balance_tolerance", "reach_tolerance"});
     c.run.time.t_start = a.number("t_start", 0.0);
     read_dynamic_analysis(a, c.run.time, &c.ida);
+    read_balance_check(a, c.balance, true);
+    if (c.run.time.scheme == TimeScheme::EnergyConserving)
+      throw InputError(a.field("integrator"), "\"energy-conserving\" is available for planar frames only so far (the discrete drive work of "
+                                              "the sliding elements is not yet derived); use \"generalized-alpha\" with rho_inf < 1");
     for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
@@ -248,6 +255,9 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
       integrate = [&](const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const std::function<void(const DynamicState&)>& obs) {
         return run_ida_backend(sys, c.ida, rs.time, rs.time.record_every, u0, v0, obs);
       };
+    SlidingEnergyBalance balance;
+    BalanceMonitor monitor(c.balance);
+    const bool check_energy = c.balance.action != BalanceAction::Off && !c.ida.enabled;
     auto out = run_sliding(
         sys, rs,
         [&](const DynamicState& s, const SlidingOutputs& o) {
@@ -257,9 +267,14 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
                                      o.drive_force, o.drive_power, o.load_power, o.damping_power, static_cast<double>(s.iterations)};
           table.rows.push_back(row);
           if (on_row) on_row(row);
+          // checked after the row is kept: a violation stops with the offending state written;
+          // IDA reports its output times only, too coarse a quadrature for the energy test
+          if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work());
+          monitor.reach(s.t, std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
         },
-        integrate);
+        integrate, check_energy ? &balance : nullptr);
     st.status() = out.result.status();
+    st.warnings = monitor.warnings();
     st.steps = out.result.steps;
     st.total_iterations = out.result.total_iterations;
   } catch (const AnalysisError& e) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "slidebeam/sliding/energy_balance.hpp"
 #include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -66,9 +67,13 @@ struct ChannelPlacement {
 using SlidingIntegrate = std::function<DynamicResult(const Eigen::VectorXd&, const Eigen::VectorXd&,
                                                      const std::function<void(const DynamicState&)>&)>;
 
+/// Runs the sliding beam from its initial condition; `on_state` sees every recorded state.
+/// With `balance`, every step (not only the recorded ones) is added to that energy account
+/// before the recorded states are handed on, so that its work integral has the accuracy of
+/// the step (fixed-step integrators; `integrate` must be empty).
 template <class E>
 SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSettings& rs, const SlidingObserver& on_state = {},
-                              const SlidingIntegrate& integrate = {}) {
+                              const SlidingIntegrate& integrate = {}, SlidingEnergyBalance* balance = nullptr) {
   validate(rs.time);
   sys.check_motion(rs.time.t_start, rs.time.t_end);
   const int n = sys.size();
@@ -97,8 +102,31 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
   }
   TimeIntegrationSettings ts = rs.time;
   ts.store_states = false;
+  if (balance && !integrate) {
+    const int every = ts.record_every;
+    ts.record_every = 1;
+    DynamicState last;
+    SlidingOutputs last_outputs;
+    bool last_handed_on = true;
+    auto each_step = [&](const DynamicState& s) {
+      const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
+      balance->add(s.t, o);
+      // the thinning of TimeIntegrator's record_every: every k-th grid step and t_end
+      last_handed_on = s.step % every == 0 || s.t >= ts.t_end - 1e-12 * ts.dt;
+      if (last_handed_on) {
+        if (on_state) on_state(s, o);
+      } else {
+        last = s;
+        last_outputs = o;
+      }
+    };
+    out.result = TimeIntegrator(sys, ts).run(u0, v0, each_step);
+    if (!out.result.completed && !last_handed_on && on_state) on_state(last, last_outputs);  // the last converged state
+    return out;
+  }
   auto observer = [&](const DynamicState& s) {
     const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
+    if (balance) balance->add(s.t, o);
     if (on_state) on_state(s, o);
   };
   out.result = integrate ? integrate(u0, v0, observer) : TimeIntegrator(sys, ts).run(u0, v0, observer);

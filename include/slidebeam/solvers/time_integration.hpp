@@ -28,7 +28,8 @@
 
 namespace slidebeam {
 
-enum class TimeScheme { Newmark, GeneralizedAlpha };
+/// EnergyConserving runs through EnergyConservingIntegrator (solvers/energy_conserving.hpp).
+enum class TimeScheme { Newmark, GeneralizedAlpha, EnergyConserving };
 
 /// First Newton iterate of a time step (the displacement increment du).
 enum class StepPredictor {
@@ -120,6 +121,8 @@ class TimeIntegrator {
         s_(settings),
         solver_(system.symmetric_dynamic() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU) {
     validate(s_);
+    if (s_.scheme == TimeScheme::EnergyConserving)
+      throw InputError("analysis.integrator", "\"energy-conserving\" runs through EnergyConservingIntegrator (solvers/energy_conserving.hpp), not TimeIntegrator");
     if (s_.scheme == TimeScheme::GeneralizedAlpha) {
       const double r = s_.rho_inf;
       am_ = (2 * r - 1) / (r + 1);
