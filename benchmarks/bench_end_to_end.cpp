@@ -6,7 +6,7 @@
 //                    [--mass lumped|conventional|corotational] [--measure cesm|cgsm]
 //                    [--abs-energy 1e-12] [--rel-energy 0] [--cutbacks 0] [--tip tip.csv]
 //                    [--predictor last|acceleration|velocity] [--line-search 0|1] [--rho-inf r] [--res-tol 1e-6]
-//                    [--energy-residual current|updated] [--band-assembly 1|0]
+//                    [--energy-residual current|updated] [--band-assembly 1|0] [--scheme energy-conserving]
 // --band-assembly 0: the Jacobian goes through the sparse matrix and its copy into the band
 // storage (TimeIntegrationSettings::band_assembly = false): the same numbers, for timing.
 // --energy-residual updated: the energy test multiplies dx_k with R(x_k + dx_k), as OpenSees'
@@ -20,6 +20,7 @@
 #include <limits>
 
 #include "bench_common.hpp"
+#include "slidebeam/solvers/energy_conserving.hpp"
 
 using namespace slidebeam_bench;
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   const std::string predictor = arg_string(argc, argv, "--predictor", "last");
   const bool line_search = arg_long(argc, argv, "--line-search", 0) != 0;
   const double rho_inf = arg_double(argc, argv, "--rho-inf", -1.0);  // given: generalized-alpha instead of Newmark
+  const std::string scheme = arg_string(argc, argv, "--scheme", "");  // "energy-conserving": the discrete-gradient scheme (needs --mass lumped)
   const std::string energy_residual = arg_string(argc, argv, "--energy-residual", "current");
   if (energy_residual != "current" && energy_residual != "updated") {
     std::cerr << "--energy-residual must be current or updated, got '" << energy_residual << "'\n";
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
       s.scheme = TimeScheme::GeneralizedAlpha;
       s.rho_inf = rho_inf;
     }
+    if (scheme == "energy-conserving") s.scheme = TimeScheme::EnergyConserving;
     s.max_cutbacks = cutbacks;  // 0: a failed step ends the run (fixed dt, as OpenSees)
     s.band_assembly = band_assembly;
     const bool want_tip = !tip_file.empty() && r == reps - 1;
@@ -90,10 +93,19 @@ int main(int argc, char** argv) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
     const double w0 = wall_seconds(), c0 = cpu_seconds();
     setup_wall = w0 - s0;
-    TimeIntegrator ti(sys, s);
-    const DynamicResult res = ti.run(zero, zero, [&](const DynamicState& st) {
+    const auto observe = [&](const DynamicState& st) {
       if (want_tip) tip.push_back({st.t, st.u[tip_eq[0]], st.u[tip_eq[1]], st.u[tip_eq[2]], double(st.iterations)});
-    });
+    };
+    DynamicResult res;
+    bool band_active = false;
+    if (s.scheme == TimeScheme::EnergyConserving) {
+      EnergyConservingIntegrator ec(sys, energy_conserving_settings(s));
+      res = ec.run(zero, zero, observe);
+    } else {
+      TimeIntegrator ti(sys, s);
+      res = ti.run(zero, zero, observe);
+      band_active = ti.band_assembly_active();
+    }
     const double w1 = wall_seconds(), c1 = cpu_seconds();
     if (!res.completed) {
       std::cerr << "run did not complete: " << res.message << "\n";
@@ -106,11 +118,11 @@ int main(int argc, char** argv) {
     per_iter.push_back(1e9 * wall / (double(spec.n) * double(res.total_iterations)));
     const Eigen::Vector3d last(res.states.back().u[tip_eq[0]], res.states.back().u[tip_eq[1]], res.states.back().u[tip_eq[2]]);
     std::printf(
-        "{\"benchmark\":\"end_to_end\",\"rep\":%d,\"n\":%d,\"mass\":\"%s\",\"measure\":\"%s\",\"steps\":%ld,\"dt\":%g,"
+        "{\"benchmark\":\"end_to_end\",\"scheme\":\"%s\",\"rep\":%d,\"n\":%d,\"mass\":\"%s\",\"measure\":\"%s\",\"steps\":%ld,\"dt\":%g,"
         "\"k\":%g,\"energy_residual\":\"%s\",\"band_assembly\":%s,\"completed\":%s,\"wall_s\":%.6f,\"cpu_s\":%.6f,\"setup_s\":%.6f,\"iterations\":%ld,"
         "\"iterations_per_step\":%.4f,\"ns_per_element_iteration\":%.2f,\"tip\":[%.10g,%.10g,%.10g]}\n",
-        r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, energy_residual.c_str(),
-        ti.band_assembly_active() ? "true" : "false", res.completed ? "true" : "false", wall, cpu,
+        scheme.empty() ? (rho_inf >= 0.0 ? "generalized-alpha" : "newmark") : scheme.c_str(), r, spec.n, mass_name(spec.mass), measure.c_str(), res.steps, dt, spec.k, energy_residual.c_str(),
+        band_active ? "true" : "false", res.completed ? "true" : "false", wall, cpu,
         setup_wall, res.total_iterations, double(res.total_iterations) / double(std::max(1L, res.steps)), per_iter.back(),
         last[0], last[1], last[2]);
     std::fflush(stdout);

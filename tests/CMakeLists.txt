@@ -103,3 +103,20 @@ add_test(NAME derive_sliding_ul_elements_check
          COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/derive/sliding_ul_elements.py --check)
 set_tests_properties(derive_corotational_inertia_check derive_sliding_ul_elements_check PROPERTIES TIMEOUT 2400 LABELS derive)
 add_test(NAME architecture_equation_index COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/equation_index.py --check)
+
+# Balances (docs/integrators.md): a run that creates energy stops with the time named, the
+# rows so far kept; the energy-conserving integrator from the command line.
+if(TARGET slidebeam_cli_exe)
+  add_test(NAME cli_balance_check_stops COMMAND slidebeam_cli_exe run ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/large_amplitude_reverse_spaghetti.toml
+                                                --set analysis.t_end=1 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-balance.csv)
+  set_tests_properties(cli_balance_check_stops PROPERTIES PASS_REGULAR_EXPRESSION "energy balance violated at t = 0\\.4[0-9]* s: E - E0 - W = ")
+  add_test(NAME cli_balance_check_warns COMMAND slidebeam_cli_exe run ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/large_amplitude_reverse_spaghetti.toml
+                                                --set analysis.t_end=0.5 --set analysis.balance_check=warn -o ${CMAKE_CURRENT_BINARY_DIR}/cli-balance-warn.csv)
+  set_tests_properties(cli_balance_check_warns PROPERTIES PASS_REGULAR_EXPRESSION "warning: energy balance violated at t = 0\\.4")
+  add_test(NAME cli_energy_conserving COMMAND slidebeam_cli_exe run --example truss-2dof --set analysis.integrator=energy-conserving
+                                             -o ${CMAKE_CURRENT_BINARY_DIR}/cli-energy-conserving.csv)
+  set_tests_properties(cli_energy_conserving PROPERTIES PASS_REGULAR_EXPRESSION "states written")
+  add_test(NAME cli_energy_conserving_sliding_refused COMMAND slidebeam_cli_exe validate ${CMAKE_SOURCE_DIR}/examples/reverse-spaghetti.toml
+                                                             --set analysis.integrator=energy-conserving)
+  set_tests_properties(cli_energy_conserving_sliding_refused PROPERTIES PASS_REGULAR_EXPRESSION "analysis.integrator: \"energy-conserving\" is available for planar frames only")
+endif()

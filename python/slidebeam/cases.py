@@ -17,6 +17,8 @@ from .results import AnalysisError, DynamicResult, StaticResult, Table, interrup
 def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
     if isinstance(case, dict):
         return dumps(case), "case"
+    if isinstance(case, str) and "\n" in case:  # TOML text (a path or example name has no newline)
+        return case, "case"
     path = os.fspath(case)
     if not os.path.exists(path):
         for name, text in _core.examples():
@@ -32,8 +34,9 @@ def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
 
 
 def run_case(case: Union[str, os.PathLike, dict]) -> Table:
-    """Runs a case file path, a built-in example name, or a case dict (the same keys as
-    a TOML case file) and returns the table the CLI writes to CSV.
+    """Runs a case file path, a built-in example name, TOML text (a string with a newline)
+    or a case dict (the same keys as a TOML case file) and returns the table the CLI
+    writes to CSV.
 
     Raises InputError for invalid input and AnalysisError (with `.partial`, the rows
     computed so far) when the analysis stops early; Ctrl-C raises KeyboardInterrupt with

@@ -58,6 +58,11 @@ struct ElementStepOutput {
   Eigen::Matrix<double, N, N> J;
   double T0 = 0.0, T1 = 0.0, U0 = 0.0, U1 = 0.0;      ///< kinetic and strain energy at both ends
   double damping_work = 0.0, numerical_dissipation = 0.0;
+  void reset() {
+    residual.setZero();
+    J.setZero();
+    T0 = T1 = U0 = U1 = damping_work = numerical_dissipation = 0.0;
+  }
 };
 
 class DiscreteStepSystem {

@@ -79,7 +79,7 @@ class ElementGroup {
       in.q1 = gather(e, fu1);
       in.v0 = gather(e, fv0);
       in.v1 = gather(e, fv1);
-      out = ElementStepOutput<N>{};
+      out.reset();
       evaluate_step(elements_[e], in, out);
       if (full_R)
         for (int i = 0; i < N; ++i) (*full_R)[dofs_[e][i]] += out.residual[i];

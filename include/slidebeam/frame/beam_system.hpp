@@ -101,6 +101,8 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
     full_v_ = Vector::Zero(nt);
     full_a_ = Vector::Zero(nt);
     full_R_ = Vector::Zero(nt);
+    step_u0_ = Vector::Zero(nt);
+    step_v0_ = Vector::Zero(nt);
   }
 
   int size() const override { return dofs_.num_free(); }

@@ -258,6 +258,12 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingEnergyBalance balance;
     BalanceMonitor monitor(c.balance);
     const bool check_energy = c.balance.action != BalanceAction::Off && !c.ida.enabled;
+    // A floor for the energy scale of a run that starts from rest under gravity: the weight's
+    // potential over the whole beam (otherwise round-off-sized startup errors of nJ would count).
+    double LB = sys.total_length();
+    for (int k = 0; k <= 64; ++k)
+      LB = std::max(LB, c.motion.motion.at(rs.time.t_start + (rs.time.t_end - rs.time.t_start) * k / 64.0).L);
+    const double gravity_scale = 0.5 * c.section.rho * c.section.A * c.gravity.norm() * LB * LB;
     auto out = run_sliding(
         sys, rs,
         [&](const DynamicState& s, const SlidingOutputs& o) {
@@ -269,7 +275,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           if (on_row) on_row(row);
           // checked after the row is kept: a violation stops with the offending state written;
           // IDA reports its output times only, too coarse a quadrature for the energy test
-          if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work());
+          if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work() + gravity_scale);
           monitor.reach(s.t, std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
         },
         integrate, check_energy ? &balance : nullptr);

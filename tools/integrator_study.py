@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Which integrator survives large-amplitude undamped sliding-beam dynamics: the reverse
+spaghetti problem (examples/reverse-spaghetti.toml) without damping, released from the
+static deflection under a 3.63 N tip load (27.5 % of L0), run to 10 s with each integrator,
+mesh and step. Prints a Markdown table (docs/integrators.md).
+
+    python3 tools/integrator_study.py --exe build/apps/slidebeam [--elements 8 16 32 64] [--dt 1e-3 5e-4]
+
+Each cell: how far the run got and why it stopped (the energy balance check, Newton), the
+largest |E - E0 - W| / E0 of the history, and the maximum |tip_deflection| in each 1 s window
+from 8 s to 10 s (the windowed amplitude that should converge with the mesh).
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import pathlib
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SCHEMES = {
+    "newmark": [],
+    "generalized-alpha 0.9": ["--set", "analysis.integrator=generalized-alpha", "--set", "analysis.rho_inf=0.9"],
+    "generalized-alpha 0.5": ["--set", "analysis.integrator=generalized-alpha", "--set", "analysis.rho_inf=0.5"],
+    "ida": ["--set", "analysis.integrator=ida", "--set", "analysis.rtol=1e-6", "--set", "analysis.atol=1e-9"],
+}
+
+
+def case_text() -> str:
+    text = (ROOT / "examples" / "reverse-spaghetti.toml").read_text()
+    text = re.sub(r"^tip_deflection = .*$", "tip_load = [0.0, 3.6302504967543547, 0.0]", text, flags=re.M)
+    text = re.sub(r'^kind = "yuh-young".*$', 'kind = "none"', text, flags=re.M)
+    return text
+
+
+def run(exe: str, case: pathlib.Path, n: int, dt: float, extra: list[str], out: pathlib.Path) -> dict:
+    p = subprocess.run([exe, "run", str(case), "--quiet", "-o", str(out), "--set", f"sliding.elements={n}",
+                        "--set", f"analysis.dt={dt}", "--set", "output.every=1", "--set", "analysis.balance_check=off", *extra],
+                       capture_output=True, text=True)
+    rows = list(csv.DictReader(open(out))) if out.exists() else []
+    res = {"exit": p.returncode, "message": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""}
+    if not rows:
+        return res
+    t = [float(r["t"]) for r in rows]
+    E = [float(r["kinetic_energy"]) + float(r["strain_energy"]) + float(r["gravity_energy"]) for r in rows]
+    P = [float(r["drive_power"]) + float(r["load_power"]) - float(r["damping_power"]) for r in rows]
+    W, worst = 0.0, 0.0
+    for i in range(1, len(t)):
+        W += 0.5 * (P[i] + P[i - 1]) * (t[i] - t[i - 1])
+        worst = max(worst, abs(E[i] - E[0] - W) / abs(E[0]))
+    res["t_last"] = t[-1]
+    res["balance"] = worst
+    res["windows"] = [max((abs(float(r["tip_deflection"])) for r in rows if k <= float(r["t"]) < k + 1), default=float("nan"))
+                      for k in (8, 9)]
+    return res
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--exe", default=str(ROOT / "build" / "apps" / "slidebeam"))
+    ap.add_argument("--elements", type=int, nargs="*", default=[8, 16, 32, 64])
+    ap.add_argument("--dt", type=float, nargs="*", default=[1e-3, 5e-4])
+    ap.add_argument("--schemes", nargs="*", default=list(SCHEMES))
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as d:
+        case = pathlib.Path(d) / "large.toml"
+        case.write_text(case_text())
+        print("| integrator | n | dt [s] | reached t [s] | max \\|E − E0 − W\\| / E0 | max \\|tip\\| 8–9 s, 9–10 s [cm] | stop |")
+        print("|---|---|---|---|---|---|---|")
+        for s in args.schemes:
+            for n in args.elements:
+                for dt in args.dt:
+                    r = run(args.exe, case, n, dt, SCHEMES[s], pathlib.Path(d) / "out.csv")
+                    win = ", ".join("%.3f" % (100 * w) for w in r.get("windows", []))
+                    stop = "" if r["exit"] == 0 else r["message"][:90].replace("|", "/")
+                    print("| %s | %d | %g | %s | %s | %s | %s |" % (s, n, dt, "%.3f" % r["t_last"] if "t_last" in r else "—",
+                                                                 "%.2e" % r["balance"] if "balance" in r else "—", win, stop),
+                          flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
