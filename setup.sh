@@ -14,6 +14,7 @@ if [ "${SLIDEBEAM_SKIP_APT:-0}" != 1 ]; then
 fi
 PY=${PYTHON:-python3}
 "$PY" -m pip install -q "scikit-build-core>=0.8" "pybind11>=2.10" "numpy>=1.21" "pytest>=7" matplotlib
+"$PY" -m pip install -q "sympy==1.14.0"   # the generated kernels are its output (ctests derive_*_check compare)
 "$PY" -m pip install -q "dask[distributed]" h5py mypy   # optional: the dask sweep, HDF5 results, stub checks (tests skip without them)
 "$PY" -m pip install -q --no-build-isolation .
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -3,6 +3,7 @@ AnalysisError carries when a run stops early."""
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
@@ -140,8 +141,6 @@ class BalanceWarning(RuntimeWarning):
 
 def warn_balances(table: "Table", messages) -> None:
     """Attaches the run's balance warnings to `table` and issues each as a BalanceWarning."""
-    import warnings  # noqa: PLC0415  (standard library; kept local to leave the module namespace clean)
-
     table.warnings = [str(m) for m in messages]
     for m in table.warnings:
         warnings.warn(m, BalanceWarning, stacklevel=3)

@@ -112,10 +112,12 @@ def any_cli(request):
 # t_end = 1 s the run must stop early. A sudden 10 kN tip force on the 0.43 m aluminium
 # strip (its bending load scale EI/L^2 is 4 N) with one cutback diverges within 10 steps,
 # off the output stride (every = 10): the last converged state is written all the same.
+# The energy balance check (docs/integrators.md) would stop both earlier: off here, so that
+# these test the Newton failure path (tests/python/test_energy_conserving.py tests the check).
 def diverging_case(key):
     if key == "parametric-170-1s":
-        return case_with("parametric-170", analysis={"t_end": 1.0})
-    case = case_with("reverse-spaghetti", analysis={"t_end": 0.5, "max_cutbacks": 1})  # "huge-tip-load"
+        return case_with("parametric-170", analysis={"t_end": 1.0, "balance_check": "off"})
+    case = case_with("reverse-spaghetti", analysis={"t_end": 0.5, "max_cutbacks": 1, "balance_check": "off"})  # "huge-tip-load"
     del case["initial"]
     case["loads"] = [{"f2": 1.0e4}]
     return case
@@ -203,7 +205,8 @@ def test_static_tip_load_that_does_not_converge_exits_3(tmp_path, cli):
     start = time.monotonic()
     proc = cli("run", str(write_case(tmp_path, "tipload", case)), "-o", str(tmp_path / "tl.csv"))
     assert proc.returncode in (0, 3), (proc.returncode, proc.stderr)
-    assert proc.returncode == 0 or "stopped" in proc.stderr or "did not converge" in proc.stderr
+    assert (proc.returncode == 0 or "stopped" in proc.stderr or "did not converge" in proc.stderr
+            or "energy balance violated at t = " in proc.stderr)
     assert time.monotonic() - start < 10.0
     assert "internal error" not in proc.stderr
 

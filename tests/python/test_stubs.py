@@ -129,7 +129,7 @@ def test_the_python_package_type_checks_against_the_stub(tmp_path):
                     "m.clamp(n[0])\n"
                     "r = c.solve_static(m, increments=2)\n"
                     "ok: bool = r['completed']\n"
-                    "cols, rows, done, msg, stopped = c.run_case_text('x = 1')\n"
+                    "cols, rows, done, msg, stopped, warned = c.run_case_text('x = 1')\n"
                     "first: str = cols[0]\n")
     bad = tmp_path / "bad.py"
     bad.write_text("import slidebeam._core as c\nc.Model().add_node('a', 1.0)\nc.solve_static(c.Model(), incrementz=2)\n")

@@ -26,7 +26,7 @@ def direct(alpha, force):
     assert "damping = 3.0" in BASE and "force = [0.0, 156250.0]" in BASE
     text = _short(BASE).replace("damping = 3.0", f"damping = {alpha!r}", 1)  # springs[0] only
     text = text.replace("force = [0.0, 156250.0]", f"force = [{force[0]!r}, {force[1]!r}]")
-    cols, rows, ok, msg, _ = _core.run_case_text(text, "direct")  # what sb.run_case does with a file
+    cols, rows, ok, msg, _, _ = _core.run_case_text(text, "direct")  # what sb.run_case does with a file
     assert ok, msg
     t = sb.Table(cols, rows, ok, msg)
     return {"vmax": float(np.max(np.abs(t["tip_u2"]))), "v_end": float(t["tip_u2"][-1]), "t_end": float(t["t"][-1])}

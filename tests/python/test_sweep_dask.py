@@ -21,7 +21,7 @@ def _direct(V0, elements):
     assert "V0 = 0.041" in BASE and "elements = 8" in BASE and "t_end = 10.0" in BASE
     text = BASE.replace("t_end = 10.0", "t_end = 0.3").replace("V0 = 0.041", f"V0 = {V0!r}")
     text = text.replace("elements = 8", f"elements = {elements!r}")
-    cols, rows, ok, msg, _ = _core.run_case_text(text, "direct")
+    cols, rows, ok, msg, _, _ = _core.run_case_text(text, "direct")
     assert ok, msg
     return sb.Table(cols, rows, ok, msg)
 

@@ -224,8 +224,13 @@ TEST_CASE("two-d.o.f. truss: 70 in/s bounded, exact barrier 91.287 in/s, general
     k.frame().dyn.settings.t_end = 40.0;
     k.frame().dyn.settings.scheme = TimeScheme::GeneralizedAlpha;
     k.frame().dyn.settings.rho_inf = 0.85;
+    // Its first step overshoots: 179 J (6.8 % of the energy scale) created at t = 0.1 s, more
+    // than the default energy balance check allows (docs/integrators.md); warned, not stopped.
+    k.frame().dyn.balance.action = BalanceAction::Warn;
     const RunOutcome rk = run_case(k);
     REQUIRE(rk.completed);
+    REQUIRE(rk.warnings.size() == 1);
+    CHECK_THAT(rk.warnings[0], Catch::StartsWith("energy balance violated at t = 0.1 s"));
     CHECK(L + min_col(rk, cU2) > 0.0);
   }
 }

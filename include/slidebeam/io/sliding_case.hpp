@@ -290,6 +290,8 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     st.completed = false;
     st.interrupted = cancel_requested();
     st.message = st.interrupted ? std::string("sliding run interrupted before the first step: ") + e.what() : e.what();
+    if (!st.interrupted && !table.rows.empty())  // a balance check stopped the run: say what was kept
+      st.message += "; results up to t = " + slidebeam::detail::format_value(table.rows.back()[0]) + " s kept";
   }
   return st;
 }
