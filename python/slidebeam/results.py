@@ -2,6 +2,7 @@
 AnalysisError carries when a run stops early."""
 from __future__ import annotations
 
+import importlib
 import os
 import warnings
 from dataclasses import dataclass, field
@@ -49,8 +50,7 @@ class Table:
 
     def to_pandas(self):
         """A pandas DataFrame of the table (pandas must be installed)."""
-        import pandas as pd  # optional dependency
-
+        pd = optional_module("pandas", "Table.to_pandas")
         return pd.DataFrame(self.data, columns=self.columns)
 
     def case(self) -> dict:
@@ -132,6 +132,14 @@ class DynamicResult:
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
         return write_result(self, path)
+
+
+def optional_module(name: str, feature: str):
+    """Imports the optional dependency `name`, or says which package `feature` needs."""
+    try:
+        return importlib.import_module(name)
+    except ImportError:
+        raise ImportError(f"{feature} needs the optional package '{name}': pip install {name}") from None
 
 
 class BalanceWarning(RuntimeWarning):

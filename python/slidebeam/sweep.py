@@ -24,7 +24,7 @@ import numpy as np
 from . import _core
 from ._toml import dumps, loads
 from .cases import _case_text
-from .results import AnalysisError, Table
+from .results import AnalysisError, Table, optional_module
 
 OutputSpec = Union[str, Callable[[Table], Any]]
 _REDUCERS = {
@@ -185,8 +185,7 @@ class SweepResult:
 
     def to_pandas(self):
         """A pandas DataFrame (pandas must be installed)."""
-        import pandas as pd  # optional dependency
-
+        pd = optional_module("pandas", "SweepResult.to_pandas")
         return pd.DataFrame(self.rows, columns=self.columns)
 
 
