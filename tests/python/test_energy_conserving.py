@@ -78,3 +78,58 @@ def test_balance_check_keys_are_validated():
     text = LARGE.read_text().replace("[analysis]", "[analysis]\nbalance_tolerance = -1")
     with pytest.raises(sb.InputError, match=r"analysis.balance_tolerance: must be a finite number > 0, got -1"):
         sb.run_case(text)
+
+
+def test_reach_check_stops_a_tip_that_leaves_the_free_length():
+    # A transverse-free, axially pulled strip stretches by F L / EA > 0, so its tip is
+    # farther from the exit than L (1 + 1e-12): the reach check must fire at the first step.
+    text = LARGE.read_text().replace("t_end = 10.0", "t_end = 0.01")
+    text = text.replace("tip_load = [0.0, 3.6302504967543547, 0.0]", "tip_load = [50.0, 0.0, 0.0]")
+    text = text.replace("[analysis]", "[analysis]\nreach_tolerance = 1e-12")
+    with pytest.raises(sb.AnalysisError, match=r"reach violated at t = 0 s: the tip is [0-9.e-]+ m from the channel exit"):
+        sb.run_case(text)
+    # the same run with the default 5 % (an axial strain of 50 N / EA = 1.7e-5) completes
+    sb.run_case(text.replace("reach_tolerance = 1e-12", "reach_tolerance = 0.05"))
+
+
+STEEL_TAPE = """
+title = "Steel tape, 20 x 0.2 mm, deployed 0.1 -> 1.2 m in 3 s under gravity (issue #17)"
+[beam]
+E = 200e9
+A = 4.0e-6
+I = 1.3333333333333333e-14
+rho = 7850
+[motion]
+kind = "repositional"
+L0 = 0.1
+c0 = 1.1
+t0 = 3.0
+[sliding]
+formulation = "cc"
+elements = 8
+gravity = [0.0, -9.81]
+[damping]
+kind = "rayleigh"
+alpha = 1.0
+beta = 0.0
+[analysis]
+t_end = 3.0
+dt = 5.0e-4
+integrator = "generalized-alpha"
+rho_inf = 0.8
+[output]
+every = 10
+"""
+
+
+def test_steel_tape_never_completes_with_a_violated_balance():
+    # dt = 5e-4 used to end in a Newton failure at 1.245 s after the strain energy had grown
+    # to 7.7e3 J (physical: ~0.02 J); the check stops it first, naming the time.
+    with pytest.raises(sb.AnalysisError, match=r"energy balance violated at t = 1\.\d+ s"):
+        sb.run_case(STEEL_TAPE)
+    # dt = 2.5e-4 completes with a sane history: the tip hangs within the free length,
+    # below the exit (gravity -y), its balance within the default 5 %.
+    t = sb.run_case(STEEL_TAPE.replace("dt = 5.0e-4", "dt = 2.5e-4"))
+    L, x, y = t["L"][-1], t["tip_x"][-1], t["tip_y"][-1]
+    assert L == pytest.approx(1.2)
+    assert math.hypot(x, y) <= L * 1.0001 and y < -0.5 * L
