@@ -5,12 +5,13 @@
 // `--set key=value` overrides case fields before validation (io/case_overrides.hpp); the
 // progress line of long runs lives in progress.hpp.
 //
-// Exit codes: 0 success; 1 internal error; 2 bad input or usage; 3 the analysis stopped
-// early (the CSV holds every converged state); 130 interrupted by Ctrl-C (SIGINT) during
-// `run` (the CSV holds every converged state, as for 3).
+// Exit codes (docs/reliability.md): 0 success; 1 internal error; 2 bad input or usage;
+// 3 the analysis stopped early (the CSV holds every converged state); 4 the CSV could not
+// be written (disk full, I/O error: the OS reason and the rows that reached the file);
+// 128 + signal when SIGINT (130), SIGTERM (143) or SIGHUP (129) stopped `run` (the CSV
+// holds every converged state, as for 3). The CSV is created at the run's first row.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -21,58 +22,23 @@
 #include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "slidebeam/io/csv_writer.hpp"
 #include "progress.hpp"
+#include "run_summary.hpp"
+#include "stop_signals.hpp"
 #include "slidebeam_builtin_examples.hpp"
 
 namespace slidebeam::app {
 
-enum ExitCode : int { kOk = 0, kInternalError = 1, kBadInput = 2, kAnalysisFailed = 3, kInterrupted = 130 };
-
-namespace detail {
-/// SIGINT handler: only sets the lock-free cancellation flag (async-signal-safe). The
-/// solvers poll it and stop cleanly at the next iteration, keeping every converged state.
-extern "C" inline void on_sigint(int) { request_cancel(); }
-}  // namespace detail
-
-/// Routes SIGINT to slidebeam::request_cancel() while alive and restores the previous
-/// disposition (e.g. Python's handler when the CLI runs as the console script) afterwards.
-/// The handler is one-shot (SA_RESETHAND): a second Ctrl-C, should the run not stop
-/// promptly, terminates the process the default way. If SIGINT was ignored when the
-/// guard was made (a background job), it stays ignored.
-class SigintGuard {
- public:
-  SigintGuard() {
-    clear_cancel();
-#if defined(__unix__) || defined(__APPLE__)
-    struct sigaction sa {};
-    sa.sa_handler = &detail::on_sigint;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;
-    if (sigaction(SIGINT, nullptr, &old_) == 0 && old_.sa_handler != SIG_IGN) installed_ = sigaction(SIGINT, &sa, nullptr) == 0;
-#else
-    old_ = std::signal(SIGINT, &detail::on_sigint);
-    installed_ = old_ != SIG_ERR;
-    if (installed_ && old_ == SIG_IGN) std::signal(SIGINT, SIG_IGN), installed_ = false;
-#endif
-  }
-  ~SigintGuard() {
-#if defined(__unix__) || defined(__APPLE__)
-    if (installed_) sigaction(SIGINT, &old_, nullptr);
-#else
-    if (installed_) std::signal(SIGINT, old_);
-#endif
-    clear_cancel();
-  }
-  SigintGuard(const SigintGuard&) = delete;
-  SigintGuard& operator=(const SigintGuard&) = delete;
-
- private:
-#if defined(__unix__) || defined(__APPLE__)
-  struct sigaction old_ {};
-#else
-  void (*old_)(int) = nullptr;
-#endif
-  bool installed_ = false;
+enum ExitCode : int {
+  kOk = 0,
+  kInternalError = 1,
+  kBadInput = 2,
+  kAnalysisFailed = 3,
+  kOutputFailed = 4,
+  kHangup = 128 + 1,     // SIGHUP
+  kInterrupted = 128 + 2,  // SIGINT (Ctrl-C)
+  kTerminated = 128 + 15,  // SIGTERM
 };
 
 inline const char* find_example(const std::string& name) {
@@ -87,63 +53,27 @@ inline std::vector<std::string> example_names() {
   return names;
 }
 
-inline void print_table(std::ostream& out, const io::ResultTable& t, std::size_t max_rows = 12) {
-  char buf[64];
-  std::vector<int> width;
-  for (const auto& c : t.columns) {
-    width.push_back(std::max(14, static_cast<int>(c.size()) + 2));  // names never run together
-    std::snprintf(buf, sizeof buf, "%*s", width.back(), c.c_str());
-    out << buf;
-  }
-  out << '\n';
-  const std::size_t n = t.rows.size();
-  std::vector<std::size_t> pick;
-  if (n <= max_rows) {
-    for (std::size_t i = 0; i < n; ++i) pick.push_back(i);
-  } else {
-    for (std::size_t k = 0; k + 1 < max_rows; ++k) pick.push_back(k * (n - 1) / (max_rows - 1));
-    pick.push_back(n - 1);
-  }
-  for (std::size_t i : pick) {
-    for (std::size_t j = 0; j < t.rows[i].size(); ++j) {
-      std::snprintf(buf, sizeof buf, "%*.7g", j < width.size() ? width[j] : 14, t.rows[i][j]);
-      out << buf;
-    }
-    out << '\n';
-  }
+/// A note before a planar frame run beyond 10^5 elements: the memory and the time per
+/// Newton iteration it will take, from the per-element costs measured on a 2-core AVX2
+/// machine (docs/reliability.md "Limits": 2.3 KB static, 3.2 KB dynamic, 0.25 us).
+inline void print_size_note(std::ostream& err, const io::CaseSpec& c) {
+  if (c.kind() != io::CaseModel::Frame) return;
+  const io::FrameCase& f = c.frame();
+  const double n = f.straight ? f.elements : static_cast<double>(f.connectivity.size());
+  if (n < 1e5) return;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "slidebeam: note: %.0f elements: about %.1f GB of memory and %.2g s per Newton iteration (estimates)\n", n,
+                n * (f.dynamic ? 3.2e3 : 2.3e3) / 1e9, n * 0.25e-6);
+  err << buf;
 }
 
-/// A sliding-beam run: a few columns of the history and the tip-deflection summary.
-inline void print_sliding_summary(std::ostream& out, const io::ResultTable& t) {
-  io::ResultTable brief;
-  const std::vector<std::string> keep = {"t", "L", "tip_deflection", "tip_theta", "drive_force", "iterations"};
-  std::vector<int> idx;
-  for (const auto& k : keep) {
-    const int i = t.column(k);
-    if (i >= 0) {
-      brief.columns.push_back(k);
-      idx.push_back(i);
-    }
-  }
-  for (const auto& row : t.rows) {
-    std::vector<double> r;
-    for (int i : idx) r.push_back(row[static_cast<std::size_t>(i)]);
-    brief.rows.push_back(r);
-  }
-  print_table(out, brief);
-  const int it = t.column("t"), id = t.column("tip_deflection"), iL = t.column("L");
-  if (t.rows.empty() || it < 0 || id < 0 || iL < 0) return;
-  std::size_t kmax = 0;
-  for (std::size_t k = 0; k < t.rows.size(); ++k)
-    if (std::abs(t.rows[k][id]) > std::abs(t.rows[kmax][id])) kmax = k;
-  const auto& first = t.rows.front();
-  const auto& last = t.rows.back();
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "tip deflection: initial %.6g m, max |.| %.6g m at t = %.6g s (L = %.6g m), final %.6g m at t = %.6g s "
-                "(L = %.6g m)\n",
-                first[id], std::abs(t.rows[kmax][id]), t.rows[kmax][it], t.rows[kmax][iL], last[id], last[it], last[iL]);
-  out << buf;
+/// The case of `slidebeam run|validate`: a file, or a built-in example by name.
+inline io::CaseSpec load_cli_case(const std::string& path, const std::string& example, const std::vector<io::CaseOverride>& overrides) {
+  if (example.empty()) return io::load_case_file(path, overrides);
+  const char* text = find_example(example);
+  if (!text)
+    throw InputError("example", "unknown example '" + example + "'" + did_you_mean(example, example_names()) + "; available: " + join(example_names()));
+  return io::parse_case_with_overrides(text, example, overrides);
 }
 
 inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::cout, std::ostream& err = std::cerr) {
@@ -163,9 +93,9 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
   run->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
   run->add_flag("--progress", progress, "Show a progress line on stderr (default: only when stderr is a terminal; --quiet: never)");
   CLI::App* examples = app.add_subcommand("examples", "List the built-in examples");
-  std::string validate_path;
-  CLI::App* validate = app.add_subcommand("validate", "Check a case file without running it");
-  validate->add_option("case", validate_path, "Case file (TOML)")->required();
+  CLI::App* validate = app.add_subcommand("validate", "Check a case file or a built-in example without running it");
+  validate->add_option("case", case_path, "Case file (TOML)");
+  validate->add_option("--example,-e", example, "Check a built-in example instead");
   validate->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
 
   try {
@@ -184,96 +114,91 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       }
       return kOk;
     }
+    const char* command = *validate ? "validate" : "run";
+    if (case_path.empty() == example.empty()) {
+      err << "slidebeam " << command << ": give either a case file or --example NAME\n";
+      return kBadInput;
+    }
     std::vector<io::CaseOverride> overrides;
     for (const auto& s : set_args) overrides.push_back(io::parse_override(s));
+    const io::CaseSpec c = load_cli_case(case_path, example, overrides);
+    const std::string name = example.empty() ? case_path : example;
     if (*validate) {
-      const io::CaseSpec c = io::load_case_file(validate_path, overrides);
       std::visit(overloaded{
                      [&](const io::GalerkinCase& g) {  // parsing checked every key and the motion over the span
-                       out << validate_path << ": ok (Galerkin modal model, " << g.options.modes << " modes, motion " << g.motion.kind << ")\n";
+                       out << name << ": ok (Galerkin modal model, " << g.options.modes << " modes, motion " << g.motion.kind << ")\n";
                      },
                      [&](const io::SlidingCase& s) {
                        static const char* names[] = {"cc", "ul", "stretched", "linear"};
-                       out << validate_path << ": ok (sliding beam, formulation " << names[static_cast<int>(s.formulation)] << ", "
+                       out << name << ": ok (sliding beam, formulation " << names[static_cast<int>(s.formulation)] << ", "
                            << s.options.elements << " elements, " << sliding_free_dofs(s.options) << " free DOFs, motion " << s.motion.kind
                            << ")\n";
                      },
                      [&](const io::Frame3DCase& f) {  // building the system checks supports and connectivity
-                       out << validate_path << ": ok (3D frame, " << f.nodes.size() << " nodes, " << f.elements.size()
+                       out << name << ": ok (3D frame, " << f.nodes.size() << " nodes, " << f.elements.size()
                            << " updated Lagrangian elements, " << io::frame3d_free_dofs(f) << " free DOFs)\n";
                      },
                      [&](const io::FrameCase& f) {
                        BeamSystem2D system(io::build_model(f));  // also checks supports and connectivity
-                       out << validate_path << ": ok (" << f.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
+                       out << name << ": ok (" << f.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
                      }},
                  c.model);
       return kOk;
     }
     // run
-    if (case_path.empty() == example.empty()) {
-      err << "slidebeam run: give either a case file or --example NAME\n";
-      return kBadInput;
-    }
-    io::CaseSpec c;
-    std::string stem;
-    if (!example.empty()) {
-      const char* text = find_example(example);
-      if (!text) {
-        err << "slidebeam run: unknown example '" << example << "'" << did_you_mean(example, example_names())
-            << "; available: " << join(example_names()) << "\n";
-        return kBadInput;
-      }
-      c = io::parse_case_with_overrides(text, example, overrides);
-      stem = example;
-    } else {
-      c = io::load_case_file(case_path, overrides);
-      stem = case_path;
+    std::string stem = name;
+    if (example.empty()) {
       const auto slash = stem.find_last_of('/');
       if (slash != std::string::npos) stem = stem.substr(slash + 1);
       const auto dot = stem.rfind('.');
       if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
     }
     if (csv_path.empty()) csv_path = stem + ".csv";
-    // Checked now, created (truncated) at the run's first row, or at its end when it ended
-    // before any: bad input found while the run is set up (e.g. every DOF fixed) leaves no
-    // header-only file and an existing file intact.
-    io::require_writable(csv_path);
+    // Checked now, created (truncated) at the run's first row: a run that ends before its
+    // first row (bad input or an analysis failure found while it is set up, a signal)
+    // leaves an existing file untouched and creates none; the case file is never the output.
+    io::require_writable(csv_path, case_path);
     std::optional<io::CsvWriter> csv;
-    std::vector<std::string> columns;
-    auto open_csv = [&] {
-      if (csv) return;
-      csv.emplace(csv_path);
-      csv->header(columns);
-    };
+    RunSummary summary;
     if (!quiet && !c.title.empty()) out << c.title << "\n";
+    if (!quiet) print_size_note(err, c);
     io::RunOutcome r;
-    {
-      const SigintGuard sigint;  // Ctrl-C stops the run cleanly; the CSV keeps every converged row
+    try {
+      const StopSignalGuard signals;  // SIGINT/SIGTERM/SIGHUP stop the run cleanly; the CSV keeps every converged row
       ProgressMeter meter(err, !quiet && (progress || is_terminal(err)), progress, progress_span(c));  // erased on exit
       r = io::run_case(
           c,
           [&](const std::vector<std::string>& cols) {
-            columns = cols;
+            summary.columns(cols);
             meter.header(cols);
           },
           [&](const std::vector<double>& row) {
-            open_csv();
+            if (!csv) csv.emplace(csv_path).header(summary.columns());
             csv->row(row);
+            summary.add(row);
             meter.row(row);
-          });
+          },
+          /*keep_rows=*/false);
+      if (csv) csv->close();  // every stop path: the buffered rows reach the file, or the failure is reported
+    } catch (const io::OutputError& e) {
+      err << "slidebeam: " << e.what() << "; the run was stopped\n";
+      return kOutputFailed;
     }
-    open_csv();  // a run that failed or was interrupted before its first row: the header
     if (!quiet) {
       if (c.kind() == io::CaseModel::Sliding)
-        print_sliding_summary(out, r.table);
+        summary.print_sliding(out);
       else
-        print_table(out, r.table);
-      out << r.table.rows.size() << " states written to " << csv_path << "\n";
+        summary.print_table(out);
+      if (csv)
+        out << summary.count() << " states written to " << csv_path << "\n";
+      else
+        out << "no state computed: " << csv_path << " not written\n";
     }
     for (const auto& w : r.warnings) err << "slidebeam: warning: " << w << "\n";
     if (r.interrupted) {
-      err << "slidebeam: " << r.message << "\n";
-      return kInterrupted;
+      const int sig = received_stop_signal();
+      err << "slidebeam: " << r.message << (sig ? std::string(" (stopped by ") + stop_signal_name(sig) + ")" : std::string()) << "\n";
+      return sig ? 128 + sig : kInterrupted;
     }
     if (!r.completed) {
       err << "slidebeam: " << r.message << "\n";

@@ -184,25 +184,47 @@ t_end = 10.0
 tip_node = 1
 )";
 
-TEST_CASE("frame dynamic case: a solver's AnalysisError (singular mass matrix) is a failed run, not an exception", "[io][reliability]") {
-  // Before: the exception left io::run_case, the CLI exited 1 ("internal error") and Python
-  // raised a bare RuntimeError without the partial result.
-  std::vector<std::string> variants = {kMassless};
+TEST_CASE("frame dynamic case: a massless free DOF is bad input found before the run; the integrator itself still refuses it", "[io][reliability]") {
+  // Issue #22 item 8: this used to reach the integrator's "the mass matrix is singular"
+  // (a failed run, exit 3, an existing CSV cut to its header); the case runner now names
+  // the node, the DOF and the key before the run, for every integrator.
+  std::vector<std::string> variants = {kMassless, replaced(kMassless, "integrator = \"newmark\"", "integrator = \"energy-conserving\"")};
 #if defined(SLIDEBEAM_HAVE_IDA)
   variants.push_back(replaced(kMassless, "integrator = \"newmark\"", "integrator = \"ida\""));
 #endif
   for (const std::string& text : variants) {
     const io::CaseSpec c = io::parse_case(text);
-    io::RunOutcome r;
-    REQUIRE_NOTHROW(r = io::run_case(c));
-    INFO(r.message);
-    CHECK_FALSE(r.completed);
-    CHECK_FALSE(r.interrupted);
-    CHECK(r.message.find("the mass matrix is singular") != std::string::npos);
-    CHECK(r.message.find("; no state kept") != std::string::npos);
-    CHECK(r.table.rows.empty());
-    CHECK(r.table.columns.front() == "t");
+    try {
+      io::run_case(c);
+      FAIL("no InputError");
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()).find("material.rho: is 0 and the free DOF node 1 u1 has no mass") != std::string::npos);
+    }
   }
+  // The integrator keeps its own check for API users who bypass the case runner.
+  BeamSystem2D system(io::build_model(io::parse_case(kMassless)));
+  TimeIntegrationSettings s;
+  s.dt = 0.01;
+  s.t_end = 0.1;
+  TimeIntegrator ti(system, s);
+  CHECK_THROWS_WITH(ti.run(Eigen::VectorXd::Zero(system.size()), Eigen::VectorXd::Zero(system.size())),
+                    Catch::Contains("the mass matrix is singular"));
+}
+
+TEST_CASE("case runner: an AnalysisError while the model is set up (a cancellation) ends the run as interrupted, not an exception", "[io][reliability]") {
+  // detail::stopped_by: a Cancelled thrown between setup phases (fem/sparse_assembler.hpp,
+  // io/case_runner.hpp) reaches the caller as an interrupted outcome with no rows.
+  const io::CaseSpec c = io::parse_case(replaced(kMassless, "[output]", "[[point_masses]]\nnode = 1\nmass = 1.0\n[output]"));
+  request_cancel();
+  io::RunOutcome r;
+  REQUIRE_NOTHROW(r = io::run_case(c));
+  clear_cancel();
+  INFO(r.message);
+  CHECK_FALSE(r.completed);
+  CHECK(r.interrupted);
+  CHECK(r.message == "interrupted while the model was set up; no state kept");
+  CHECK(r.table.empty());
+  CHECK(r.table.columns.front() == "t");
 }
 
 TEST_CASE("galerkin model: bad API input names the field and the value", "[galerkin][reliability]") {

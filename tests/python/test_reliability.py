@@ -155,7 +155,7 @@ def test_same_case_gives_bitwise_identical_output(name, tmp_path, cli):
         (("run", "--example", "tip-lod"), "unknown example 'tip-lod'"),
         (("run", "--no-such-option"), "no-such-option"),
         (("run", "does/not/exist.toml"), "cannot open case file 'does/not/exist.toml'"),
-        (("validate",), "case is required"),
+        (("validate",), "give either a case file or --example NAME"),
         (("validate", "tests/io/cases/negative_E.toml"), "material.E: must be a finite number > 0, got -10000000"),
     ],
 )

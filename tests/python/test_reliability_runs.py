@@ -115,27 +115,27 @@ def test_failed_run_keeps_partial_rows_in_python_and_the_cli(kind, tmp_path, cli
     assert cli_rows.tobytes() == rows.tobytes()
 
 
-def test_a_solver_analysis_error_is_a_failed_run_not_an_internal_error(tmp_path, cli):
-    # truss-2dof without its point mass: the free DOFs of node 1 have no mass, and the
-    # integrator's "the mass matrix is singular" used to escape io::run_case (CLI exit 1,
-    # "internal error"; Python a bare RuntimeError without .partial)
+def test_a_massless_free_dof_is_an_input_error_and_leaves_the_output_untouched(tmp_path, cli):
+    # truss-2dof without its point mass: the free DOFs of node 1 have no mass. That used to
+    # reach the integrator's "the mass matrix is singular" (exit 3 after session 4, exit 1
+    # before) and cut an existing CSV down to its header; it is bad input, found before
+    # the run, naming the node, the DOF and the key (issue #22 item 8)
     case = example("truss-2dof")
     del case["point_masses"]
-    with pytest.raises(sb.AnalysisError) as info:
+    with pytest.raises(sb.InputError) as info:
         sb.run_case(case)
-    assert "the mass matrix is singular" in str(info.value)
-    assert "no state kept" in str(info.value)
-    assert info.value.partial.columns[0] == "t" and len(info.value.partial.data) == 0
+    assert "material.rho: is 0 and the free DOF node 1 u1 has no mass" in str(info.value)
     path = tmp_path / "massless.toml"
     path.write_text(dumps(case))
     out = tmp_path / "massless.csv"
-    for extra in ((), ("--set", "analysis.integrator=ida")):
+    out.write_text("an old result\n")
+    for extra in ((), ("--set", "analysis.integrator=ida"), ("--set", 'analysis.integrator="energy-conserving"')):
         proc = cli("run", str(path), "-o", str(out), *extra)
         if extra and "this build has no SUNDIALS IDA" in proc.stderr:
             continue
-        assert proc.returncode == 3, (extra, proc.returncode, proc.stderr)
-        assert "internal error" not in proc.stderr and "the mass matrix is singular" in proc.stderr
-        assert out.read_text().count("\n") == 1  # the header only
+        assert proc.returncode == 2, (extra, proc.returncode, proc.stderr)
+        assert "invalid input: material.rho: is 0 and the free DOF node 1 u1 has no mass" in proc.stderr
+        assert out.read_text() == "an old result\n"
 
 
 # ---------------------------------------------------------------- Ctrl-C from Python

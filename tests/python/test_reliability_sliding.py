@@ -184,6 +184,7 @@ def preload_case(d, **initial):
 ])
 def test_unreachable_static_preload_is_a_clear_error(d, expect, code, tmp_path, cli):
     path = write_case(tmp_path, "preload", preload_case(d))
+    (tmp_path / "preload.csv").write_text("an old result\n")
     start = time.monotonic()
     proc = cli("run", str(path), "-o", str(tmp_path / "preload.csv"))
     elapsed = time.monotonic() - start
@@ -191,8 +192,8 @@ def test_unreachable_static_preload_is_a_clear_error(d, expect, code, tmp_path, 
     assert expect in proc.stderr, proc.stderr
     assert "internal error" not in proc.stderr
     assert elapsed < 10.0, f"took {elapsed:.1f} s"
-    if code == 3:  # only the header: no state converged
-        assert (tmp_path / "preload.csv").read_text().count("\n") == 1
+    # no state converged (or bad input): the output is not touched (issue #22)
+    assert (tmp_path / "preload.csv").read_text() == "an old result\n"
 
 
 def test_static_tip_load_that_does_not_converge_exits_3(tmp_path, cli):

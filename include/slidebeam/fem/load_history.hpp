@@ -60,10 +60,12 @@ struct LoadHistory {
       case HistoryKind::Step: require_finite(field + ".t1", t1); break;
       case HistoryKind::RampRamp:
         require_positive(field + ".t1", t1);
+        require_finite(field + ".t2", t2);  // t2 = inf: a ramp inf/inf (use a step or ramp-constant history)
         if (!(t2 > t1)) throw InputError(field + ".t2", "must be greater than t1 = " + detail::format_value(t1) + ", got " + detail::format_value(t2));
         break;
       case HistoryKind::RectangularPulse:
         require_finite(field + ".t1", t1);
+        require_finite(field + ".t2", t2);  // t2 = inf: a ramp inf/inf (use a step or ramp-constant history)
         if (!(t2 > t1)) throw InputError(field + ".t2", "must be greater than t1 = " + detail::format_value(t1) + ", got " + detail::format_value(t2));
         break;
       case HistoryKind::Table:

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "slidebeam/base/cancellation.hpp"
+
 namespace slidebeam {
 
 class SparseAssembler {
@@ -30,6 +32,7 @@ class SparseAssembler {
         if (c >= 0)
           for (int r : eqs)
             if (r >= 0) rows[c].push_back(r);
+    throw_if_cancel_requested();  // each phase takes about a second at 10^6 elements
     std::vector<int> outer(n_ + 1, 0);
     for (int c = 0; c < n_; ++c) {
       auto& v = rows[c];
@@ -46,6 +49,7 @@ class SparseAssembler {
     pattern_.resize(n_, n_);
     pattern_.setFromTriplets(entries.begin(), entries.end());
     pattern_.makeCompressed();
+    throw_if_cancel_requested();
 
     // Scatter positions: for element e, local (i, j) -> value index, -1 if prescribed.
     offsets_.reserve(element_equations.size() + 1);
@@ -65,6 +69,7 @@ class SparseAssembler {
         }
       offsets_.push_back(static_cast<int>(positions_.size()));
     }
+    throw_if_cancel_requested();
     // The same positions for scatter_ordered: the first contribution to each entry in
     // element order (e = 0, 1, ...) is marked (encoded -2 - pos) to assign instead of add.
     for (const auto& eqs : element_equations) {

@@ -138,7 +138,8 @@ inline void read_mesh(const toml::table& t, const std::string& path, Frame3DCase
   const TableReader m(t, path, arc ? std::vector<std::string>{"kind", "start", "center", "axis", "angle", "elements", "orientation"}
                                    : std::vector<std::string>{"kind", "start", "end", "elements", "orientation"});
   const int n = m.integer("elements");
-  if (n < 1 || n > 1000000) throw InputError(m.field("elements"), "must be in 1..1000000, got " + std::to_string(n));
+  if (n < 1 || n > kMaxFrameElements)
+    throw InputError(m.field("elements"), "must be in 1.." + std::to_string(kMaxFrameElements) + " (the frame limit), got " + std::to_string(n));
   const Eigen::Vector3d A = point3(m, "start");
   std::vector<Eigen::Vector3d> pts;
   if (arc) {
@@ -271,7 +272,7 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
     a.choice("type", {"static"}, std::string("static"));  // dynamics of [frame3d] cases: not yet
     StaticSettings& s = c.analysis;
     s.increments = a.integer("increments", 10);
-    if (s.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(s.increments));
+    if (s.increments > kMaxIncrements) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(s.increments));
     s.final_load_factor = a.number("load_factor", 1.0);
     s.newton.method = read_newton_method(a);
     s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
@@ -353,10 +354,12 @@ inline Frame3DRunStatus run_frame3d_case(const Frame3DCase& c, ResultTable& tabl
     append_node(row, c.tip_node);
     row.push_back(static_cast<double>(s.iterations));
     for (int n : c.record_nodes) append_node(row, n);
-    table.rows.push_back(row);
+    table.add(row);
     if (on_row) on_row(row);
   };
-  const StaticResult r = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
+  StaticSettings settings = c.analysis;
+  settings.store_states = false;  // the rows are the record
+  const StaticResult r = solve_static(system, settings, record, [&](double l) { return std::abs(l) * load_norm; });
   return r.status();
 }
 

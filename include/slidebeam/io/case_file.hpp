@@ -3,6 +3,9 @@
 // what to record. The same parsed case runs from the CLI and from Python. Every key is
 // checked; see docs/case-files.md for the reference of keys, units and defaults.
 #include <Eigen/Core>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -205,7 +208,8 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       c.end = m.point2("end");
       c.elements = m.integer("elements");
       if (c.elements < 1) throw InputError("mesh.elements", "must be >= 1, got " + std::to_string(c.elements));
-      if (c.elements > 10000000) throw InputError("mesh.elements", "must be <= 10000000, got " + std::to_string(c.elements));
+      if (c.elements > kMaxFrameElements)
+        throw InputError("mesh.elements", "must be <= " + std::to_string(kMaxFrameElements) + " (the frame limit), got " + std::to_string(c.elements));
       if ((c.end - c.start).norm() == 0.0) throw InputError("mesh.end", "must differ from mesh.start (beam length must be > 0)");
     }
   }
@@ -273,7 +277,8 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;
       c.analysis.newton.max_iterations = a.integer("max_iterations", default_iters);
       c.analysis.max_cutbacks = a.integer("max_cutbacks", 0);
-      if (c.analysis.increments > 100000000) throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
+      if (c.analysis.increments > kMaxIncrements)
+        throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
       validate(c.analysis);
     }
     if (!c.dynamic)
@@ -402,8 +407,11 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
 }
 
 inline std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError("case", "'" + path + "' is a directory, not a case file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("case", "cannot open case file '" + path + "'");
+  if (!in) throw InputError("case", "cannot open case file '" + path + "'" + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();

@@ -54,6 +54,30 @@ inline Eigen::VectorXd initial_vector(const BeamSystem2D& system, const std::vec
   return x;
 }
 
+/// A dynamic frame needs mass on every free DOF (the integrators solve M a0 = -R at the
+/// start): a free DOF whose row of M is zero is an input error found before the run,
+/// naming the node, the DOF and what gives it mass.
+inline void require_mass_on_free_dofs(BeamSystem2D& system, const FrameCase& c, const Eigen::VectorXd& u0) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
+  Eigen::VectorXd R(system.size());
+  ResidualSystem::Matrix M = system.make_jacobian();
+  system.evaluate(c.dyn.settings.t_start, u0, zero, zero, true, JacobianCoefficients{0.0, 0.0, 1.0}, &R, &M);
+  Eigen::VectorXd row_size = Eigen::VectorXd::Zero(system.size());
+  for (int k = 0; k < M.outerSize(); ++k)
+    for (ResidualSystem::Matrix::InnerIterator it(M, k); it; ++it) row_size[it.row()] += std::abs(it.value());
+  for (int eq = 0; eq < system.size(); ++eq) {
+    if (row_size[eq] > 0.0) continue;
+    const int g = system.dofs().global_of_equation(eq);
+    const int node = g / 3, dof = g % 3;
+    const std::string where = "node " + std::to_string(node) + " " + dof2d_name(dof);
+    const std::string fix = dof == THETA ? "rotary inertia (mass.rotary_inertia = true, or a [[point_masses]] rotary_inertia), or fix it in [[supports]]"
+                                         : "a density (material.rho > 0, trusses[i].rho > 0), a [[point_masses]] entry at the node, or fix it in [[supports]]";
+    throw InputError(c.section.rho == 0.0 ? "material.rho" : "mass",
+                     (c.section.rho == 0.0 ? std::string("is 0 and ") : std::string()) + "the free DOF " + where +
+                         " has no mass, which a dynamic analysis needs: give it " + fix);
+  }
+}
+
 /// Dynamic run: time history with energies and the work of external and damping forces,
 /// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
 /// Fills `out` as it goes, so that the rows survive an AnalysisError (see run_case).
@@ -62,9 +86,11 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);
   BeamSystem2D system(build_model(c));
+  throw_if_cancel_requested();
   const DofMap& dofs = system.dofs();
   const Eigen::VectorXd u0 = initial_vector(system, c.dyn.initial_displacement, "displacement");
   const Eigen::VectorXd v0 = initial_vector(system, c.dyn.initial_velocity, "velocity");
+  require_mass_on_free_dofs(system, c, u0);
   TimeIntegrationSettings s = c.dyn.settings;
   s.record_every = 1;
   s.store_states = false;
@@ -97,7 +123,7 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
                                  static_cast<double>(st.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
-      out.table.rows.push_back(row);
+      out.table.add(row);
       if (on_row) on_row(row);
       // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it)
       monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
@@ -131,23 +157,24 @@ inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
   std::ostringstream os;
   os.precision(10);
   os << e.what();
-  const auto& rows = out.table.rows;
-  if (rows.empty())
+  const ResultTable& t = out.table;
+  if (t.empty())
     os << "; no state kept";
-  else if (!out.table.columns.empty() && out.table.columns[0] == "t")
-    os << "; results up to t = " << rows.back()[0] << " kept";
+  else if (!t.columns.empty() && t.columns[0] == "t")
+    os << "; results up to t = " << t.last_row[0] << " kept";
   else
-    os << "; " << rows.size() - 1 << " converged states kept, the last at load factor " << rows.back()[0];
+    os << "; " << t.row_count - 1 << " converged states kept, the last at load factor " << t.last_row[0];
   out.completed = false;
-  out.interrupted = false;
+  out.interrupted = cancel_requested();  // a signal seen while the model was set up (Cancelled)
   out.message = os.str();
 }
 }  // namespace detail
 
 /// A static or dynamic run of a planar frame case.
 inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                 const std::function<void(const std::vector<double>&)>& on_row) {
+                                 const std::function<void(const std::vector<double>&)>& on_row, bool keep_rows = true) {
   RunOutcome out;
+  out.table.keep_rows = keep_rows;
   try {
     if (c.dynamic) {
       run_dynamic_case_into(c, out, on_header, on_row);
@@ -156,7 +183,9 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
     out.table.columns = result_columns(c);
     if (on_header) on_header(out.table.columns);
     const Model2D model = build_model(c);
+    throw_if_cancel_requested();
     BeamSystem2D system(model);
+    throw_if_cancel_requested();
     const DofMap& dofs = system.dofs();
     double load_norm = 0.0;
     for (const auto& l : c.loads) load_norm += l.fx * l.fx + l.fy * l.fy + l.moment * l.moment;
@@ -168,10 +197,12 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
                                  full[dofs.index(c.tip_node, THETA)], static_cast<double>(s.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full[dofs.index(n, d)]);
-      out.table.rows.push_back(row);
+      out.table.add(row);
       if (on_row) on_row(row);
     };
-    const StaticResult res = solve_static(system, c.analysis, record, [&](double l) { return std::abs(l) * load_norm; });
+    StaticSettings settings = c.analysis;
+    settings.store_states = false;  // the rows are the record
+    const StaticResult res = solve_static(system, settings, record, [&](double l) { return std::abs(l) * load_norm; });
     out.status() = res.status();
   } catch (const AnalysisError& e) {
     detail::stopped_by(out, e);
@@ -184,8 +215,9 @@ namespace detail {
 /// preload, a singular start) ends it like a failed step, with the rows so far.
 template <class Model, class Runner>
 RunOutcome model_run(const Model& m, Runner&& runner, const std::function<void(const std::vector<std::string>&)>& on_header,
-                     const std::function<void(const std::vector<double>&)>& on_row) {
+                     const std::function<void(const std::vector<double>&)>& on_row, bool keep_rows) {
   RunOutcome out;
+  out.table.keep_rows = keep_rows;
   try {
     out.status() = runner(m, out.table, on_header, on_row);
   } catch (const AnalysisError& e) {
@@ -195,13 +227,15 @@ RunOutcome model_run(const Model& m, Runner&& runner, const std::function<void(c
 }
 }  // namespace detail
 
-/// Runs a parsed case: rows reach `on_row` as soon as a state has converged.
+/// Runs a parsed case: rows reach `on_row` as soon as a state has converged. With
+/// keep_rows = false the outcome's table only counts them and holds the last (memory
+/// independent of the run length; the CLI streams the rows to its CSV).
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
-                           const std::function<void(const std::vector<double>&)>& on_row = {}) {
-  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row); },
-                               [&](const GalerkinCase& m) { return detail::model_run(m, run_galerkin_case, on_header, on_row); },
-                               [&](const SlidingCase& m) { return detail::model_run(m, run_sliding_case, on_header, on_row); },
-                               [&](const Frame3DCase& m) { return detail::model_run(m, run_frame3d_case, on_header, on_row); }},
+                           const std::function<void(const std::vector<double>&)>& on_row = {}, bool keep_rows = true) {
+  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row, keep_rows); },
+                               [&](const GalerkinCase& m) { return detail::model_run(m, run_galerkin_case, on_header, on_row, keep_rows); },
+                               [&](const SlidingCase& m) { return detail::model_run(m, run_sliding_case, on_header, on_row, keep_rows); },
+                               [&](const Frame3DCase& m) { return detail::model_run(m, run_frame3d_case, on_header, on_row, keep_rows); }},
                     c.model);
 }
 

@@ -270,7 +270,7 @@ inline GalerkinRunStatus run_galerkin_case(const GalerkinCase& c, ResultTable& t
     row[2] = beam.tip_deflection(q);
     row[3] = beam.energy(tau, q, qd);
     for (int i = 0; i < n; ++i) row[4 + i] = q(i);
-    table.rows.push_back(row);
+    table.add(row);
     if (on_row) on_row(row);
     t_last = t;
   };

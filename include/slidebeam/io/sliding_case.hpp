@@ -99,8 +99,9 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
                     : f == "stretched" ? SlidingFormulation::Stretched
                                        : SlidingFormulation::Linear;
     c.options.elements = s.integer("elements", 8);
-    if (c.options.elements < 1 || c.options.elements > 100000)
-      throw InputError("sliding.elements", "must be in 1..100000, got " + std::to_string(c.options.elements));
+    if (c.options.elements < 1 || c.options.elements > kMaxSlidingElements)
+      throw InputError("sliding.elements",
+                       "must be in 1.." + std::to_string(kMaxSlidingElements) + " (the sliding-beam limit), got " + std::to_string(c.options.elements));
     const std::string sm = s.choice("strain", {"cgsm", "cesm"}, std::string("cgsm"));
     if (s.has("strain") && c.formulation != SlidingFormulation::Corotational)
       throw InputError("sliding.strain", "applies to formulation = \"cc\" only");
@@ -271,7 +272,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           std::vector<double> row = {s.t,        o.L,         o.V,           o.tip_u1,      o.tip_u2,       o.tip_theta,
                                      o.tip_deflection, tip.x(), tip.y(),     o.kinetic,     o.strain,       o.gravity,
                                      o.drive_force, o.drive_power, o.load_power, o.damping_power, static_cast<double>(s.iterations)};
-          table.rows.push_back(row);
+          table.add(row);
           if (on_row) on_row(row);
           // checked after the row is kept: a violation stops with the offending state written;
           // IDA reports its output times only, too coarse a quadrature for the energy test
@@ -290,8 +291,8 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     st.completed = false;
     st.interrupted = cancel_requested();
     st.message = st.interrupted ? std::string("sliding run interrupted before the first step: ") + e.what() : e.what();
-    if (!st.interrupted && !table.rows.empty())  // a balance check stopped the run: say what was kept
-      st.message += "; results up to t = " + slidebeam::detail::format_value(table.rows.back()[0]) + " s kept";
+    if (!st.interrupted && !table.empty())  // a balance check stopped the run: say what was kept
+      st.message += "; results up to t = " + slidebeam::detail::format_value(table.last_row[0]) + " s kept";
   }
   return st;
 }

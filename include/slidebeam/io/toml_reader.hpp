@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "slidebeam/base/error.hpp"
+#include "slidebeam/io/limits.hpp"
 #include "slidebeam/io/suggest.hpp"
 
 namespace slidebeam::io {
@@ -47,7 +48,8 @@ class TableReader {
       throw InputError(field(key), "is required (an integer)");
     }
     if (auto i = n->value_exact<int64_t>()) {
-      if (*i < -1000000000LL || *i > 1000000000LL) throw InputError(field(key), "integer out of range: " + std::to_string(*i));
+      if (*i < -kMaxInteger || *i > kMaxInteger)
+        throw InputError(field(key), "integer out of range: must be in -1e9..1e9, got " + std::to_string(*i));
       return static_cast<int>(*i);
     }
     throw InputError(field(key), "must be an integer, got " + describe(*n));

@@ -88,7 +88,18 @@ class EnergyConservingIntegrator {
     record(res, cur, observer);
     const long nominal = std::lround((s_.t_end - s_.t_start) / s_.dt);
     long step = 0;
+    auto interrupted = [&] {
+      std::ostringstream os;
+      os.precision(10);
+      os << "energy-conserving integration interrupted at t = " << cur.t << "; " << res.steps << " steps computed, results up to t = "
+         << cur.t << " kept";
+      res.message = os.str();
+      res.interrupted = true;
+      if (res.states.back().t != cur.t) record(res, cur, observer);
+      return res;
+    };
     while (cur.t < s_.t_end - 1e-12 * s_.dt) {
+      if (cancel_requested()) return interrupted();
       double target = s_.t_start + static_cast<double>(step + 1) * s_.dt;
       if (step + 1 >= nominal) target = s_.t_end;
       double h = target - cur.t;
@@ -96,6 +107,7 @@ class EnergyConservingIntegrator {
       DynamicState next;
       std::string reason;
       while (!attempt(cur, h, next, reason, balance)) {
+        if (cancel_requested()) return interrupted();  // Newton stopped for a signal
         if (cut >= s_.max_cutbacks) {
           std::ostringstream os;
           os.precision(10);

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "slidebeam/base/cancellation.hpp"
 #include "slidebeam/linalg/linear_solver.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 
@@ -164,6 +165,11 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   scale = std::max(scale, rep.residual_norm);
   const double guard = settings.residual_tolerance * scale;
   for (int k = 1; k <= settings.max_iterations; ++k) {
+    if (cancel_requested()) {  // the caller sees the flag and reports the interruption
+      rep.reason = "interrupted";
+      rep.iterations = k - 1;
+      return rep;
+    }
     if (settings.method == NewtonMethod::Full || k == 1) {
       // J was evaluated together with R at the current x (start state or previous update).
       if (!solver.factorize(J)) {

@@ -28,6 +28,9 @@ struct StaticSettings {
   /// path and the system supports it (ResidualSystem::evaluate_band), as the time
   /// integrator does; false: always the sparse tangent and its copy. The same numbers.
   bool band_assembly = true;
+  /// Keep every converged state in StaticResult::steps; false: on_step alone sees them
+  /// (memory independent of the number of increments, as the case runner streams rows).
+  bool store_states = true;
 };
 
 /// One converged equilibrium state.
@@ -39,13 +42,11 @@ struct StaticStep {
 };
 
 struct StaticResult : RunStatus {
-  std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state
+  std::vector<StaticStep> steps;  ///< converged states, the first is the unloaded state (if StaticSettings::store_states)
   bool band_assembly = false;     ///< the tangent went straight into the band storage (StaticSettings::band_assembly)
-  int total_iterations() const {
-    int n = 0;
-    for (const auto& s : steps) n += s.iterations;
-    return n;
-  }
+  int converged_states = 0;       ///< converged states, the unloaded one included, stored or not
+  int iterations = 0;             ///< Newton iterations of the converged states
+  int total_iterations() const { return iterations; }
 };
 
 inline void validate(const StaticSettings& s) {
@@ -77,10 +78,15 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
   double* band = settings.band_assembly ? enable_band_assembly(solver, system, J) : nullptr;
   result.band_assembly = band != nullptr;
 
+  auto keep = [&](StaticStep&& st) {
+    ++result.converged_states;
+    result.iterations += st.iterations;
+    if (on_step) on_step(st);
+    if (settings.store_states) result.steps.push_back(std::move(st));
+  };
   StaticStep start;
   start.u = u;
-  result.steps.push_back(start);
-  if (on_step) on_step(result.steps.back());
+  keep(std::move(start));
 
   const double d_lambda = settings.final_load_factor / settings.increments;
   double lambda = 0.0;
@@ -93,7 +99,7 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
         std::ostringstream os;
         os.precision(10);
         os << "static analysis interrupted at load factor " << lambda << " (increment " << inc << " of " << settings.increments
-           << "); " << result.steps.size() - 1 << " converged states kept";
+           << "); " << result.converged_states - 1 << " converged states kept";
         result.message = os.str();
         result.interrupted = true;
         return result;
@@ -119,11 +125,11 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
         st.load_factor = lambda;
         st.iterations = rep.iterations;
         st.u = u;
-        result.steps.push_back(std::move(st));
-        if (on_step) on_step(result.steps.back());
+        keep(std::move(st));
         if (lambda == target) break;
         continue;  // a cut-back sub-step: keep the reduced step until the target
       }
+      if (cancel_requested()) continue;  // Newton stopped for a signal: reported at the loop's head
       if (cutbacks < settings.max_cutbacks) {
         ++cutbacks;
         step *= 0.5;
@@ -134,7 +140,7 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
       os << "static analysis stopped at increment " << inc << " of " << settings.increments << ": Newton failed going from load factor "
          << lambda << " to " << trial << " (" << rep.reason << ")";
       if (settings.max_cutbacks > 0) os << " after " << cutbacks << " cutbacks";
-      os << "; " << result.steps.size() - 1 << " converged states kept, the last at load factor " << lambda;
+      os << "; " << result.converged_states - 1 << " converged states kept, the last at load factor " << lambda;
       result.message = os.str();
       return result;
     }

@@ -167,17 +167,18 @@ class TimeIntegrator {
     const double T = s_.t_end;
     const long nominal_steps = std::lround((T - s_.t_start) / s_.dt);
     long step = 0;
+    auto interrupted = [&] {
+      std::ostringstream os;
+      os.precision(10);
+      os << "time integration interrupted at t = " << cur.t << "; " << res.steps << " steps computed, results up to t = " << cur.t
+         << " kept";
+      res.message = os.str();
+      res.interrupted = true;
+      if (res.states.back().t != cur.t) record(res, cur, observer);
+      return res;
+    };
     while (cur.t < T - 1e-12 * s_.dt) {
-      if (cancel_requested()) {
-        std::ostringstream os;
-        os.precision(10);
-        os << "time integration interrupted at t = " << cur.t << "; " << res.steps << " steps computed, results up to t = " << cur.t
-           << " kept";
-        res.message = os.str();
-        res.interrupted = true;
-        if (res.states.back().t != cur.t) record(res, cur, observer);
-        return res;
-      }
+      if (cancel_requested()) return interrupted();
       // Land exactly on the nominal grid t0 + k dt (no drift from repeated additions).
       double target = s_.t_start + static_cast<double>(step + 1) * s_.dt;
       if (step + 1 >= nominal_steps) target = T;
@@ -187,6 +188,7 @@ class TimeIntegrator {
       std::string reason;
       while (true) {
         if (attempt(cur, h, next, reason, load_scale)) break;
+        if (cancel_requested()) return interrupted();  // Newton stopped for a signal
         if (cut >= s_.max_cutbacks) {
           std::ostringstream os;
           os.precision(10);
