@@ -128,19 +128,9 @@ namespace detail {
 // inverts on commit) ends the run like a failed step: a message naming where, and the
 // rows streamed so far (CLI exit 3, Python AnalysisError with .partial), not an internal error.
 inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
-  std::ostringstream os;
-  os.precision(10);
-  os << e.what();
   const auto& rows = out.table.rows;
-  if (rows.empty())
-    os << "; no state kept";
-  else if (!out.table.columns.empty() && out.table.columns[0] == "t")
-    os << "; results up to t = " << rows.back()[0] << " kept";
-  else
-    os << "; " << rows.size() - 1 << " converged states kept, the last at load factor " << rows.back()[0];
-  out.completed = false;
-  out.interrupted = false;
-  out.message = os.str();
+  const bool time_history = !out.table.columns.empty() && out.table.columns[0] == "t";
+  stop_on_error(out, e, kept_states(rows.size(), time_history, rows.empty() ? 0.0 : rows.back()[0]));
 }
 }  // namespace detail
 
