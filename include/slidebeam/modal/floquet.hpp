@@ -29,11 +29,13 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/modal/galerkin_sliding_beam.hpp"
+#include "slidebeam/solvers/run_status.hpp"
 #include "slidebeam/solvers/runge_kutta.hpp"
 
 namespace slidebeam {
@@ -162,19 +164,55 @@ inline FloquetResult floquet_periodic(const BeamProperties& p, double L0, double
   return r;
 }
 
+/// A stability chart that may have stopped early: `spectral_radius` is NaN at the points
+/// not computed (those from the failing one on, in row-major order); `message` names the
+/// failing point and how many were computed.
+struct StabilityChartResult : RunStatus {
+  Eigen::MatrixXd spectral_radius;
+  std::size_t computed = 0;
+};
+
 /// Stability chart: spectral radius at every (omega_ratio[i], a[j]) (rows: ratios,
-/// columns: amplitudes), omega = 2 omega1_bar omega_ratio^2.
-inline Eigen::MatrixXd stability_chart(const BeamProperties& p, double L0, const std::vector<double>& omega_ratios,
-                                       const std::vector<double>& amplitudes, const FloquetSettings& s = {}) {
+/// columns: amplitudes), omega = 2 omega1_bar omega_ratio^2. Bad input throws InputError
+/// before any point is computed; a Floquet analysis that fails (AnalysisError) stops the
+/// chart with the points so far.
+inline StabilityChartResult run_stability_chart(const BeamProperties& p, double L0, const std::vector<double>& omega_ratios,
+                                                const std::vector<double>& amplitudes, const FloquetSettings& s = {}) {
   if (omega_ratios.empty()) throw InputError("omega_ratio", "needs at least one value");
   if (amplitudes.empty()) throw InputError("a", "needs at least one value");
-  Eigen::MatrixXd rho(omega_ratios.size(), amplitudes.size());
+  floquet_detail::validate(s);
+  std::vector<double> omegas;
+  for (double r : omega_ratios) omegas.push_back(omega_from_ratio(p, L0, r, s.support));
+  StabilityChartResult out;
+  out.spectral_radius = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(omega_ratios.size()),
+                                                  static_cast<Eigen::Index>(amplitudes.size()), std::nan(""));
   for (std::size_t i = 0; i < omega_ratios.size(); ++i) {
-    const double omega = omega_from_ratio(p, L0, omega_ratios[i], s.support);
-    for (std::size_t j = 0; j < amplitudes.size(); ++j)
-      rho(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = floquet_periodic(p, L0, amplitudes[j], omega, s).spectral_radius;
+    for (std::size_t j = 0; j < amplitudes.size(); ++j) {
+      try {
+        out.spectral_radius(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            floquet_periodic(p, L0, amplitudes[j], omegas[i], s).spectral_radius;
+      } catch (const AnalysisError& e) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "stability chart stopped at omega_ratio = " << omega_ratios[i] << ", a = " << amplitudes[j] << ": " << e.what() << "; "
+           << out.computed << " of " << omega_ratios.size() * amplitudes.size() << " points computed";
+        out.message = os.str();
+        return out;
+      }
+      ++out.computed;
+    }
   }
-  return rho;
+  out.completed = true;
+  return out;
+}
+
+/// The chart as a matrix; a failing point throws AnalysisError (run_stability_chart keeps
+/// the points computed before it).
+inline Eigen::MatrixXd stability_chart(const BeamProperties& p, double L0, const std::vector<double>& omega_ratios,
+                                       const std::vector<double>& amplitudes, const FloquetSettings& s = {}) {
+  StabilityChartResult r = run_stability_chart(p, L0, omega_ratios, amplitudes, s);
+  if (!r.completed) throw AnalysisError(r.message);
+  return std::move(r.spectral_radius);
 }
 
 }  // namespace slidebeam
