@@ -1,5 +1,6 @@
 // pybind11 bindings of the Galerkin modal model's Floquet analysis (modal/floquet.hpp):
-// type conversion only. Long runs release the GIL.
+// type conversion only. Long runs release the GIL. A failed Floquet analysis (AnalysisError)
+// reaches Python as slidebeam.AnalysisError (module.cpp's translator).
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -82,12 +83,16 @@ void bind_modal(py::module_& m) {
       [](double E, double I, double rho, double A, double L0, const std::vector<double>& ratios, const std::vector<double>& amplitudes,
          int modes, const std::string& support, const std::string& damping, const std::vector<double>& zeta, double rtol, double atol) {
         const FloquetSettings s = settings_from(modes, support, damping, zeta, rtol, atol, 0.0, false);
-        Eigen::MatrixXd rho_chart;
+        StabilityChartResult r;
         {
           py::gil_scoped_release release;
-          rho_chart = stability_chart(props(E, I, rho, A), L0, ratios, amplitudes, s);
+          r = run_stability_chart(props(E, I, rho, A), L0, ratios, amplitudes, s);
         }
-        return rho_chart;
+        py::dict out;  // NaN at the points not computed when a Floquet analysis failed
+        out["spectral_radius"] = r.spectral_radius;
+        out["completed"] = r.completed;
+        out["message"] = r.message;
+        return out;
       },
       py::arg("E"), py::arg("I"), py::arg("rho"), py::arg("A"), py::arg("L0"), py::arg("omega_ratios"), py::arg("amplitudes"),
       py::arg("modes") = 4, py::arg("support") = "cantilever", py::arg("damping") = "none", py::arg("zeta") = std::vector<double>{},

@@ -1,7 +1,9 @@
 // pybind11 module slidebeam._core: type conversion only, no physics. Long runs release
-// the GIL. C++ InputError -> slidebeam.InputError (a ValueError).
+// the GIL. C++ InputError -> slidebeam.InputError (a ValueError); C++ AnalysisError ->
+// slidebeam.AnalysisError (the package's class; the front-end functions give it .partial).
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
@@ -36,6 +38,17 @@ BeamFormulation formulation_from(const std::string& name) {
   return (name == "ul" || name == "UL") ? BeamFormulation::UpdatedLagrangian : BeamFormulation::Corotational;
 }
 
+// A Python value converted to T, or an InputError naming `field` and what was given
+// (pybind11's own cast error, a bare RuntimeError, names neither).
+template <class T>
+T cast_field(const py::handle& value, const std::string& field, const char* expected) {
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw InputError(field, std::string("must be ") + expected + ", got " + py::repr(value).cast<std::string>());
+  }
+}
+
 int dof_from(const py::object& d) {
   if (py::isinstance<py::str>(d)) {
     const std::string s = d.cast<std::string>();
@@ -44,7 +57,34 @@ int dof_from(const py::object& d) {
     if (s == "theta") return THETA;
     throw InputError("dof", "unknown DOF '" + s + "'" + did_you_mean(s, {"u1", "u2", "theta"}) + "; use 'u1', 'u2', 'theta'");
   }
-  return d.cast<int>();
+  return cast_field<int>(d, "dof", "'u1', 'u2', 'theta' or 0, 1, 2");
+}
+
+// A Python callable f(t) called from a native run (GIL held for the call): a result that
+// is not a number is an InputError naming `field`; a non-finite one (if `finite`) and a
+// Python exception raised by it stop the run as an AnalysisError naming `what`, t and the
+// exception, so the converged states are kept; a KeyboardInterrupt raised in it also
+// requests cancellation (Python then raises KeyboardInterrupt with .partial).
+std::function<double(double)> time_callable(const py::object& f, const std::string& field, const std::string& what, bool finite) {
+  auto fn = std::make_shared<py::object>(f);
+  return [fn, field, what, finite](double t) {
+    py::gil_scoped_acquire gil;
+    py::object value;
+    try {
+      value = (*fn)(t);
+    } catch (py::error_already_set& e) {
+      if (e.matches(PyExc_KeyboardInterrupt)) {
+        request_cancel();
+        throw AnalysisError("interrupted (KeyboardInterrupt in " + what + " at t = " + detail::format_value(t) + ")");
+      }
+      if (!e.matches(PyExc_Exception)) throw;  // SystemExit and the like go on as they are
+      const std::string type = e.type().attr("__name__").cast<std::string>();
+      throw AnalysisError(what + " raised " + type + " at t = " + detail::format_value(t) + ": " + py::str(e.value()).cast<std::string>());
+    }
+    const double v = cast_field<double>(value, field, ("a callable returning a number (at t = " + detail::format_value(t) + ")").c_str());
+    if (finite && !std::isfinite(v)) throw AnalysisError(what + " returned a non-finite value at t = " + detail::format_value(t));
+    return v;
+  };
 }
 
 // A load history from Python: None (statics: the load factor; dynamics: constant 1), a
@@ -55,7 +95,7 @@ TimeFunction history_from(const py::object& h) {
   if (py::isinstance<py::dict>(h)) {
     const py::dict d = h.cast<py::dict>();
     LoadHistory lh;
-    const std::string kind = d.contains("kind") ? d["kind"].cast<std::string>() : "constant";
+    const std::string kind = d.contains("kind") ? cast_field<std::string>(d["kind"], "history.kind", "a string") : "constant";
     bool found = false;
     std::vector<std::string> names;
     for (const auto& [n, k] : history_names()) {
@@ -67,24 +107,18 @@ TimeFunction history_from(const py::object& h) {
     }
     if (!found) throw InputError("history.kind", "'" + kind + "' is not allowed" + did_you_mean(kind, names) + "; choose one of " + join(names));
     for (auto item : d) {
-      const std::string key = item.first.cast<std::string>();
-      if (key == "t1") lh.t1 = item.second.cast<double>();
-      else if (key == "t2") lh.t2 = item.second.cast<double>();
-      else if (key == "times") lh.times = item.second.cast<std::vector<double>>();
-      else if (key == "values") lh.values = item.second.cast<std::vector<double>>();
+      const std::string key = cast_field<std::string>(item.first, "history", "a dict with string keys");
+      if (key == "t1") lh.t1 = cast_field<double>(item.second, "history.t1", "a number");
+      else if (key == "t2") lh.t2 = cast_field<double>(item.second, "history.t2", "a number");
+      else if (key == "times") lh.times = cast_field<std::vector<double>>(item.second, "history.times", "a list of numbers");
+      else if (key == "values") lh.values = cast_field<std::vector<double>>(item.second, "history.values", "a list of numbers");
       else if (key != "kind") throw InputError("history." + key, "unknown key; allowed: kind, t1, t2, times, values");
     }
     lh.validate("history");
     return lh.function();
   }
   if (!PyCallable_Check(h.ptr())) throw InputError("history", "must be None, a dict {\"kind\": ...} or a callable f(t)");
-  auto fn = std::make_shared<py::object>(h);
-  return [fn](double t) {
-    py::gil_scoped_acquire gil;
-    const double v = (*fn)(t).cast<double>();
-    if (!std::isfinite(v)) throw AnalysisError("the load history callable returned a non-finite value at t = " + detail::format_value(t));
-    return v;
-  };
+  return time_callable(h, "history", "the load history callable", true);
 }
 
 // Polls Python's signal handlers (Ctrl-C) from a run that released the GIL, at most every
@@ -133,9 +167,10 @@ py::tuple run_case_polling(const io::CaseSpec& c) {
     py::gil_scoped_release release;
     r = io::run_case(c, {}, [&](const std::vector<double>&) { poller.poll(); });
   }
+  const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
   clear_cancel();
-  return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message,
-                        r.interrupted || poller.interrupted, r.warnings);
+  return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
+                        r.warnings);
 }
 
 }  // namespace
@@ -147,7 +182,17 @@ PYBIND11_MODULE(_core, m) {
 #endif
   void bind_modal(py::module_&); bind_modal(m);  // bindings/modal_bindings.cpp (Floquet analysis)
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-  py::register_exception<AnalysisError>(m, "NativeAnalysisError", PyExc_RuntimeError);
+  // A native AnalysisError that no runner turned into a stopped run reaches Python as the
+  // package's slidebeam.AnalysisError (one exception hierarchy); the front-end function
+  // that called in sets its .partial (slidebeam.results.front_end).
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const AnalysisError& e) {
+      const py::object cls = py::module_::import("slidebeam.results").attr("AnalysisError");
+      PyErr_SetObject(cls.ptr(), cls(e.what()).ptr());
+    }
+  });
 
   py::class_<BeamSection2D>(m, "Section", "Section and material of a planar beam (consistent units).")
       .def(py::init([](double E, double A, double I, double rho) {
@@ -233,14 +278,25 @@ PYBIND11_MODULE(_core, m) {
         double load_norm = 0.0;
         for (const auto& l : model.loads()) load_norm += l.value * l.value;
         load_norm = std::sqrt(load_norm);
+        std::vector<StaticStep> steps;  // collected as they converge: they outlive an AnalysisError
         StaticResult r;
         InterruptPoller poller;
         clear_cancel();
-        {
+        try {
           py::gil_scoped_release release;
-          r = solve_static(system, s, [&](const StaticStep&) { poller.poll(); }, [&](double l) { return std::abs(l) * load_norm; });
+          r = solve_static(
+              system, s,
+              [&](const StaticStep& st) {
+                steps.push_back(st);
+                poller.poll();
+              },
+              [&](double l) { return std::abs(l) * load_norm; });
+        } catch (const AnalysisError& e) {  // a load history that turns NaN, an element inverting on commit
+          stop_on_error(r, e, kept_states(steps.size(), false, steps.empty() ? 0.0 : steps.back().load_factor));
         }
+        const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
         clear_cancel();
+        r.steps = std::move(steps);
         const std::size_t n = r.steps.size();
         py::array_t<double> lambda(n);
         py::array_t<int> iterations(n);
@@ -258,7 +314,7 @@ PYBIND11_MODULE(_core, m) {
         out["displacements"] = u;
         out["iterations"] = iterations;
         out["completed"] = r.completed;
-        out["interrupted"] = r.interrupted || poller.interrupted;
+        out["interrupted"] = interrupted;
         out["message"] = r.message;
         return out;
       },
@@ -292,12 +348,15 @@ PYBIND11_MODULE(_core, m) {
         s.record_every = record_every;
         s.store_states = false;
         validate(s);
+        // Every converged step reaches the observer, which applies the stride: the last
+        // converged state is kept on any stop (a failed step, an AnalysisError, Ctrl-C).
+        s.record_every = 1;
         BeamSystem2D system(model);
         const int nn = model.num_nodes();
         auto initial = [&](const py::object& o, const char* what) {
           Eigen::VectorXd x = Eigen::VectorXd::Zero(system.size());
           if (o.is_none()) return x;
-          const Eigen::MatrixXd full = o.cast<Eigen::MatrixXd>();
+          const Eigen::MatrixXd full = cast_field<Eigen::MatrixXd>(o, what, "an array of shape (nodes, 3)");
           if (full.rows() != nn || full.cols() != 3)
             throw InputError(what, "must have shape (" + std::to_string(nn) + ", 3) (nodes x [u1, u2, theta]), got (" +
                                        std::to_string(full.rows()) + ", " + std::to_string(full.cols()) + ")");
@@ -315,22 +374,37 @@ PYBIND11_MODULE(_core, m) {
         std::vector<double> t, kin, strain;
         std::vector<int> iters;
         std::vector<Eigen::VectorXd> U, V, A;
+        auto record = [&](const DynamicState& st) {
+          t.push_back(st.t);
+          iters.push_back(st.iterations);
+          U.push_back(system.expand(st.u));
+          V.push_back(system.expand(st.v));
+          A.push_back(system.expand(st.a));
+          kin.push_back(system.kinetic_energy(st.u, st.v));
+          strain.push_back(system.strain_energy(st.u));
+        };
+        std::optional<DynamicState> pending;  // the last converged state, when off the stride
         InterruptPoller poller;
         DynamicResult r;
         clear_cancel();
-        {
+        try {
           py::gil_scoped_release release;
           r = run_frame_dynamics(system, s, u0, v0, [&](const DynamicState& st) {
-            t.push_back(st.t);
-            iters.push_back(st.iterations);
-            U.push_back(system.expand(st.u));
-            V.push_back(system.expand(st.v));
-            A.push_back(system.expand(st.a));
-            kin.push_back(system.kinetic_energy(st.u, st.v));
-            strain.push_back(system.strain_energy(st.u));
+            if (t.empty() || st.step % record_every == 0 || st.t >= t_end - 1e-12 * dt) {
+              record(st);
+              pending.reset();
+            } else {
+              pending = st;
+            }
             poller.poll();
           });
+        } catch (const AnalysisError& e) {  // a load history that turns NaN, a singular mass matrix, ...
+          if (pending) record(*pending);
+          pending.reset();
+          stop_on_error(r, e, kept_states(t.size(), true, t.empty() ? 0.0 : t.back()));
         }
+        if (pending) record(*pending);
+        const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
         clear_cancel();
         const std::size_t n = t.size();
         auto stack = [&](const std::vector<Eigen::VectorXd>& X) {
@@ -350,7 +424,7 @@ PYBIND11_MODULE(_core, m) {
         out["strain_energy"] = py::array_t<double>(n, strain.data());
         out["iterations"] = py::array_t<int>(n, iters.data());
         out["completed"] = r.completed;
-        out["interrupted"] = r.interrupted || poller.interrupted;
+        out["interrupted"] = interrupted;
         out["message"] = r.message;
         return out;
       },
@@ -369,15 +443,16 @@ PYBIND11_MODULE(_core, m) {
       py::arg("text"), py::arg("source") = "case");
   m.def(
       "run_sliding_case_text",
-      [](const std::string& text, const std::string& source, std::function<double(double)> L, std::function<double(double)> V,
-         std::function<double(double)> dV) {
+      [](const std::string& text, const std::string& source, const py::function& L, const py::function& V, const py::function& dV) {
         // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
         // (pybind11 re-acquires the GIL for each call); the [motion] table of `text` is replaced.
         io::CaseSpec c = io::parse_case(text, source);
         if (c.kind() != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
         io::SlidingCase& sc = c.sliding();
         sc.motion.kind = "user";
-        sc.motion.motion = AxialMotion::user(std::move(L), std::move(V), std::move(dV));
+        sc.motion.motion = AxialMotion::user(time_callable(L, "motion.L", "the motion callable L", false),
+                                             time_callable(V, "motion.V", "the motion callable V", false),
+                                             time_callable(dV, "motion.dV", "the motion callable dV", false));
         const double L0 = sc.motion.motion.at(sc.run.time.t_start).L;
         require_positive("motion.L(t_start)", L0);
         std::optional<double> LB;

@@ -50,14 +50,19 @@ class _FloquetOutput(TypedDict):
     convergence_change: float
     steps: int
 
+class _ChartOutput(TypedDict):
+    spectral_radius: _Array  # (len(omega_ratios), len(amplitudes)); NaN where not computed
+    completed: bool
+    message: str
+
+# A native AnalysisError raised by these functions arrives as slidebeam.AnalysisError
+# (the package's class, .partial None: the front-end functions set it).
+
 # (columns, rows (n, columns), completed, message): the table the CLI writes to CSV.
 _RunOutput = tuple[list[str], _Array, bool, str, bool, list[str]]
 
 class InputError(ValueError):
     """Invalid input; the message starts with the field, e.g. 'material.E: must be ... got -1'."""
-
-class NativeAnalysisError(RuntimeError):
-    """An analysis failure raised by the native code (slidebeam.AnalysisError wraps results)."""
 
 class Section:
     """Section and material of a planar beam (consistent units)."""
@@ -156,5 +161,5 @@ def floquet(E: float, I: float, rho: float, A: float, L0: float, a: float, omega
 
 def stability_chart(E: float, I: float, rho: float, A: float, L0: float, omega_ratios: Sequence[float],
                     amplitudes: Sequence[float], modes: int = 4, support: str = 'cantilever', damping: str = 'none',
-                    zeta: Sequence[float] = [], rtol: float = 1e-08, atol: float = 1e-10) -> _Array:
-    """Spectral radius on the grid omega_ratios x amplitudes: (len(omega_ratios), len(amplitudes))."""
+                    zeta: Sequence[float] = [], rtol: float = 1e-08, atol: float = 1e-10) -> _ChartOutput:
+    """Spectral radius on the grid omega_ratios x amplitudes: (len(omega_ratios), len(amplitudes)), NaN from a failed point on."""
