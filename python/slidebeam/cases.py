@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _core
 from ._toml import dumps, loads
-from .results import AnalysisError, DynamicResult, StaticResult, Table, interrupted, warn_balances
+from .results import AnalysisError, DynamicResult, StaticResult, Table, front_end, interrupted, warn_balances
 
 
 def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
@@ -33,6 +33,11 @@ def _case_text(case: Union[str, os.PathLike, dict]) -> Tuple[str, str]:
         raise _core.InputError(f"{path}: the case file is not valid UTF-8 (byte {e.start}: {data[e.start:e.start + 1]!r})") from None
 
 
+def _no_rows(message: str, *args, **kwargs) -> Table:
+    return Table([], np.zeros((0, 0)), False, message)
+
+
+@front_end(_no_rows)
 def run_case(case: Union[str, os.PathLike, dict]) -> Table:
     """Runs a case file path, a built-in example name, TOML text (a string with a newline)
     or a case dict (the same keys as a TOML case file) and returns the table the CLI
@@ -167,6 +172,7 @@ def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0,
     raise ValueError(f"history: unknown load history {history!r}")
 
 
+@front_end(lambda message, model, *args, **kwargs: StaticResult.empty(model, message))
 def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-6, max_iterations: int = 0,
                  max_cutbacks: int = 0, absolute_energy_tolerance: float = 0.0,
@@ -192,6 +198,7 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
     return result
 
 
+@front_end(lambda message, model, *args, **kwargs: DynamicResult.empty(model, message))
 def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str = "newmark", rho_inf: float = 1.0,
                   beta: float = 0.25, gamma: float = 0.5, newton: str = "full", energy_tolerance: float = 1e-14,
                   residual_tolerance: float = 1e-6, max_iterations: int = 0, max_cutbacks: int = 4, record_every: int = 1,
@@ -207,7 +214,8 @@ def solve_dynamic(model: "_core.Model", dt: float, t_end: float, integrator: str
     the lumped mass, trusses, point masses, springs). Newton:
     "full" or "modified" (tangent kept from the start of the step), residual-energy
     convergence (the tolerances and `energy_residual` as in solve_static). A failing step is halved up to `max_cutbacks` times; then AnalysisError
-    (with `.partial`). Ctrl-C raises KeyboardInterrupt with `.partial`. Loads follow the
+    (with `.partial`: every recorded state and the last converged one; also when a load
+    history callable returns NaN or raises, or the mass matrix is singular). Ctrl-C raises KeyboardInterrupt with `.partial`. Loads follow the
     `history` given to Model.add_load (None: proportional to t, the load factor of
     statics, i.e. a ramp F t; give {"kind": "constant"} for a suddenly applied load)."""
     r = _core.solve_dynamic(model, dt, t_end, integrator, rho_inf, beta, gamma, newton, energy_tolerance, residual_tolerance,

@@ -1,7 +1,9 @@
 """Result containers: named numpy columns, nodal states, and the partial result an
-AnalysisError carries when a run stops early."""
+AnalysisError carries when a run stops early; `front_end`, the one place that gives every
+failure of a front-end function its type (InputError or AnalysisError with `.partial`)."""
 from __future__ import annotations
 
+import functools
 import importlib
 import os
 import warnings
@@ -25,7 +27,8 @@ class Table:
     def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = "",
                  case_text: str = "", source: str = ""):
         self.columns = list(columns)
-        self.data = np.asarray(data, dtype=float).reshape(-1, len(self.columns))
+        data = np.asarray(data, dtype=float)
+        self.data = data.reshape(-1, len(self.columns)) if self.columns else data.reshape(0, 0)
         self.completed = bool(completed)
         self.message = message
         self.case_text = case_text
@@ -92,18 +95,51 @@ class StaticResult:
         """(n, 3) history of node `node` (default: the last node): u1, u2, theta."""
         return self.displacements[:, node, :]
 
+    @classmethod
+    def empty(cls, model, message: str = "") -> "StaticResult":
+        """No state, the shapes of `model` (the partial result of a run that kept none)."""
+        n = model.num_nodes
+        return cls(np.zeros(0), np.zeros((0, n, 3)), np.zeros(0, dtype=np.int32), False, message, nodes=np.asarray(model.nodes))
+
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""
         return write_result(self, path)
 
 
 class AnalysisError(RuntimeError):
-    """The analysis stopped before the end (Newton divergence, singular tangent, ...).
-    `partial` holds every state converged before the failure."""
+    """The analysis stopped before the end (Newton divergence, singular tangent, a load
+    history that turns NaN, a Python callable that raised, ...). `partial` holds every
+    state converged before the failure, in the result type the function returns on success
+    (a Table, StaticResult, DynamicResult, FloquetResult, StabilityChart or SweepResult;
+    empty when nothing converged); the message names the last kept time or load factor.
+    The native module raises this class too (`.partial` then set by the front-end function)."""
 
-    def __init__(self, message: str, partial):
+    def __init__(self, message: str, partial=None):
         super().__init__(message)
         self.partial = partial
+
+
+def front_end(empty):
+    """Decorator of the package's front-end functions (solve_static, solve_dynamic,
+    run_case, SlidingBeam.run, floquet, stability_chart, sweep). Bad input arrives as
+    InputError (a ValueError) and a failed run as AnalysisError: the native module raises
+    slidebeam.AnalysisError for an analysis error that no runner turned into a stopped run,
+    and this gives it `.partial = empty(message, *args, **kwargs)`, the function's result
+    type holding no state. KeyboardInterrupt (with `.partial`) passes through."""
+
+    def wrap(fn):
+        @functools.wraps(fn)
+        def run(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except AnalysisError as e:
+                if e.partial is None:
+                    e.partial = empty(str(e), *args, **kwargs)
+                raise
+
+        return run
+
+    return wrap
 
 
 @dataclass
@@ -128,6 +164,14 @@ class DynamicResult:
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) displacement history of node `node` (default: the last node)."""
         return self.displacements[:, node, :]
+
+    @classmethod
+    def empty(cls, model, message: str = "") -> "DynamicResult":
+        """No state, the shapes of `model` (the partial result of a run that kept none)."""
+        n = model.num_nodes
+        z = np.zeros((0, n, 3))
+        return cls(np.zeros(0), z, z.copy(), z.copy(), np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int32), False, message,
+                   nodes=np.asarray(model.nodes))
 
     def save(self, path) -> str:
         """Writes every field to .npz or .h5 (slidebeam.load reads it back)."""

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _core
 from ._toml import dumps
-from .results import AnalysisError, Table, interrupted, warn_balances
+from .results import AnalysisError, Table, front_end, interrupted, warn_balances
 
 
 @dataclass
@@ -118,6 +118,7 @@ class SlidingBeam:
             case["initial"] = dict(initial)
         return case
 
+    @front_end(lambda message, *args, **kwargs: Table([], np.zeros((0, 0)), False, message))
     def run(self, motion: Union[dict, UserMotion], t_end: float, dt: float, **kwargs) -> Table:
         """Runs the sliding beam and returns the history table (columns as the CLI's CSV:
         t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,

@@ -19,6 +19,7 @@ from typing import Dict, Optional, Sequence
 import numpy as np
 
 from . import _core
+from .results import AnalysisError, front_end
 
 #: The sliding beam of chapters 4 and 6 (SI units) and the initial length of section 6.5.
 DISSERTATION_BEAM = {"E": 68.96e9, "I": 1.059e-11, "rho": 3144.3858, "A": 4.3434e-5}
@@ -70,8 +71,21 @@ class FloquetResult:
     omega: float
     a: float
     extra: dict = field(default_factory=dict)
+    message: str = ""  # why the analysis failed (the .partial of an AnalysisError)
+
+    @classmethod
+    def empty(cls, message: str = "", omega: float = float("nan"), a: float = float("nan")) -> "FloquetResult":
+        """No multipliers (spectral_radius NaN, stable False): a failed analysis's partial result."""
+        nan = float("nan")
+        return cls(np.zeros((0, 0)), np.zeros(0, dtype=complex), nan, False, nan, nan, nan, nan, nan, 0, omega, a,
+                   message=message)
 
 
+def _failed_floquet(message, omega_ratio=None, a=float("nan"), *, omega=None, **kwargs) -> FloquetResult:
+    return FloquetResult.empty(message, float(omega) if omega is not None else float("nan"), float(a))
+
+
+@front_end(_failed_floquet)
 def floquet(omega_ratio: Optional[float], a: float, *, omega: Optional[float] = None,
             beam: Optional[Dict[str, float]] = None, L0: float = DISSERTATION_L0, modes: int = 4,
             support: str = "cantilever", damping: str = "none", zeta: Sequence[float] = (), rtol: float = 1e-10,
@@ -104,22 +118,37 @@ class StabilityChart:
     spectral_radius: np.ndarray
     tolerance: float = 1e-6
     modes: int = 4
+    completed: bool = True
+    message: str = ""
 
     @property
     def stable(self) -> np.ndarray:
         return self.spectral_radius <= 1.0 + self.tolerance
 
 
+def _failed_chart(message, omega_ratios=(), amplitudes=(), **kwargs) -> StabilityChart:
+    ratios = np.asarray(omega_ratios, dtype=float).reshape(-1)
+    amps = np.asarray(amplitudes, dtype=float).reshape(-1)
+    return StabilityChart(ratios, amps, np.full((ratios.size, amps.size), np.nan), kwargs.get("tolerance", 1e-6),
+                          kwargs.get("modes", 4), False, message)
+
+
+@front_end(_failed_chart)
 def stability_chart(omega_ratios: Sequence[float], amplitudes: Sequence[float], *,
                     beam: Optional[Dict[str, float]] = None, L0: float = DISSERTATION_L0, modes: int = 4,
                     support: str = "cantilever", damping: str = "none", zeta: Sequence[float] = (), rtol: float = 1e-8,
                     atol: float = 1e-10, tolerance: float = 1e-6) -> StabilityChart:
     """Spectral radius over the grid omega_ratios x amplitudes (one Floquet analysis per
     point, native, GIL released). rtol 1e-8 resolves |mu| - 1 to ~1e-8 for N = 4
-    (docs/stability.md)."""
+    (docs/stability.md). A Floquet analysis that fails stops the chart: AnalysisError whose
+    `.partial` is the chart with the points computed so far (NaN from the failing point on,
+    row by row)."""
     b = _beam(beam)
     ratios = np.asarray(omega_ratios, dtype=float).reshape(-1)
     amps = np.asarray(amplitudes, dtype=float).reshape(-1)
-    rho = _core.stability_chart(b["E"], b["I"], b["rho"], b["A"], L0, ratios.tolist(), amps.tolist(), modes, support, damping,
-                                list(zeta), rtol, atol)
-    return StabilityChart(ratios, amps, np.asarray(rho), tolerance, modes)
+    r = _core.stability_chart(b["E"], b["I"], b["rho"], b["A"], L0, ratios.tolist(), amps.tolist(), modes, support, damping,
+                              list(zeta), rtol, atol)
+    chart = StabilityChart(ratios, amps, np.asarray(r["spectral_radius"]), tolerance, modes, bool(r["completed"]), r["message"])
+    if not chart.completed:
+        raise AnalysisError(chart.message, chart)
+    return chart

@@ -24,7 +24,7 @@ import numpy as np
 from . import _core
 from ._toml import dumps, loads
 from .cases import _case_text
-from .results import AnalysisError, Table, optional_module
+from .results import AnalysisError, Table, front_end, optional_module
 
 OutputSpec = Union[str, Callable[[Table], Any]]
 _REDUCERS = {
@@ -189,6 +189,7 @@ class SweepResult:
         return pd.DataFrame(self.rows, columns=self.columns)
 
 
+@front_end(lambda message, case=None, parameters=(), *args, **kwargs: SweepResult([], [], []))
 def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Executor] = None,
           outputs: Union[None, str, Sequence[str], Mapping[str, OutputSpec]] = None, max_workers: int = 2,
           keep_tables: bool = False, errors: str = "raise") -> SweepResult:
@@ -198,9 +199,11 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
     case. outputs: None (the final row, one entry per column), a list of "reducer:column"
     strings (reducers final, initial, max, min, max_abs, mean) or a dict name -> such a
     string or a callable(Table). executor: any concurrent.futures.Executor (it is not shut
-    down); None: a ProcessPoolExecutor(max_workers). errors: "raise" (InputError /
-    AnalysisError of the first failing run) or "record" (row with completed=False, the
-    message and the outputs of the partial table where it has rows)."""
+    down); None: a ProcessPoolExecutor(max_workers). errors: "raise" (InputError of the
+    first run with bad input; AnalysisError of the first failing run, whose `.partial` is
+    the SweepResult of every run, the failing one's row completed=False and every table in
+    `.tables`) or "record" (row with completed=False, the message and the outputs of the
+    partial table where it has rows)."""
     if errors not in ("raise", "record"):
         raise _core.InputError(f"sweep.errors: '{errors}' is not allowed; choose 'raise' or 'record'")
     text, source = case_text(case)
@@ -231,10 +234,11 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
         if own:
             ex.shutdown(cancel_futures=True)
     rows, tables = [], []
+    failed = None  # the first run that stopped early
     for i, (s, (columns, data, completed, message)) in enumerate(zip(sets, results)):
         table = Table(columns, data, completed, message, case_text=texts[i], source=f"{source} [{i}]") if columns else None
-        if not completed and errors == "raise":
-            raise AnalysisError(f"sweep run {dict(s)}: {message}", table)
+        if not completed and failed is None:
+            failed = f"sweep run {dict(s)}: {message}"
         row = dict(s)
         if table is not None and len(table):
             row.update(_summary(table, outs))
@@ -244,4 +248,6 @@ def sweep(case: Union[str, os.PathLike, dict], parameters, executor: Optional[Ex
         row["message"] = message
         rows.append(row)
         tables.append(table)
+    if failed is not None and errors == "raise":
+        raise AnalysisError(failed, SweepResult(rows, names, tables))
     return SweepResult(rows, names, tables if keep_tables else None)
