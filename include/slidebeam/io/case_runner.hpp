@@ -154,19 +154,10 @@ namespace detail {
 // inverts on commit) ends the run like a failed step: a message naming where, and the
 // rows streamed so far (CLI exit 3, Python AnalysisError with .partial), not an internal error.
 inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
-  std::ostringstream os;
-  os.precision(10);
-  os << e.what();
   const ResultTable& t = out.table;
-  if (t.empty())
-    os << "; no state kept";
-  else if (!t.columns.empty() && t.columns[0] == "t")
-    os << "; results up to t = " << t.last_row[0] << " kept";
-  else
-    os << "; " << t.row_count - 1 << " converged states kept, the last at load factor " << t.last_row[0];
-  out.completed = false;
+  const bool time_history = !t.columns.empty() && t.columns[0] == "t";
+  stop_on_error(out, e, kept_states(t.row_count, time_history, t.empty() ? 0.0 : t.last_row[0]));
   out.interrupted = cancel_requested();  // a signal seen while the model was set up (Cancelled)
-  out.message = os.str();
 }
 }  // namespace detail
 
