@@ -6,9 +6,18 @@
 // k relative to that of the first iteration, E_k <= energy_tolerance * E_1 (or below an
 // optional absolute energy), AND a residual-norm guard ||R|| <= residual_tolerance * scale
 // on the updated state, so that a tiny step on a large residual is never taken for
-// convergence. Near round-off a third test ends the iteration: a correction below
-// `increment_tolerance` relative to the state (very stiff axial members put the residual
-// floor above any force tolerance; the state is then exact to machine precision).
+// convergence. Near round-off two more tests end the iteration:
+//  * a correction below `increment_tolerance` relative to the state;
+//  * the round-off floor: the iteration has stopped improving after the energy fell below
+//    sqrt(energy_tolerance) * E_1: either the energy test (2.1.35) holds and the residual norm no
+//    longer halves, or the energy no longer decreases. Both floors grow with the mesh
+//    (measured on the tip-load cantilever, docs/reliability.md: ||R|| at round-off about
+//    n^3.5, from 4e-6 of the load at 1000 elements to 0.1 at 16000; E_k / E_1 about n^6, above
+//    1e-14 from 8000 elements on), so "E_k <= 1e-14 E_1 and ||R|| <= 1e-6 scale" asks
+//    for more than double precision gives once n is large. The floor test only ever
+//    accepts a state whose energy has dropped 7 orders (at the default tolerance) below
+//    E_1 and whose residual is not above the scale, so a diverging iteration (E_k growing,
+//    newton_options.test.cpp) is never called converged.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -163,6 +172,8 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
   const double start_residual = rep.residual_norm;
   scale = std::max(scale, rep.residual_norm);
   const double guard = settings.residual_tolerance * scale;
+  const double floor_energy = std::sqrt(settings.energy_tolerance);  // relative to E_1
+  double previous_energy = 0.0;
   for (int k = 1; k <= settings.max_iterations; ++k) {
     if (settings.method == NewtonMethod::Full || k == 1) {
       // J was evaluated together with R at the current x (start state or previous update).
@@ -222,7 +233,12 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     // a Newton run on atan(x) from x0 = 3 "converged" at x = -3.8e292, newton_options.test.cpp).
     const double dx_norm = ws.dx.norm();
     const bool at_roundoff = k > 1 && std::isfinite(dx_norm) && dx_norm <= settings.increment_tolerance * state_norm(x);
-    if ((energy_ok && rep.residual_norm <= guard) || at_roundoff) {
+    // The round-off floor (see the header). previous_norm is ||R|| before this update.
+    const bool relative_energy_ok = rep.first_energy > 0.0 && E <= settings.energy_tolerance * rep.first_energy;
+    const bool at_floor = k > 1 && rep.residual_norm <= scale && E <= floor_energy * rep.first_energy &&
+                          ((relative_energy_ok && rep.residual_norm > 0.5 * previous_norm) || E >= previous_energy);
+    previous_energy = E;
+    if ((energy_ok && rep.residual_norm <= guard) || at_roundoff || at_floor) {
       rep.converged = true;
       rep.jacobian_current = next_needs_J;  // J was formed with R at this x
       return rep;
