@@ -268,7 +268,7 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
   {
     const TableReader a(*top.subtable("analysis", true), "analysis",
                         {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
-                         "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual"});
+                         "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "line_search"});
     a.choice("type", {"static"}, std::string("static"));  // dynamics of [frame3d] cases: not yet
     StaticSettings& s = c.analysis;
     s.increments = a.integer("increments", 10);
@@ -278,6 +278,7 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
     s.newton.energy_tolerance = a.number("energy_tolerance", s.newton.energy_tolerance);
     s.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
     s.newton.energy_residual = read_energy_residual(a);
+    s.newton.line_search = read_line_search(a);
     require_non_negative("analysis.absolute_energy_tolerance", s.newton.absolute_energy_tolerance);
     s.newton.residual_tolerance = a.number("residual_tolerance", s.newton.residual_tolerance);
     s.newton.max_iterations = a.integer("max_iterations", s.newton.method == NewtonMethod::Full ? 30 : 1000);

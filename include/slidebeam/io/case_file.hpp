@@ -254,7 +254,7 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
     const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
                                                            "max_cutbacks", "energy_residual", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
-                                                           "rtol", "atol", "max_order", "balance_check", "balance_tolerance"})
+                                                           "rtol", "atol", "max_order", "balance_check", "balance_tolerance", "line_search"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
@@ -265,13 +265,14 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       read_balance_check(a, c.dyn.balance, false);
     } else {
       const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
-                                            "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual"});
+                                            "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "line_search"});
       c.analysis.increments = a.integer("increments", 10);
       c.analysis.final_load_factor = a.number("load_factor", 1.0);
       c.analysis.newton.method = read_newton_method(a);
       c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);
       c.analysis.newton.absolute_energy_tolerance = a.number("absolute_energy_tolerance", 0.0);
       c.analysis.newton.energy_residual = read_energy_residual(a);
+      c.analysis.newton.line_search = read_line_search(a);
       require_non_negative("analysis.absolute_energy_tolerance", c.analysis.newton.absolute_energy_tolerance);
       c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
       const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;

@@ -16,6 +16,11 @@ inline NewtonMethod read_newton_method(const TableReader& a) {
   return a.choice("newton", {"full", "modified"}, std::string("full")) == "full" ? NewtonMethod::Full : NewtonMethod::Modified;
 }
 
+/// [analysis] line_search = false (default) | true: the energy line search of
+/// NewtonSettings::line_search, which keeps Newton's first iterates from diverging on fine
+/// meshes (the 16 000-element tip-load cantilever: docs/reliability.md).
+inline bool read_line_search(const TableReader& a) { return a.boolean("line_search", false); }
+
 inline EnergyResidual read_energy_residual(const TableReader& a) {
   return a.choice("energy_residual", {"current", "updated"}, std::string("current")) == "updated" ? EnergyResidual::Updated
                                                                                                  : EnergyResidual::Current;

@@ -55,6 +55,13 @@ class TableReader {
     throw InputError(field(key), "must be an integer, got " + describe(*n));
   }
 
+  bool boolean(const std::string& key, bool fallback) const {
+    const toml::node* n = table_.get(key);
+    if (!n) return fallback;
+    if (auto b = n->value_exact<bool>()) return *b;
+    throw InputError(field(key), "must be true or false, got " + describe(*n));
+  }
+
   std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt) const {
     const toml::node* n = table_.get(key);
     if (!n) {
