@@ -27,3 +27,19 @@ def test_python_vs_cli_bad_input_is_a_clear_error(tmp_path):
     proc = subprocess.run([sys.executable, str(REPO / "benchmarks" / "python_vs_cli.py"), "--exe", str(tmp_path / "none")],
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode != 0 and "--exe" in proc.stderr and "is not an executable" in proc.stderr
+
+
+@pytest.mark.skipif(not CLI.exists(), reason="the native CLI is not built (cmake --build build)")
+def test_output_cost_runs_and_checks_the_rows():
+    proc = subprocess.run([sys.executable, str(REPO / "benchmarks" / "output_cost.py"), "--exe", str(CLI), "--rows", "2001", "--reps", "1"],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert summary["benchmark"] == "output_cost_summary" and summary["rows"] == 2001
+    assert summary["slidebeam"]["file_over_null"] > 0
+
+
+def test_output_cost_bad_input_is_a_clear_error(tmp_path):
+    proc = subprocess.run([sys.executable, str(REPO / "benchmarks" / "output_cost.py"), "--exe", str(tmp_path / "none")],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode != 0 and "--exe" in proc.stderr and "is not an executable" in proc.stderr
