@@ -10,7 +10,9 @@ arrays (Table: "data" with attribute "columns", plus one dataset per column unde
 /columns for HDF5 browsers)."""
 from __future__ import annotations
 
+import contextlib
 import os
+import tempfile
 from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -55,6 +57,38 @@ def as_str(v) -> str:
     return str(v)
 
 
+@contextlib.contextmanager
+def replaced_atomically(path: str):
+    """Yields a temporary path beside `path`; when the block succeeds the file replaces
+    `path` in one rename, when it fails (a full disk, an I/O error) the temporary file is
+    removed and an OSError names `path` and the OS reason: an existing file is never left
+    half-written (issue #22)."""
+    path = os.fspath(path)
+    if os.path.exists(path) and not os.path.isfile(path):  # a device or pipe (/dev/stdout): written in place
+        try:
+            yield path
+        except OSError as e:
+            raise OSError(e.errno, f"cannot write '{path}': {e.strerror or e}") from e
+        return
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=os.path.basename(path) + ".", suffix=".part", dir=folder)
+    os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # the mode a plain open() would give
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except BaseException as e:
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+        if isinstance(e, OSError):
+            raise OSError(e.errno, f"cannot write '{path}': {e.strerror or e}; an existing file is left as it was") from e
+        raise
+
+
 def write(path: str, kind: str, arrays: Dict[str, Any], strings: Dict[str, str], columns: Optional[List[str]],
           completed: bool, message: str) -> str:
     """Writes one result: its `arrays`, `strings` (case_text, source), the Table's
@@ -69,11 +103,11 @@ def write(path: str, kind: str, arrays: Dict[str, Any], strings: Dict[str, str],
             out[k] = np.asarray(v)
         if columns is not None:
             out["columns"] = np.asarray(columns, dtype=str).reshape(-1)
-        with open(path, "wb") as f:  # a file object: np.savez would append .npz to a str path
+        with replaced_atomically(path) as tmp, open(tmp, "wb") as f:  # a file object: np.savez would append .npz to a str path
             np.savez_compressed(f, **out)
         return path
     h5py = _h5py()
-    with h5py.File(path, "w") as f:
+    with replaced_atomically(path) as tmp, h5py.File(tmp, "w") as f:
         for k, v in meta.items():
             f.attrs[k] = v
         f.attrs["source"] = strings["source"]

@@ -68,8 +68,10 @@ class Table:
         return write_result(self, path)
 
     def to_csv(self, path: str) -> None:
-        """Writes the table as the CLI does (shortest round-trip numbers)."""
-        with open(path, "w", encoding="utf-8") as f:
+        """Writes the table as the CLI does (shortest round-trip numbers). The file
+        appears complete or not at all: a failed write (a full disk) raises OSError naming
+        the path and leaves an existing file as it was."""
+        with _resultfile.replaced_atomically(path) as tmp, open(tmp, "w", encoding="utf-8") as f:
             f.write(",".join(self.columns) + "\n")
             for row in self.data:
                 f.write(",".join(repr(float(v)) for v in row) + "\n")

@@ -211,3 +211,37 @@ def test_memory_does_not_grow_with_the_number_of_rows(tmp_path):
                                             "-o", str(tmp_path / f"p{t_end}.csv")], tmp_path / "err.txt")
     assert (tmp_path / "p1000.csv").read_text().count("\n") == 100002
     assert rss[1000] - rss[100] < 1024, rss  # KiB: 9e4 more rows, less than 1 MiB more
+
+
+# ---------------------------------------------------------------- Python writes
+
+FILE_LIMIT_SCRIPT = """
+import os, resource, signal, sys
+import slidebeam as sb
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # a write past the limit fails with EFBIG
+table = sb.run_case(sb.example_text("galerkin-reverse-spaghetti"))  # 2001 x 8: > 100 KB as CSV
+resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+for path in sys.argv[1:]:
+    try:
+        table.to_csv(path) if path.endswith(".csv") else table.save(path)
+        print(path, "written")
+    except OSError as e:
+        print(path, "OSError", e.errno, e)
+"""
+
+
+@pytest.mark.skipif(not hasattr(signal, "SIGXFSZ"), reason="RLIMIT_FSIZE: POSIX")
+def test_python_saves_are_all_or_nothing_and_name_the_path(tmp_path):
+    # Table.to_csv and save (.npz, .h5) write beside the file and rename: a failed write
+    # raises OSError naming the path and leaves an existing file as it was, no half file
+    # (.h5 goes through the same rename, but HDF5 1.12 crashes in h5py's deallocation
+    # after an EFBIG write: not testable this way)
+    paths = [tmp_path / n for n in ("t.csv", "t.npz")]
+    for p in paths:
+        p.write_text("an old result\n")
+    proc = subprocess.run([sys.executable, "-c", FILE_LIMIT_SCRIPT, *map(str, paths)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    for p in paths:
+        assert f"{p} OSError 27 [Errno 27] cannot write '{p}'" in proc.stdout, proc.stdout
+        assert p.read_text() == "an old result\n"
+    assert sorted(x.name for x in tmp_path.iterdir()) == sorted(p.name for p in paths)  # no .part left
