@@ -5,9 +5,10 @@ sliding beam ([sliding]) and the Galerkin modal model ([galerkin]).
 A run that stops early raises AnalysisError whose `.partial` holds every converged row,
 the last one at the load factor or time the message names, and the CLI writes the very
 same rows (exit code 3). Ctrl-C during `run_case` raises KeyboardInterrupt promptly with
-`.partial`. The same [frame3d] and frame-dynamic case gives byte-identical CSVs twice.
+`.partial`, and stops the native CLI within 0.5 s inside one long IDA output interval. The same [frame3d] and frame-dynamic case gives byte-identical CSVs twice.
 Expected values are the runs' own messages checked against their own rows
 (never numbers copied from earlier output)."""
+import os
 import re
 import signal
 import subprocess
@@ -184,6 +185,69 @@ def test_ctrl_c_in_run_case_raises_keyboard_interrupt_promptly_with_partial(kind
     assert words and words[0] == "interrupted", (out, err)
     assert stopped < 2.0, f"took {stopped:.2f} s to stop after SIGINT"
     assert int(words[1]) >= 2, "KeyboardInterrupt must carry the rows computed so far in .partial"
+
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def native_cli():
+    """The CLI built from this tree (SLIDEBEAM_CLI, else build/apps/slidebeam), or None."""
+    exe = os.environ.get("SLIDEBEAM_CLI") or os.path.join(REPO, "build", "apps", "slidebeam")
+    return exe if os.access(exe, os.X_OK) else None
+
+
+# The damped cantilever (8 CGSM elements, EA = 7.5e8 lb) under its suddenly applied tip load,
+# IDA at the default tolerances with one output interval of 5 s: IDA resolves the axial
+# modes with steps of ~1e-6 s, ~5e4 steps per wall-clock second; the interval does not end
+# (analysis.max_steps is reached at t = 1.17 after 20-35 s).
+IDA_LONG_INTERVAL = [os.path.join(REPO, "examples", "damped-cantilever.toml"), "--set", "analysis.integrator=ida", "--set", "analysis.dt=5",
+                     "--set", "analysis.t_end=5", "--set", "output.every=1"]
+
+
+def test_sigint_inside_one_long_ida_output_interval_stops_the_cli_within_half_a_second(tmp_path):
+    # Issue #22: IDA polled the cancellation between output times only; SIGINT 2 s into this
+    # interval was ignored (exit 3 at the step limit 34 s later). Now the residual callback
+    # polls it: measured 0.003-0.006 s from the signal to the exit, with exit code 130.
+    exe = native_cli()
+    if exe is None:
+        pytest.skip("native CLI not built (build/apps/slidebeam; set SLIDEBEAM_CLI to point at one)")
+    probe = subprocess.run([exe, "validate"] + IDA_LONG_INTERVAL, capture_output=True, text=True, timeout=60)
+    if probe.returncode != 0:
+        pytest.skip("this CLI has no SUNDIALS IDA: " + probe.stderr.strip())
+    csv = tmp_path / "ida.csv"
+    proc = subprocess.Popen([exe, "run"] + IDA_LONG_INTERVAL + ["-o", str(csv)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        start = time.monotonic()
+        while time.monotonic() < start + 30 and proc.poll() is None:
+            if csv.exists() and csv.read_text().count("\n") >= 2:  # the header and the t = 0 row
+                break
+            time.sleep(0.05)
+        time.sleep(2.0)  # well inside the first (and only) output interval
+        assert proc.poll() is None, "the run ended by itself: " + proc.stderr.read()
+        proc.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+        out, err = proc.communicate(timeout=120)
+        stopped = time.monotonic() - sent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 130, (proc.returncode, err)
+    assert stopped <= 0.5, f"took {stopped:.3f} s to stop after SIGINT"
+    m = re.search(r"IDA integration interrupted at t = ([0-9.eE+-]+) \(inside the output interval after t = 0\)", err)
+    assert m, err
+    t_stop = float(m.group(1))
+    assert 0.0 < t_stop < 5.0
+    assert f"results up to t = {m.group(1)} kept" in err
+    header, rows = csv_rows(csv)
+    assert header[0] == "t"
+    # the initial state, then IDA's last internal step at the time the message names
+    assert rows.shape[0] == 2 and rows[0, 0] == 0.0
+    assert rows[-1, 0] == pytest.approx(t_stop, rel=1e-9)
+    assert np.all(np.isfinite(rows))
+    assert "2 states written" in out
 
 
 # ---------------------------------------------------------------- determinism

@@ -7,9 +7,13 @@
 
 #include <catch2/catch.hpp>
 #include <unsupported/Eigen/MatrixFunctions>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -428,6 +432,100 @@ TEST_CASE("ida: an exception in the residual and a cancellation stop the run cle
     REQUIRE(r.states.size() == 6);
     CHECK(r.states.back().t == Approx(0.5));
   }
+}
+
+namespace {
+// u = cos 2t (m = 2, k = 8, u0 = 1), counting residual evaluations; `cancel_after` > 0
+// requests a cancellation from inside the residual at that evaluation.
+class CountingOscillator : public testing::ScalarSystem {
+ public:
+  long evaluations = 0, cancel_after = 0, evaluations_at_cancel = -1;
+  void evaluate(double, const Vector& u, const Vector&, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
+                Matrix* J) override {
+    ++evaluations;
+    if (evaluations == cancel_after) {
+      request_cancel();
+      evaluations_at_cancel = evaluations;
+    }
+    if (R) {
+      R->resize(1);
+      (*R)[0] = 2.0 * a[0] + 8.0 * u[0];
+    }
+    if (J) J->valuePtr()[0] = cf.K * 8.0 + cf.M * 2.0;
+  }
+};
+}  // namespace
+
+TEST_CASE("ida: a cancellation inside one long output interval stops it at once, its last step kept", "[dynamics][ida]") {
+  // Issue #22: cancellation was polled between output times only, so a long output interval
+  // ran to its end (> 40 s on a stiff case). One output interval over 100 s (about 30
+  // periods, 5862 steps at rtol 1e-8); the residual requests the cancellation at its
+  // 2000th evaluation. The old code finished the interval (3944 more evaluations) and
+  // returned completed.
+  CountingOscillator osc;
+  osc.cancel_after = 2000;
+  IdaSettings s;
+  s.rtol = 1e-8;
+  s.atol = 1e-10;
+  s.dt_out = 100.0;
+  s.t_end = 100.0;
+  IdaIntegrator ida(osc, s);
+  const DynamicResult r = ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
+  clear_cancel();
+  INFO(r.message);
+  REQUIRE(osc.evaluations_at_cancel == 2000);
+  CHECK(r.interrupted);
+  CHECK_FALSE(r.completed);
+  CHECK(osc.evaluations - osc.evaluations_at_cancel <= 1);  // IDA called nothing after the request
+  // The initial state and IDA's last internal step, well inside the interval (not t = 100).
+  REQUIRE(r.states.size() == 2);
+  const DynamicState& last = r.states.back();
+  CHECK(last.t > 1.0);
+  CHECK(last.t < 99.0);
+  CHECK(std::abs(last.u[0] - std::cos(2.0 * last.t)) < 1e-5);  // a converged step, not a trial iterate
+  CHECK(std::abs(last.v[0] + 2.0 * std::sin(2.0 * last.t)) < 1e-5);
+  CHECK(std::abs(last.a[0] + 4.0 * std::cos(2.0 * last.t)) < 1e-3);
+  std::ostringstream t;
+  t.precision(10);
+  t << last.t;
+  CHECK_THAT(r.message, Catch::Contains("IDA integration interrupted at t = " + t.str() + " (inside the output interval after t = 0)"));
+  CHECK_THAT(r.message, Catch::Contains("results up to t = " + t.str() + " kept"));
+  CHECK(r.steps > 100);
+  CHECK(r.steps < 5000);
+}
+
+TEST_CASE("ida: a cancellation from another thread stops a long output interval within 0.5 s", "[dynamics][ida]") {
+  // The CLI's SIGINT handler sets the flag asynchronously; here a thread does, 0.2 s into a
+  // single output interval of 1e5 s (~3e7 steps, ~30 s). Measured: the run returns 2e-4 s
+  // after the request. The old code ran on until analysis.max_steps (1e6 steps, 1.0 s after
+  // the request) and reported a failure, not an interruption.
+  CountingOscillator osc;
+  IdaSettings s;
+  s.dt_out = 1e5;
+  s.t_end = 1e5;
+  IdaIntegrator ida(osc, s);
+  using clock = std::chrono::steady_clock;
+  std::atomic<long long> requested_ns{0};
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    requested_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now().time_since_epoch()).count();
+    request_cancel();
+  });
+  const DynamicResult r = ida.run(Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1));
+  const long long returned_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(clock::now().time_since_epoch()).count();
+  canceller.join();
+  clear_cancel();
+  INFO(r.message);
+  REQUIRE(requested_ns > 0);
+  const double latency = 1e-9 * static_cast<double>(returned_ns - requested_ns.load());
+  INFO("request to return: " << latency << " s");
+  CHECK(r.interrupted);
+  CHECK(latency < 0.5);
+  CHECK_THAT(r.message, Catch::Contains("inside the output interval after t = 0"));
+  REQUIRE(r.states.size() == 2);
+  CHECK(r.states.back().t > 0.0);
+  CHECK(r.states.back().t < 1e5);
+  CHECK(std::abs(r.states.back().u[0] - std::cos(2.0 * r.states.back().t)) < 1e-2);
 }
 
 #endif  // SLIDEBEAM_HAVE_IDA

@@ -251,7 +251,10 @@ class IdaIntegrator {
   /// Integrates from (u0, v0) at t_start to t_end; records the initial state and every
   /// output time t_start + k dt_out (and t_end). IDA lands exactly on each output time
   /// (stop time), where commit_state is called. A failure or a cancellation stops the run
-  /// with a message; the states computed so far are kept.
+  /// with a message; the states computed so far are kept, plus IDA's last successful
+  /// internal step when it lies past the last output. Cancellation (request_cancel) is
+  /// polled in every residual and Jacobian evaluation, so a run stops within one residual
+  /// evaluation of the request, inside an output interval too.
   DynamicResult run(const Vector& u0, const Vector& v0, const Observer& observer = {}) {
     if (u0.size() != n_ || v0.size() != n_)
       throw InputError("initial_conditions", "u0 and v0 must have " + std::to_string(n_) + " entries, got " +
@@ -265,6 +268,7 @@ class IdaIntegrator {
     nonfinite_time_ = std::numeric_limits<double>::quiet_NaN();
     nonfinite_count_ = 0;
     ida_message_.clear();
+    cancelled_ = false;
 
     DynamicState cur;
     cur.t = s_.t_start;
@@ -281,12 +285,7 @@ class IdaIntegrator {
     const long nominal = std::max(1L, static_cast<long>(std::ceil((T - s_.t_start) / s_.dt_out - 1e-9)));
     for (long k = 1; k <= nominal; ++k) {
       if (cancel_requested()) {
-        std::ostringstream os;
-        os.precision(10);
-        os << "IDA integration interrupted at t = " << cur.t << "; " << stats_.steps << " steps computed, results up to t = " << cur.t
-           << " kept";
-        res.message = os.str();
-        res.interrupted = true;
+        interrupted(res, cur.t, cur.t);
         finish(sd, res);
         return res;
       }
@@ -306,7 +305,10 @@ class IdaIntegrator {
       IDAGetNumSteps(sd.mem, &nst);
       stats_.steps = nst;
       if (flag < 0) {
-        fail(res, sd, cur, describe_failure(flag), detail::ida_flag_name(flag));
+        if (cancelled_)
+          interrupted(res, tret, cur.t);
+        else
+          fail(res, sd, cur, describe_failure(flag), detail::ida_flag_name(flag));
         // Keep IDA's last successful internal step when it lies beyond the last output.
         if (tret > cur.t && tret <= T) {
           DynamicState last;
@@ -523,6 +525,19 @@ class IdaIntegrator {
     res.message = os.str();
   }
 
+  // A cancellation: at t, the last output at t_out (t > t_out: inside an output interval,
+  // IDA's last internal step at t is appended to the states by the caller).
+  void interrupted(DynamicResult& res, double t, double t_out) {
+    std::ostringstream os;
+    os.precision(10);
+    os << "IDA integration interrupted at t = " << t;
+    if (t > t_out) os << " (inside the output interval after t = " << t_out << ")";
+    os << "; " << stats_.steps << " steps computed, results up to t = " << t << " kept";
+    if (t > t_out) os << " (the last at IDA's last internal step, off the output grid)";
+    res.message = os.str();
+    res.interrupted = true;
+  }
+
   static void record(DynamicResult& res, const DynamicState& st, const Observer& obs) {
     res.states.push_back(st);
     if (obs) obs(st);
@@ -542,6 +557,12 @@ class IdaIntegrator {
   }
 
   int residual(double t, N_Vector yy, N_Vector yp, N_Vector rr) {
+    // Cancellation inside an output interval: an unrecoverable error ends IDASolve at once
+    // (IDA_RES_FAIL) with y, y' at its last successful step; run() reports an interruption.
+    if (cancel_requested()) {
+      cancelled_ = true;
+      return -1;
+    }
     u_ = part(yy, off_u_);
     v_ = part(yy, off_v_);
     a_ = part(yp, off_v_);
@@ -573,6 +594,10 @@ class IdaIntegrator {
   }
 
   int jacobian(double t, double cj, N_Vector yy, N_Vector yp, SUNMatrix J) {
+    if (cancel_requested()) {  // as in residual(): IDA_LSETUP_FAIL, reported as an interruption
+      cancelled_ = true;
+      return -1;
+    }
     u_ = part(yy, off_u_);
     v_ = part(yy, off_v_);
     a_ = part(yp, off_v_);
@@ -656,6 +681,7 @@ class IdaIntegrator {
   std::string callback_error_, ida_message_;
   double nonfinite_time_ = std::numeric_limits<double>::quiet_NaN();
   int nonfinite_count_ = 0;
+  bool cancelled_ = false;  // a callback saw cancel_requested()
   static constexpr int kMaxNonfiniteRetries = 20;
 };
 
