@@ -99,8 +99,11 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
       out.table.rows.push_back(row);
       if (on_row) on_row(row);
-      // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it)
-      monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
+      // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it).
+      // Not with IDA (docs/integrators.md): its work columns are the trapezoidal rule on the
+      // output grid, too coarse a quadrature for the test (a step load with dt = 0.5 s
+      // "created" 14 % of the energy scale).
+      if (!c.dyn.ida.enabled) monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
     }
     first = false;
   };
