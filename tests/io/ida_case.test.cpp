@@ -112,6 +112,64 @@ TEST_CASE("ida case: reverse spaghetti (sliding, 1 s) agrees with Newmark as dt 
   CHECK(ida.rows[0][ida.column("tip_deflection")] == Approx(0.01).epsilon(1e-8));
 }
 
+TEST_CASE("ida case: a load step just after the start, output interval 0.25 to 1 s, agrees with generalized-alpha as dt -> 0",
+          "[io][ida]") {
+  // Issue #22: the cantilever-ramp beam with its tip load switched on at t1 = 0.05 s
+  // (history = "step") and stiffness-proportional damping beta = 1e-4 (the axial and high
+  // bending modes overdamped, the first mode at 0.5 %), to 1 s. IDA with an output interval
+  // of 0.25, 0.5 or 1 s stopped at the step: "IDA integration stopped at t = 0.05
+  // (IDA_ERR_FAIL) ... results up to t = 0 kept" (0.3 happened to get through). Now IDA stops
+  // at the step (a breakpoint of the history), restarts there, and the energy check (too
+  // coarse on the output grid) no longer stops the run either.
+  // Expected values: generalized-alpha (rho_inf 0.9) at h = 2.5e-4 and 1.25e-4 s, second
+  // order: measured max |G(h) - IDA| over the tip (u1, u2, theta) at t = 0.5, 1 of 0.256 and
+  // 0.068 in (ratio 3.8) of a 44 in deflection; the Richardson extrapolate
+  // G(h/2) + (G(h/2) - G(h)) / 3 is within 6e-3 in of IDA.
+  const std::initializer_list<const char*> cols = {"tip_u1", "tip_u2", "tip_theta"};
+  auto with = [](std::vector<const char*> extra) {
+    std::vector<const char*> a = {"loads.0.history=step", "loads.0.t1=0.05", "analysis.t_end=1", "damping.beta=1e-4"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    std::vector<CaseOverride> ov;
+    for (const char* x : a) ov.push_back(parse_override(x));
+    return parse_case_with_overrides(read_text_file(std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/cantilever-ramp.toml"),
+                                     "cantilever-ramp", ov);
+  };
+  const ResultTable g1 = run_table(with({"analysis.integrator=generalized-alpha", "analysis.rho_inf=0.9", "analysis.dt=2.5e-4",
+                                         "output.every=2000"}));
+  const ResultTable g2 = run_table(with({"analysis.integrator=generalized-alpha", "analysis.rho_inf=0.9", "analysis.dt=1.25e-4",
+                                         "output.every=4000"}));
+  REQUIRE(g1.rows.size() == 3);  // t = 0, 0.5, 1
+  for (const char* dt : {"analysis.dt=0.5", "analysis.dt=0.25", "analysis.dt=1"}) {
+    INFO(dt);
+    RunOutcome r = run_case(with({"analysis.integrator=ida", dt}));
+    INFO(r.message);
+    REQUIRE(r.completed);
+    // the rows at 0, 0.5 and 1 (every row for dt = 0.5; 0.25: every other one; 1: no t = 0.5)
+    ResultTable ida = r.table;
+    if (std::string(dt) == "analysis.dt=0.25") ida.rows = {ida.rows[0], ida.rows[2], ida.rows[4]};
+    if (std::string(dt) == "analysis.dt=1") {
+      REQUIRE(ida.rows.size() == 2);
+      ResultTable a = g2;
+      a.rows = {g2.rows[0], g2.rows[2]};
+      CHECK(max_history_difference(a, ida, cols) < 0.1);
+      continue;
+    }
+    REQUIRE(ida.rows.size() == 3);
+    const double e1 = max_history_difference(g1, ida, cols), e2 = max_history_difference(g2, ida, cols);
+    INFO("e1 = " << e1 << ", e2 = " << e2);
+    CHECK(e2 < 0.1);
+    CHECK(e1 / e2 == Approx(4.0).margin(0.5));  // second order: the same limit
+    double richardson = 0.0;
+    for (std::size_t i = 0; i < ida.rows.size(); ++i)
+      for (const char* c : cols) {
+        const double x1 = g1.rows[i][g1.column(c)], x2 = g2.rows[i][g2.column(c)];
+        richardson = std::max(richardson, std::abs(x2 + (x2 - x1) / 3.0 - ida.rows[i][ida.column(c)]));
+      }
+    INFO("Richardson extrapolate vs IDA: " << richardson);
+    CHECK(richardson < 0.02);
+  }
+}
+
 #else
 
 TEST_CASE("ida case: a build without SUNDIALS rejects integrator = \"ida\"", "[io][ida]") {

@@ -20,6 +20,7 @@
 #endif
 
 #include "solvers/scalar_system.hpp"
+#include "slidebeam/fem/load_history.hpp"
 #include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/ida.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
@@ -526,6 +527,116 @@ TEST_CASE("ida: a cancellation from another thread stops a long output interval 
   CHECK(r.states.back().t > 0.0);
   CHECK(r.states.back().t < 1e5);
   CHECK(std::abs(r.states.back().u[0] - std::cos(2.0 * r.states.back().t)) < 1e-2);
+}
+
+namespace {
+// m a + c v + k u = F f(t) with f a load history (m = 2, c = 0.4, k = 8: wn = 2, zeta = 0.05),
+// from rest; F large, so that the acceleration jump F / m at a step (5e4) is far beyond
+// what IDA's error test (atol 1e-9) lets a step cross.
+class SteppedOscillator : public testing::ScalarSystem {
+ public:
+  double F = 1e5;
+  LoadHistory history;
+  void evaluate(double t, const Vector& u, const Vector& v, const Vector& a, bool, const JacobianCoefficients& cf, Vector* R,
+                Matrix* J) override {
+    if (R) {
+      R->resize(1);
+      (*R)[0] = 2.0 * a[0] + 0.4 * v[0] + 8.0 * u[0] - F * history(t);
+    }
+    if (J) J->valuePtr()[0] = cf.K * 8.0 + cf.C * 0.4 + cf.M * 2.0;
+  }
+};
+
+// Closed form: the response to a unit step switched on at t0 (0 before), times F.
+double step_response(double t, double t0, double F) {
+  if (t < t0) return 0.0;
+  const double wn = 2.0, zeta = 0.05, wd = wn * std::sqrt(1 - zeta * zeta), s = t - t0;
+  return F / 8.0 * (1.0 - std::exp(-zeta * wn * s) * (std::cos(wd * s) + zeta * wn / wd * std::sin(wd * s)));
+}
+}  // namespace
+
+TEST_CASE("ida: a load step inside an output interval is a breakpoint: IDA restarts there and follows the closed form",
+          "[dynamics][ida]") {
+  // Issue #22: a load switched on just after the start with an output interval of 0.3 or
+  // more failed with IDA_ERR_FAIL at the step ("results up to t = 0 kept"): the acceleration
+  // jumps by F / m there, and no step across the jump passes the error test. Whether one got
+  // through depended on where IDA's steps happened to fall (its first step is 0.001 times
+  // the first output interval): without breakpoints, 4 of the 50 runs below failed (dt_out
+  // 0.1 with t1 = 0.1 on the grid, 0.2 with 0.07 and 0.1, 0.3 with 0.03). With the history's
+  // breakpoints IDA stops at the step (the residual there taken just before it), restarts
+  // with the new acceleration, and every run follows the closed form.
+  // Expected values: the exact step response (independent of IDA).
+  double worst = 0.0;
+  for (double dt_out : {0.1, 0.2, 0.3, 0.5, 1.0})
+    for (double t1 : {0.001, 0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.07, 0.1, 0.13}) {
+      INFO("dt_out = " << dt_out << ", t1 = " << t1);
+      SteppedOscillator osc;
+      osc.history.kind = HistoryKind::Step;
+      osc.history.t1 = t1;
+      IdaSettings s;
+      s.dt_out = dt_out;
+      s.t_end = 2.0;
+      s.breakpoints = osc.history.breakpoints();
+      IdaIntegrator ida(osc, s);
+      const DynamicResult r = ida.run(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+      INFO(r.message);
+      REQUIRE(r.completed);
+      CHECK(ida.statistics().restarts == 1);
+      REQUIRE(r.states.size() == static_cast<std::size_t>(std::ceil(2.0 / dt_out - 1e-9)) + 1);
+      for (const DynamicState& st : r.states) {
+        CHECK(st.t == Approx(std::min(st.step * dt_out, 2.0)).margin(1e-12));  // the output grid and t_end
+        worst = std::max(worst, std::abs(st.u[0] - step_response(st.t, t1, osc.F)) / (osc.F / 8.0));
+      }
+      // On the grid point t1 = 0.1 (dt_out 0.1) the row holds the acceleration after the step.
+      if (std::abs(t1 - dt_out) < 1e-12) CHECK(r.states[1].a[0] == Approx(osc.F / 2.0).epsilon(1e-6));
+    }
+  INFO("max |u - exact| / (F / k) = " << worst);
+  CHECK(worst < 5e-5);  // measured 9.6e-6 (rtol 1e-6)
+}
+
+TEST_CASE("ida: a rectangular pulse (on at t1, off at t2) is followed through both jumps", "[dynamics][ida]") {
+  // Pulse 0.05 <= t < 0.45 inside one output interval of 1 s: two restarts. Exact: the step
+  // response at t1 minus the one at t2. Unsorted, duplicated and out-of-span breakpoints are
+  // accepted (t = -1 and 5 ignored).
+  SteppedOscillator osc;
+  osc.history.kind = HistoryKind::RectangularPulse;
+  osc.history.t1 = 0.05;
+  osc.history.t2 = 0.45;
+  IdaSettings s;
+  s.dt_out = 1.0;
+  s.t_end = 3.0;
+  s.breakpoints = {0.45, 0.05, 0.45, -1.0, 5.0};
+  IdaIntegrator ida(osc, s);
+  const DynamicResult r = ida.run(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1));
+  INFO(r.message);
+  REQUIRE(r.completed);
+  CHECK(ida.statistics().restarts == 2);
+  REQUIRE(r.states.size() == 4);
+  for (const DynamicState& st : r.states) {
+    const double exact = step_response(st.t, 0.05, osc.F) - step_response(st.t, 0.45, osc.F);
+    CHECK(std::abs(st.u[0] - exact) < 5e-5 * osc.F / 8.0);
+  }
+  // Counters add up over the restarts (IDAReInit zeroes IDA's own).
+  CHECK(ida.statistics().steps == r.steps);
+  CHECK(ida.statistics().steps > 50);
+  CHECK(ida.statistics().residual_evaluations > ida.statistics().steps);
+}
+
+TEST_CASE("ida: load histories name their jumps and kinks as breakpoints", "[dynamics][ida]") {
+  LoadHistory h;
+  CHECK(h.breakpoints() == std::vector<double>{0.0});  // constant: on at t = 0
+  h.kind = HistoryKind::Step;
+  h.t1 = 0.2;
+  CHECK(h.breakpoints() == std::vector<double>{0.2});
+  h.kind = HistoryKind::RampRamp;
+  h.t2 = 0.5;
+  CHECK(h.breakpoints() == std::vector<double>{0.0, 0.2, 0.5});
+  h.kind = HistoryKind::Ramp;
+  CHECK(h.breakpoints().empty());
+  h.kind = HistoryKind::Table;
+  h.times = {0.0, 1.0, 2.0};
+  h.values = {0.0, 1.0, 0.5};
+  CHECK(h.breakpoints() == h.times);
 }
 
 #endif  // SLIDEBEAM_HAVE_IDA

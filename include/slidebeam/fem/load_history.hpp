@@ -80,6 +80,24 @@ struct LoadHistory {
     }
   }
 
+  /// The times where f jumps or its slope does (0 for the histories that switch on at
+  /// t = 0, t1, t2, a table's times). An adaptive integrator stops there and restarts
+  /// (IdaSettings::breakpoints): stepping over a jump fails its error test, and a kink
+  /// costs it error-test failures and order drops.
+  std::vector<double> breakpoints() const {
+    switch (kind) {
+      case HistoryKind::Constant: return {0.0};
+      case HistoryKind::Step: return {t1};
+      case HistoryKind::Ramp: return {};
+      case HistoryKind::RampConstant:
+      case HistoryKind::FiniteDuration: return {0.0, t1};
+      case HistoryKind::RampRamp: return {0.0, t1, t2};
+      case HistoryKind::RectangularPulse: return {t1, t2};
+      case HistoryKind::Table: return times;
+    }
+    return {};
+  }
+
   std::function<double(double)> function() const {
     LoadHistory copy = *this;
     return [copy](double t) { return copy(t); };

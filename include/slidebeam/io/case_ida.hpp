@@ -21,6 +21,7 @@ inline IdaSettings ida_settings(const IdaCaseSettings& c, const TimeIntegrationS
   is.dt_out = s.dt;
   is.t_start = s.t_start;
   is.t_end = s.t_end;
+  is.breakpoints = c.breakpoints;
   return is;
 }
 

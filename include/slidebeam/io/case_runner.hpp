@@ -111,7 +111,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
   DynamicResult r;
   if (c.dyn.ida.enabled) {
-    r = run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer);
+    IdaCaseSettings ida = c.dyn.ida;  // IDA stops and restarts where a load history jumps or kinks
+    for (const auto& l : c.loads) ida.add_breakpoints(l.history);
+    if (c.dyn.gravity.squaredNorm() > 0.0) ida.add_breakpoints(c.dyn.gravity_history);
+    r = run_ida_backend(system, ida, s, 1, u0, v0, observer);
   } else {
     r = run_frame_dynamics(system, s, u0, v0, observer, [&](double, const StepBalance& b) { balance.add_step(b); });
   }

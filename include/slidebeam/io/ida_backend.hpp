@@ -7,8 +7,10 @@
 // (no SLIDEBEAM_HAVE_IDA #if in the library), and io/ needs no SUNDIALS headers.
 #include <Eigen/Core>
 #include <functional>
+#include <vector>
 
 #include "slidebeam/base/error.hpp"
+#include "slidebeam/fem/load_history.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -20,6 +22,14 @@ struct IdaCaseSettings {
   bool enabled = false;
   double rtol = 1e-6, atol = 1e-9;  ///< IDA's local error test (atol on every u and v component)
   int max_order = 5;                ///< BDF order 1..5 (1, 2: A-stable, dissipative)
+  /// Where the case's load histories jump or kink ([[loads]], [gravity]: LoadHistory::breakpoints);
+  /// filled by the case runners, IDA stops and restarts there (IdaSettings::breakpoints).
+  std::vector<double> breakpoints;
+
+  void add_breakpoints(const LoadHistory& h) {
+    const std::vector<double> b = h.breakpoints();
+    breakpoints.insert(breakpoints.end(), b.begin(), b.end());
+  }
 };
 
 /// Integrates `sys` with IDA from (u0, v0) over the span of `time` (dt = output interval);

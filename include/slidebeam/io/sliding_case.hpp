@@ -251,9 +251,11 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
     st.preload = rs.initial.preload.f2;
     SlidingIntegrate integrate;  // empty: Newmark / generalized-alpha
+    IdaCaseSettings ida = c.ida;  // IDA stops and restarts where a tip-load history jumps or kinks
+    for (const auto& l : c.loads) ida.add_breakpoints(l.history);
     if (c.ida.enabled)
       integrate = [&](const Eigen::VectorXd& u0, const Eigen::VectorXd& v0, const std::function<void(const DynamicState&)>& obs) {
-        return run_ida_backend(sys, c.ida, rs.time, rs.time.record_every, u0, v0, obs);
+        return run_ida_backend(sys, ida, rs.time, rs.time.record_every, u0, v0, obs);
       };
     SlidingEnergyBalance balance;
     BalanceMonitor monitor(c.balance);

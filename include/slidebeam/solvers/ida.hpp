@@ -107,6 +107,14 @@ struct IdaSettings {
   double initial_step = 0.0; ///< first step size; 0 lets IDA estimate it
   double max_step = 0.0;     ///< largest internal step; 0 means unlimited
   IdaLinearSolver linear_solver = IdaLinearSolver::Automatic;
+  /// Times where the residual's explicit time dependence jumps or kinks (load histories:
+  /// LoadHistory::breakpoints). IDA stops at each one inside (t_start, t_end), evaluates the
+  /// residual there with the left limit of the time (t just below it), and restarts at it
+  /// from the same u, v with the acceleration of the new load (M a = -R(t, u, v, 0)), at
+  /// order 1 and a fresh first step. Stepping over a jump instead fails IDA's error test
+  /// (the acceleration jumps, so no step across it passes unless h < atol m / |dF|).
+  /// Unsorted and duplicates are fine; outside the span they are ignored.
+  std::vector<double> breakpoints;
 };
 
 /// Counters of the last run (from IDA's optional outputs).
@@ -121,6 +129,7 @@ struct IdaStatistics {
   double last_step = 0.0;
   IdaLinearSolver linear_solver = IdaLinearSolver::Automatic;  ///< the solver actually used
   long band_upper = 0, band_lower = 0;                         ///< bandwidths (Band only)
+  long restarts = 0;                                           ///< restarts at breakpoints (IdaSettings::breakpoints)
 };
 
 inline void validate(const IdaSettings& s) {
@@ -139,6 +148,7 @@ inline void validate(const IdaSettings& s) {
   if (s.max_steps < 1) throw InputError("analysis.max_steps", "must be >= 1, got " + std::to_string(s.max_steps));
   require_non_negative("analysis.initial_step", s.initial_step);
   require_non_negative("analysis.max_step", s.max_step);
+  for (double b : s.breakpoints) require_finite("analysis.breakpoints", b);
   if (s.linear_solver == IdaLinearSolver::SparseKLU && !ida_has_klu())
     throw InputError("analysis.linear_solver",
                      "'klu' is not available: SUNDIALS was found without SUNDIALS::sunlinsolklu; use 'band' or 'dense'");
@@ -186,11 +196,15 @@ class IdaIntegrator {
   IdaLinearSolver linear_solver() const { return solver_; }
 
   /// Consistent initial acceleration: M a0 = -R(t0, u0, v0, 0) (as TimeIntegrator does).
-  Vector initial_acceleration(const Vector& u0, const Vector& v0) {
+  Vector initial_acceleration(const Vector& u0, const Vector& v0) { return consistent_acceleration(s_.t_start, u0, v0); }
+
+  /// The acceleration consistent with (t, u, v): M a = -R(t, u, v, 0) (R is linear in a).
+  /// Used at t_start and at every restart at a breakpoint.
+  Vector consistent_acceleration(double t, const Vector& u0, const Vector& v0) {
     const Vector zero = Vector::Zero(n_);
     Vector R(n_);
     ResidualSystem::Matrix M = Kmat_;
-    sys_.evaluate(s_.t_start, u0, v0, zero, true, JacobianCoefficients{0.0, 0.0, 1.0}, &R, &M);
+    sys_.evaluate(t, u0, v0, zero, true, JacobianCoefficients{0.0, 0.0, 1.0}, &R, &M);
     LinearSolver mass_solver(sys_.symmetric_dynamic() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
     if (!mass_solver.factorize(M))
       throw AnalysisError("the mass matrix is singular: every free DOF needs mass (rotational inertia or a point mass)");
@@ -250,11 +264,11 @@ class IdaIntegrator {
 
   /// Integrates from (u0, v0) at t_start to t_end; records the initial state and every
   /// output time t_start + k dt_out (and t_end). IDA lands exactly on each output time
-  /// (stop time), where commit_state is called. A failure or a cancellation stops the run
-  /// with a message; the states computed so far are kept, plus IDA's last successful
-  /// internal step when it lies past the last output. Cancellation (request_cancel) is
-  /// polled in every residual and Jacobian evaluation, so a run stops within one residual
-  /// evaluation of the request, inside an output interval too.
+  /// (stop time), where commit_state is called, and on each breakpoint, where it restarts.
+  /// A failure or a cancellation stops the run with a message; the states computed so far
+  /// are kept, plus IDA's last successful internal step when it lies past the last output.
+  /// Cancellation (request_cancel) is polled in every residual and Jacobian evaluation, so
+  /// a run stops within one residual evaluation of the request, inside an output interval.
   DynamicResult run(const Vector& u0, const Vector& v0, const Observer& observer = {}) {
     if (u0.size() != n_ || v0.size() != n_)
       throw InputError("initial_conditions", "u0 and v0 must have " + std::to_string(n_) + " entries, got " +
@@ -264,11 +278,13 @@ class IdaIntegrator {
     stats_.linear_solver = solver_;
     stats_.band_upper = solver_ == IdaLinearSolver::Band ? band_upper_ : 0;
     stats_.band_lower = solver_ == IdaLinearSolver::Band ? band_lower_ : 0;
+    done_ = Counters{};
     callback_error_.clear();
     nonfinite_time_ = std::numeric_limits<double>::quiet_NaN();
     nonfinite_count_ = 0;
     ida_message_.clear();
     cancelled_ = false;
+    left_limit_ = std::numeric_limits<double>::infinity();
 
     DynamicState cur;
     cur.t = s_.t_start;
@@ -283,6 +299,12 @@ class IdaIntegrator {
 
     const double T = s_.t_end;
     const long nominal = std::max(1L, static_cast<long>(std::ceil((T - s_.t_start) / s_.dt_out - 1e-9)));
+    // Breakpoints closer than `snap` to an output time are taken as that output time (a
+    // stop time a few ulps after another would be rejected by IDA as too close).
+    const double snap = 1e-9 * s_.dt_out;
+    const std::vector<double> bps = sorted_breakpoints(snap);
+    std::size_t ib = 0;
+    long nni_last = 0;  // Newton iterations up to the last output
     for (long k = 1; k <= nominal; ++k) {
       if (cancel_requested()) {
         interrupted(res, cur.t, cur.t);
@@ -290,42 +312,56 @@ class IdaIntegrator {
         return res;
       }
       const double tout = k == nominal ? T : s_.t_start + static_cast<double>(k) * s_.dt_out;
-      const long remaining = s_.max_steps - stats_.steps;
-      if (remaining < 1) {
-        fail(res, sd, cur, "the step limit analysis.max_steps = " + std::to_string(s_.max_steps) + " was reached", "");
-        finish(sd, res);
-        return res;
-      }
-      IDASetMaxNumSteps(sd.mem, remaining);
-      IDASetStopTime(sd.mem, tout);
-      nonfinite_count_ = 0;
-      sunrealtype tret = cur.t;
-      const int flag = IDASolve(sd.mem, tout, &tret, sd.y, sd.yp, IDA_NORMAL);
-      long nst = 0;
-      IDAGetNumSteps(sd.mem, &nst);
-      stats_.steps = nst;
-      if (flag < 0) {
-        if (cancelled_)
-          interrupted(res, tret, cur.t);
-        else
-          fail(res, sd, cur, describe_failure(flag), detail::ida_flag_name(flag));
-        // Keep IDA's last successful internal step when it lies beyond the last output.
-        if (tret > cur.t && tret <= T) {
-          DynamicState last;
-          last.t = tret;
-          last.step = cur.step;
-          extract(sd, last);
-          if (last.u.allFinite() && last.v.allFinite() && last.a.allFinite()) record(res, last, observer);
+      for (;;) {  // the segments of (cur.t, tout] between breakpoints
+        double tstop = tout;
+        bool at_breakpoint = false;
+        if (ib < bps.size() && bps[ib] <= tout + snap) {
+          at_breakpoint = true;
+          if (bps[ib] < tout - snap) tstop = bps[ib];
+          ++ib;
         }
-        finish(sd, res);
-        return res;
+        const long remaining = s_.max_steps - (done_.steps + ida_steps(sd));
+        if (remaining < 1) {
+          fail(res, sd, cur, "the step limit analysis.max_steps = " + std::to_string(s_.max_steps) + " was reached", "");
+          finish(sd, res);
+          return res;
+        }
+        IDASetMaxNumSteps(sd.mem, remaining);
+        IDASetStopTime(sd.mem, tstop);
+        left_limit_ = at_breakpoint ? tstop : std::numeric_limits<double>::infinity();
+        nonfinite_count_ = 0;
+        sunrealtype tret = cur.t;
+        const int flag = IDASolve(sd.mem, tstop, &tret, sd.y, sd.yp, IDA_NORMAL);
+        left_limit_ = std::numeric_limits<double>::infinity();
+        stats_.steps = done_.steps + ida_steps(sd);
+        if (flag < 0) {
+          if (cancelled_)
+            interrupted(res, tret, cur.t);
+          else
+            fail(res, sd, cur, describe_failure(flag), detail::ida_flag_name(flag));
+          // Keep IDA's last successful internal step when it lies beyond the last output.
+          if (tret > cur.t && tret <= T) {
+            DynamicState last;
+            last.t = tret;
+            last.step = cur.step;
+            extract(sd, last);
+            if (last.u.allFinite() && last.v.allFinite() && last.a.allFinite()) record(res, last, observer);
+          }
+          finish(sd, res);
+          return res;
+        }
+        if (at_breakpoint && !restart(res, sd, cur, tstop)) {
+          finish(sd, res);
+          return res;
+        }
+        if (tstop == tout) break;
       }
       cur.t = tout;  // IDA stops exactly at tout (stop time)
       cur.step = static_cast<int>(k);
       extract(sd, cur);
-      long nni = 0;
-      IDAGetNumNonlinSolvIters(sd.mem, &nni);
-      cur.iterations = static_cast<int>(nni - stats_.nonlinear_iterations);
+      const long nni = done_.nonlinear_iterations + ida_nonlinear_iterations(sd);
+      cur.iterations = static_cast<int>(nni - nni_last);
+      nni_last = nni;
       stats_.nonlinear_iterations = nni;
       sys_.commit_state(cur.t, cur.u, cur.v, cur.a);
       record(res, cur, observer);
@@ -466,22 +502,108 @@ class IdaIntegrator {
     st.a = part(sd.yp, off_v_);
   }
 
+  // IDA's counters since its last (re)initialization; IDAReInit zeroes them, so the run's
+  // totals are done_ (the segments before the last restart) plus these.
+  struct Counters {
+    long steps = 0, residual_evaluations = 0, jacobian_evaluations = 0, nonlinear_iterations = 0,
+         nonlinear_convergence_failures = 0, error_test_failures = 0;
+  };
+  static Counters ida_counters(const Sundials& sd) {
+    Counters c;
+    if (!sd.mem) return c;
+    long v = 0;
+    if (IDAGetNumSteps(sd.mem, &v) == IDA_SUCCESS) c.steps = v;
+    if (IDAGetNumResEvals(sd.mem, &v) == IDA_SUCCESS) c.residual_evaluations = v;
+    if (IDAGetNumJacEvals(sd.mem, &v) == IDA_SUCCESS) c.jacobian_evaluations = v;
+    if (IDAGetNumNonlinSolvIters(sd.mem, &v) == IDA_SUCCESS) c.nonlinear_iterations = v;
+    if (IDAGetNumNonlinSolvConvFails(sd.mem, &v) == IDA_SUCCESS) c.nonlinear_convergence_failures = v;
+    if (IDAGetNumErrTestFails(sd.mem, &v) == IDA_SUCCESS) c.error_test_failures = v;
+    return c;
+  }
+  static long ida_steps(const Sundials& sd) {
+    long v = 0;
+    return sd.mem && IDAGetNumSteps(sd.mem, &v) == IDA_SUCCESS ? v : 0;
+  }
+  static long ida_nonlinear_iterations(const Sundials& sd) {
+    long v = 0;
+    return sd.mem && IDAGetNumNonlinSolvIters(sd.mem, &v) == IDA_SUCCESS ? v : 0;
+  }
+
   void finish(Sundials& sd, DynamicResult& res) {
     if (sd.mem) {
-      long v = 0;
+      const Counters c = ida_counters(sd);
+      stats_.steps = done_.steps + c.steps;
+      stats_.residual_evaluations = done_.residual_evaluations + c.residual_evaluations;
+      stats_.jacobian_evaluations = done_.jacobian_evaluations + c.jacobian_evaluations;
+      stats_.nonlinear_iterations = done_.nonlinear_iterations + c.nonlinear_iterations;
+      stats_.nonlinear_convergence_failures = done_.nonlinear_convergence_failures + c.nonlinear_convergence_failures;
+      stats_.error_test_failures = done_.error_test_failures + c.error_test_failures;
       int q = 0;
       sunrealtype h = 0;
-      if (IDAGetNumSteps(sd.mem, &v) == IDA_SUCCESS) stats_.steps = v;
-      if (IDAGetNumResEvals(sd.mem, &v) == IDA_SUCCESS) stats_.residual_evaluations = v;
-      if (IDAGetNumJacEvals(sd.mem, &v) == IDA_SUCCESS) stats_.jacobian_evaluations = v;
-      if (IDAGetNumNonlinSolvIters(sd.mem, &v) == IDA_SUCCESS) stats_.nonlinear_iterations = v;
-      if (IDAGetNumNonlinSolvConvFails(sd.mem, &v) == IDA_SUCCESS) stats_.nonlinear_convergence_failures = v;
-      if (IDAGetNumErrTestFails(sd.mem, &v) == IDA_SUCCESS) stats_.error_test_failures = v;
       if (IDAGetLastOrder(sd.mem, &q) == IDA_SUCCESS) stats_.last_order = q;
       if (IDAGetLastStep(sd.mem, &h) == IDA_SUCCESS) stats_.last_step = h;
     }
     res.steps = stats_.steps;
     res.total_iterations = stats_.nonlinear_iterations;
+  }
+
+  // The breakpoints inside (t_start, t_end), sorted, those within `snap` of each other merged.
+  std::vector<double> sorted_breakpoints(double snap) const {
+    std::vector<double> b;
+    for (double t : s_.breakpoints)
+      if (t > s_.t_start + snap && t < s_.t_end - snap) b.push_back(t);
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end(), [snap](double x, double y) { return y - x <= snap; }), b.end());
+    return b;
+  }
+
+  // At a breakpoint t (IDA has just stopped there, the residual evaluated with the left
+  // limit): the same u, v with the acceleration of the load after t, and IDA restarted from
+  // them (order 1, a new first step). False (and `res` says why) when that fails.
+  bool restart(DynamicResult& res, Sundials& sd, const DynamicState& cur, double t) {
+    const Counters c = ida_counters(sd);
+    done_.steps += c.steps;
+    done_.residual_evaluations += c.residual_evaluations;
+    done_.jacobian_evaluations += c.jacobian_evaluations;
+    done_.nonlinear_iterations += c.nonlinear_iterations;
+    done_.nonlinear_convergence_failures += c.nonlinear_convergence_failures;
+    done_.error_test_failures += c.error_test_failures;
+    DynamicState st;
+    extract(sd, st);
+    std::string why;
+    try {
+      st.a = consistent_acceleration(t, st.u, st.v);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (!why.empty()) {
+      std::ostringstream os;
+      os.precision(10);
+      os << "the restart at the load breakpoint t = " << t << " failed: " << why;
+      fail(res, sd, cur, os.str(), "");
+      return false;
+    }
+    part(sd.yp, off_u_) = st.v;
+    part(sd.yp, off_v_) = st.a;
+    if (IDAReInit(sd.mem, t, sd.y, sd.yp) != IDA_SUCCESS) {
+      fail(res, sd, cur, "IDAReInit failed at the load breakpoint", "");
+      return false;
+    }
+    ++stats_.restarts;
+    return true;
+  }
+
+  // A cancellation: at t, the last output at t_out (t > t_out: inside an output interval,
+  // IDA's last internal step at t is appended to the states by the caller).
+  void interrupted(DynamicResult& res, double t, double t_out) {
+    std::ostringstream os;
+    os.precision(10);
+    os << "IDA integration interrupted at t = " << t;
+    if (t > t_out) os << " (inside the output interval after t = " << t_out << ")";
+    os << "; " << stats_.steps << " steps computed, results up to t = " << t << " kept";
+    if (t > t_out) os << " (the last at IDA's last internal step, off the output grid)";
+    res.message = os.str();
+    res.interrupted = true;
   }
 
   std::string describe_failure(int flag) const {
@@ -525,19 +647,6 @@ class IdaIntegrator {
     res.message = os.str();
   }
 
-  // A cancellation: at t, the last output at t_out (t > t_out: inside an output interval,
-  // IDA's last internal step at t is appended to the states by the caller).
-  void interrupted(DynamicResult& res, double t, double t_out) {
-    std::ostringstream os;
-    os.precision(10);
-    os << "IDA integration interrupted at t = " << t;
-    if (t > t_out) os << " (inside the output interval after t = " << t_out << ")";
-    os << "; " << stats_.steps << " steps computed, results up to t = " << t << " kept";
-    if (t > t_out) os << " (the last at IDA's last internal step, off the output grid)";
-    res.message = os.str();
-    res.interrupted = true;
-  }
-
   static void record(DynamicResult& res, const DynamicState& st, const Observer& obs) {
     res.states.push_back(st);
     if (obs) obs(st);
@@ -556,6 +665,12 @@ class IdaIntegrator {
     return -1;
   }
 
+  // The time the system sees: at a breakpoint IDA is stopping at (left_limit_), just below
+  // it, so that the step ending there integrates the load before the jump.
+  double system_time(double t) const {
+    return t >= left_limit_ ? std::nextafter(left_limit_, -std::numeric_limits<double>::infinity()) : t;
+  }
+
   int residual(double t, N_Vector yy, N_Vector yp, N_Vector rr) {
     // Cancellation inside an output interval: an unrecoverable error ends IDASolve at once
     // (IDA_RES_FAIL) with y, y' at its last successful step; run() reports an interruption.
@@ -563,6 +678,7 @@ class IdaIntegrator {
       cancelled_ = true;
       return -1;
     }
+    t = system_time(t);
     u_ = part(yy, off_u_);
     v_ = part(yy, off_v_);
     a_ = part(yp, off_v_);
@@ -598,6 +714,7 @@ class IdaIntegrator {
       cancelled_ = true;
       return -1;
     }
+    t = system_time(t);
     u_ = part(yy, off_u_);
     v_ = part(yy, off_v_);
     a_ = part(yp, off_v_);
@@ -681,7 +798,9 @@ class IdaIntegrator {
   std::string callback_error_, ida_message_;
   double nonfinite_time_ = std::numeric_limits<double>::quiet_NaN();
   int nonfinite_count_ = 0;
-  bool cancelled_ = false;  // a callback saw cancel_requested()
+  bool cancelled_ = false;                                       // a callback saw cancel_requested()
+  double left_limit_ = std::numeric_limits<double>::infinity();  // the breakpoint IDA is stopping at
+  Counters done_;                                                // IDA's counters before the last restart
   static constexpr int kMaxNonfiniteRetries = 20;
 };
 
