@@ -125,8 +125,11 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
       out.table.add(row);
       if (on_row) on_row(row);
-      // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it)
-      monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
+      // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it).
+      // Not with IDA (docs/integrators.md): its work columns are the trapezoidal rule on the
+      // output grid, too coarse a quadrature for the test (a step load with dt = 0.5 s
+      // "created" 14 % of the energy scale).
+      if (!c.dyn.ida.enabled) monitor.energy(st.t, row[10] + row[11], row[12] - row[13], balance.absolute_work());
     }
     first = false;
   };
@@ -134,7 +137,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   // integrals use it (trapezoidal, as with the fixed-step schemes' steps).
   DynamicResult r;
   if (c.dyn.ida.enabled) {
-    r = run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer);
+    IdaCaseSettings ida = c.dyn.ida;  // IDA stops and restarts where a load history jumps or kinks
+    for (const auto& l : c.loads) ida.add_breakpoints(l.history);
+    if (c.dyn.gravity.squaredNorm() > 0.0) ida.add_breakpoints(c.dyn.gravity_history);
+    r = run_ida_backend(system, ida, s, 1, u0, v0, observer);
   } else {
     r = run_frame_dynamics(system, s, u0, v0, observer, [&](double, const StepBalance& b) { balance.add_step(b); });
   }
