@@ -46,7 +46,9 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
     if (dofs_.num_free() == 0) throw InputError("supports", "every DOF is fixed: nothing to solve");
 
     const auto& X = model_.nodes();
+    std::size_t built = 0;
     for (const auto& b : model_.beams()) {
+      if ((++built & 0xFFFF) == 0) throw_if_cancel_requested();  // a million beams take about a second
       std::array<int, 6> g{};
       for (int d = 0; d < 3; ++d) {
         g[d] = dofs_.index(b.node1, d);
