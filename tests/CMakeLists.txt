@@ -122,12 +122,12 @@ if(TARGET slidebeam_cli_exe)
 endif()
 
 # Statics at scale (issue #22 item 11, docs/reliability.md "Static Newton on fine meshes"):
-# the 16 000-element tip-load cantilever with the example's 10 increments converges with
-# the energy line search; the tip is the extensible elastica's, u/L = -0.55498589,
+# the 16 000-element tip-load cantilever with the example's 10 increments converges (a
+# failed increment is retried with the energy line search before it is cut back); the tip is the extensible elastica's, u/L = -0.55498589,
 # v/L = 0.81067562 (shooting with scipy, EA = 1e7 lb: the axial strain P sin(theta)/EA).
 if(TARGET slidebeam_cli_exe)
-  add_test(NAME cli_tip_load_16000_elements_line_search COMMAND slidebeam_cli_exe run --example tip-load --set mesh.elements=16000
-                                                               --set analysis.line_search=true -o ${CMAKE_CURRENT_BINARY_DIR}/cli-tip-load-16000.csv)
-  set_tests_properties(cli_tip_load_16000_elements_line_search PROPERTIES PASS_REGULAR_EXPRESSION
+  add_test(NAME cli_tip_load_16000_elements COMMAND slidebeam_cli_exe run --example tip-load --set mesh.elements=16000
+                                                 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-tip-load-16000.csv)
+  set_tests_properties(cli_tip_load_16000_elements PROPERTIES PASS_REGULAR_EXPRESSION
                        "\n +1 +-55\\.4985[89] +81\\.0675[67] +1\\.43030[0-9]* +[0-9]+\n[0-9]+ states written")
 endif()

@@ -360,6 +360,10 @@ inline Frame3DRunStatus run_frame3d_case(const Frame3DCase& c, ResultTable& tabl
   };
   StaticSettings settings = c.analysis;
   settings.store_states = false;  // the rows are the record
+  // The updated Lagrangian 3D beam is path-dependent (its rotation updates do not commute):
+  // a line-search retry changes the sub-step path and the answer (bend45: 1e-3), so the
+  // sub-steps stay those of plain Newton and cutbacks, unless line_search is asked for.
+  settings.line_search_retry = false;
   const StaticResult r = solve_static(system, settings, record, [&](double l) { return std::abs(l) * load_norm; });
   return r.status();
 }

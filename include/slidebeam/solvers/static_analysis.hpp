@@ -31,6 +31,10 @@ struct StaticSettings {
   /// Keep every converged state in StaticResult::steps; false: on_step alone sees them
   /// (memory independent of the number of increments, as the case runner streams rows).
   bool store_states = true;
+  /// A failed increment is tried once more with the energy line search before it is cut
+  /// back (when newton.line_search is off): a run that converges is unchanged, a fine mesh
+  /// whose first iterates diverge (16 000 elements: docs/reliability.md) is rescued.
+  bool line_search_retry = true;
 };
 
 /// One converged equilibrium state.
@@ -94,6 +98,7 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
     const double target = settings.final_load_factor * static_cast<double>(inc) / settings.increments;
     double step = d_lambda;
     int cutbacks = 0;
+    NewtonSettings newton = settings.newton;
     while (true) {
       if (cancel_requested()) {
         std::ostringstream os;
@@ -115,8 +120,9 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
       };
       double scale = load_scale ? load_scale(trial) : 0.0;
       if (!(scale > 0.0)) scale = 1.0;
-      const NewtonReport rep = newton_solve(evaluate, u_trial, J, solver, settings.newton, scale, ws);
+      const NewtonReport rep = newton_solve(evaluate, u_trial, J, solver, newton, scale, ws);
       if (rep.converged) {
+        newton.line_search = settings.newton.line_search;  // the next sub-step as configured
         u = u_trial;
         lambda = trial;
         system.commit_state(lambda, u, zero, zero);
@@ -130,6 +136,11 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
         continue;  // a cut-back sub-step: keep the reduced step until the target
       }
       if (cancel_requested()) continue;  // Newton stopped for a signal: reported at the loop's head
+      if (settings.line_search_retry && !newton.line_search) {
+        newton.line_search = true;
+        continue;
+      }
+      newton.line_search = settings.newton.line_search;
       if (cutbacks < settings.max_cutbacks) {
         ++cutbacks;
         step *= 0.5;
