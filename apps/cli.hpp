@@ -28,6 +28,10 @@
 #include "stop_signals.hpp"
 #include "slidebeam_builtin_examples.hpp"
 
+#ifndef SLIDEBEAM_VERSION  // set by the CMake target slidebeam_cli
+#define SLIDEBEAM_VERSION "unknown"
+#endif
+
 namespace slidebeam::app {
 
 enum ExitCode : int {
@@ -78,6 +82,7 @@ inline io::CaseSpec load_cli_case(const std::string& path, const std::string& ex
 
 inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::cout, std::ostream& err = std::cerr) {
   CLI::App app{"slidebeam: geometrically nonlinear and sliding beams"};
+  app.set_version_flag("--version", std::string("slidebeam ") + SLIDEBEAM_VERSION);
   app.require_subcommand(1);
   std::string case_path, example, csv_path;
   bool quiet = false;

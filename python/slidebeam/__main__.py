@@ -2,6 +2,7 @@
 `slidebeam plot` (a thin call into slidebeam.plot; the native CLI has no plotting)."""
 import argparse
 import os
+import signal
 import sys
 
 from . import _core
@@ -31,6 +32,8 @@ def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     if argv and argv[0] == "plot":
         return plot_main(argv[1:])
+    if hasattr(signal, "SIGPIPE"):  # `slidebeam examples | head -1` ends quietly, as the native command does
+        signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     return _core.cli_main(["slidebeam"] + argv)
 
 

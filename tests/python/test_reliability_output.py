@@ -245,3 +245,21 @@ def test_python_saves_are_all_or_nothing_and_name_the_path(tmp_path):
         assert f"{p} OSError 27 [Errno 27] cannot write '{p}'" in proc.stdout, proc.stdout
         assert p.read_text() == "an old result\n"
     assert sorted(x.name for x in tmp_path.iterdir()) == sorted(p.name for p in paths)  # no .part left
+
+
+# ---------------------------------------------------------------- small CLI fixes (issue #18)
+
+
+def test_version_and_a_closed_pipe(cmd):
+    import shlex
+
+    import slidebeam as sb
+    proc = run(cmd, "--version")
+    assert proc.returncode == 0 and proc.stdout.strip() == f"slidebeam {sb.__version__}"
+    # `slidebeam examples | head -1`: the console command aborted with 134 ("terminate
+    # called without an active exception"); now both end by SIGPIPE (141), quietly
+    proc = subprocess.run(["bash", "-c", shlex.join(cmd + ["examples"]) + ' | head -1; echo "status ${PIPESTATUS[0]}"'],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.stdout.splitlines()[0].startswith("bathe-pendulum")
+    assert proc.stdout.splitlines()[-1] in ("status 141", "status 0"), proc.stdout  # 0: all written before head closed
+    assert "terminate" not in proc.stderr and proc.stderr == "", proc.stderr
