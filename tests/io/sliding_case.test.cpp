@@ -180,10 +180,10 @@ TEST_CASE("sliding case: non-positive or non-finite section properties", "[slidi
 }
 
 TEST_CASE("sliding case: element count 1..1e5", "[sliding][io]") {
-  require_error(replace(kMin, "elements = 4", "elements = 0"), "sliding.elements", "must be in 1..100000, got 0");
+  require_error(replace(kMin, "elements = 4", "elements = 0"), "sliding.elements", "must be in 1..100000 (the sliding-beam limit), got 0");
   require_error(replace(kMin, "elements = 4", "elements = -3"), "sliding.elements", "got -3");
   require_error(replace(kMin, "elements = 4", "elements = 100001"), "sliding.elements", "got 100001");
-  require_error(replace(kMin, "elements = 4", "elements = 4000000000"), "sliding.elements", "integer out of range: 4000000000");
+  require_error(replace(kMin, "elements = 4", "elements = 4000000000"), "sliding.elements", "integer out of range: must be in -1e9..1e9, got 4000000000");
   require_error(replace(kMin, "elements = 4", "elements = 4.0"), "sliding.elements", "must be an integer, got the number 4");
   CHECK(error_of(replace(kMin, "elements = 4", "elements = 100000")).first.empty());
   CHECK(error_of(replace(kMin, "elements = 4", "elements = 1")).first.empty());
