@@ -9,6 +9,7 @@
 #include "slidebeam/io/ida_backend.hpp"
 #include "slidebeam/io/newton_keys.hpp"
 #include "slidebeam/io/toml_reader.hpp"
+#include "slidebeam/solvers/adaptive_time_integration.hpp"
 #include "slidebeam/solvers/balance_check.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -22,6 +23,7 @@ struct InitialValue { int node = 0, dof = 0; double value = 0; };
 struct DynamicCase {
   TimeIntegrationSettings settings;
   IdaCaseSettings ida;
+  AdaptiveStepSettings adaptive;  ///< [analysis] adaptive, rtol, atol, dt_min, dt_max
   BalanceCheckSettings balance;  ///< [analysis] balance_check, balance_tolerance
   BeamMassModel mass_model = BeamMassModel::Corotational;
   bool rotary_inertia = false;
@@ -62,6 +64,8 @@ inline LoadHistory read_history(const TableReader& r, const std::string& default
 
 /// The [analysis] time-integration keys. With `ida` given, integrator = "ida" and its keys
 /// rtol, atol, max_order are accepted (the Newmark/generalized-alpha keys are then ignored).
+/// With `adaptive` given, adaptive = true|false (default false) and, with it, rtol, atol,
+/// dt_min, dt_max (solvers/adaptive_time_integration.hpp; dt is then the initial step).
 /// [analysis] balance_check = "stop" (default) | "warn" | "off", balance_tolerance (energy
 /// created, fraction of the energy scale; default 0.05), reach_tolerance (sliding runs).
 inline void read_balance_check(const TableReader& a, BalanceCheckSettings& b, bool reach) {
@@ -75,7 +79,8 @@ inline void read_balance_check(const TableReader& a, BalanceCheckSettings& b, bo
   }
 }
 
-inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s, IdaCaseSettings* ida = nullptr) {
+inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings& s, IdaCaseSettings* ida = nullptr,
+                                  AdaptiveStepSettings* adaptive = nullptr) {
   std::vector<std::string> schemes = {"newmark", "generalized-alpha", "energy-conserving"};
   if (ida) schemes.push_back("ida");
   const std::string integrator = a.choice("integrator", schemes, std::string("newmark"));
@@ -87,10 +92,37 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
     if (ida->enabled && !case_ida_available())
       throw InputError(a.field("integrator"), "'ida' (SUNDIALS IDA) was requested, but this build has no SUNDIALS IDA: install SUNDIALS >= 6 "
                                               "(Debian: libsundials-dev) and reconfigure (docs/ida.md), or use \"newmark\" or \"generalized-alpha\"");
-    for (const char* k : {"rtol", "atol", "max_order"})
-      if (a.has(k) && !ida->enabled) throw InputError(a.field(k), "applies to integrator = \"ida\" only");
-    ida->rtol = a.number("rtol", ida->rtol);
-    ida->atol = a.number("atol", ida->atol);
+  }
+  const bool adapt = adaptive && a.boolean("adaptive", false);
+  if (adaptive) {
+    adaptive->enabled = adapt;
+    if (adapt && ida && ida->enabled)
+      throw InputError(a.field("adaptive"), "applies to integrator = \"newmark\" and \"generalized-alpha\" (\"ida\" chooses its steps itself)");
+    if (adapt && s.scheme == TimeScheme::EnergyConserving)
+      throw InputError(a.field("adaptive"), "is available for integrator = \"newmark\" and \"generalized-alpha\" only so far, not \"energy-conserving\"");
+    for (const char* k : {"dt_min", "dt_max"})
+      if (a.has(k) && !adapt) throw InputError(a.field(k), "applies to analysis.adaptive = true only");
+    if (adapt) {
+      adaptive->rtol = a.number("rtol", adaptive->rtol);
+      adaptive->atol = a.number("atol", adaptive->atol);
+      adaptive->dt_min = a.number("dt_min", 0.0);
+      adaptive->dt_max = a.number("dt_max", 0.0);
+      require_relative_tolerance(a.field("rtol"), adaptive->rtol);
+      require_positive(a.field("atol"), adaptive->atol);
+      for (const char* k : {"dt_min", "dt_max"})
+        if (a.has(k)) require_positive(a.field(k), a.number(k));
+    }
+  }
+  if (ida) {
+    for (const char* k : {"rtol", "atol"})
+      if (a.has(k) && !ida->enabled && !adapt)
+        throw InputError(a.field(k), adaptive ? "applies to integrator = \"ida\" only (or with analysis.adaptive = true)"
+                                              : "applies to integrator = \"ida\" only");
+    if (a.has("max_order") && !ida->enabled) throw InputError(a.field("max_order"), "applies to integrator = \"ida\" only");
+    if (ida->enabled) {
+      ida->rtol = a.number("rtol", ida->rtol);
+      ida->atol = a.number("atol", ida->atol);
+    }
     ida->max_order = a.integer("max_order", ida->max_order);
     require_relative_tolerance(a.field("rtol"), ida->rtol);
     require_positive(a.field("atol"), ida->atol);
@@ -114,6 +146,12 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
   if (s.newton.max_iterations < 1) throw InputError("analysis.max_iterations", "must be >= 1, got " + std::to_string(s.newton.max_iterations));
   s.max_cutbacks = a.integer("max_cutbacks", 4);
   validate(s);
+  if (adapt) {
+    AdaptiveStepSettings check = *adaptive;
+    check.output_every = 1;  // [output] every is read later; dt_max only needs >= dt here
+    if (check.dt_max == 0.0) check.dt_max = s.dt;
+    resolve_adaptive(check, s);
+  }
 }
 
 }  // namespace slidebeam::io

@@ -254,14 +254,16 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
     const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
                                                            "max_cutbacks", "energy_residual", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
-                                                           "rtol", "atol", "max_order", "balance_check", "balance_tolerance", "line_search"})
+                                                           "rtol", "atol", "max_order", "balance_check", "balance_tolerance", "line_search",
+                                                           "adaptive", "dt_min", "dt_max"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
       const TableReader a(*at, "analysis", {"type", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
                                             "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks",
-                                            "energy_residual", "rtol", "atol", "max_order", "balance_check", "balance_tolerance"});
-      read_dynamic_analysis(a, c.dyn.settings, &c.dyn.ida);
+                                            "energy_residual", "rtol", "atol", "max_order", "balance_check", "balance_tolerance",
+                                            "adaptive", "dt_min", "dt_max"});
+      read_dynamic_analysis(a, c.dyn.settings, &c.dyn.ida, &c.dyn.adaptive);
       read_balance_check(a, c.dyn.balance, false);
     } else {
       const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",

@@ -29,6 +29,10 @@ inline std::vector<std::string> result_columns(const FrameCase& c) {
                                      "tip_atheta", "kinetic_energy", "strain_energy", "external_work", "damping_work", "iterations"};
     for (int n : c.record_nodes)
       for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
+    if (c.dyn.adaptive.enabled) {  // analysis.adaptive only: the fixed-step columns stay as they were
+      cols.push_back("dt");     // the step that reached the row (0 in the first row)
+      cols.push_back("steps");  // accepted steps so far
+    }
     return cols;
   }
   std::vector<std::string> cols = {"load_factor", "tip_u1", "tip_u2", "tip_theta", "iterations"};
@@ -98,10 +102,19 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   BalanceMonitor monitor(c.dyn.balance);
   Eigen::VectorXd full_u, full_v, full_a;
   bool first = true;
+  double t_prev = s.t_start, h_last = 0.0;
+  long accepted = 0;
   auto observer = [&](const DynamicState& st) {
     balance.add(st);
+    if (!first && st.t != t_prev) {
+      h_last = st.t - t_prev;
+      ++accepted;
+    }
+    t_prev = st.t;
     const bool last = st.t >= s.t_end - 1e-12 * s.dt;
-    if (first || last || st.step % c.record_every == 0) {
+    // Adaptive runs: every accepted step comes here (the work integrals use it), step = -1
+    // between output times (solvers/adaptive_time_integration.hpp).
+    if (first || last || (st.step >= 0 && st.step % c.record_every == 0)) {
       full_u = system.expand(st.u);
       full_v = system.expand(st.v);
       full_a = system.expand(st.a);
@@ -123,6 +136,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
                                  static_cast<double>(st.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
+      if (c.dyn.adaptive.enabled) {
+        row.push_back(h_last);
+        row.push_back(static_cast<double>(accepted));
+      }
       out.table.add(row);
       if (on_row) on_row(row);
       // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it)
@@ -136,7 +153,9 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   if (c.dyn.ida.enabled) {
     r = run_ida_backend(system, c.dyn.ida, s, 1, u0, v0, observer);
   } else {
-    r = run_frame_dynamics(system, s, u0, v0, observer, [&](double, const StepBalance& b) { balance.add_step(b); });
+    AdaptiveStepSettings adaptive = c.dyn.adaptive;
+    adaptive.output_every = c.record_every;  // rows on t_start + k every dt, no interpolation
+    r = run_frame_dynamics(system, s, u0, v0, observer, [&](double, const StepBalance& b) { balance.add_step(b); }, adaptive);
   }
   out.status() = r.status();
   out.warnings = monitor.warnings();
