@@ -254,8 +254,10 @@ TEST_CASE("adaptive steps: the case runner's rows sit on the output grid", "[dyn
   REQUIRE(r.table.rows.size() == 51);  // t = 0, 0.01, ..., 0.5 ([output] every = 10, dt = 1 ms)
   for (std::size_t k = 0; k < r.table.rows.size(); ++k) CHECK(r.table.rows[k][0] == Approx(0.01 * k).margin(1e-14));
   CHECK(r.table.rows.back()[0] == 0.5);
-  // The fixed-step run has the same columns.
+  // The fixed-step run: the same times bit for bit, the same columns but dt and steps.
   const io::RunOutcome f = io::run_case(cantilever({{"analysis.t_end", "0.5"}}));
+  REQUIRE(f.table.rows.size() == r.table.rows.size());
+  for (std::size_t k = 0; k < r.table.rows.size(); ++k) CHECK(r.table.rows[k][0] == f.table.rows[k][0]);
   std::vector<std::string> cols = f.table.columns;
   cols.push_back("dt");  // adaptive runs only: the step that reached the row and the steps so far
   cols.push_back("steps");
@@ -270,6 +272,16 @@ TEST_CASE("adaptive steps: the case runner's rows sit on the output grid", "[dyn
     steps = r.table.rows[k][idt + 1];
   }
   CHECK(r.table.rows.back()[2] == Approx(f.table.rows.back()[2]).epsilon(1e-3));
+}
+
+TEST_CASE("adaptive steps: t_end off the output grid ends with the fixed run's last row", "[dynamics][io][adaptive]") {
+  const io::RunOutcome r = io::run_case(cantilever({{"analysis.adaptive", "true"}, {"analysis.t_end", "0.0557"}}));
+  const io::RunOutcome f = io::run_case(cantilever({{"analysis.t_end", "0.0557"}}));
+  INFO(r.message);
+  REQUIRE(r.completed);
+  REQUIRE(f.table.rows.size() == 7);  // 0, 0.01, ..., 0.05 and t_end (56 steps, the last of 1.7 ms)
+  REQUIRE(r.table.rows.size() == f.table.rows.size());
+  for (std::size_t k = 0; k < r.table.rows.size(); ++k) CHECK(r.table.rows[k][0] == f.table.rows[k][0]);
 }
 
 TEST_CASE("adaptive steps: bad keys name the field", "[dynamics][io][adaptive]") {

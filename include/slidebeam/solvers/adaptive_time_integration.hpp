@@ -21,7 +21,8 @@
 // counts as a rejection. Below dt_min the run stops with the last accepted state kept.
 //
 // Output: the steps land exactly on the output grid t_start + k dt_out, dt_out = every dt
-// (every = AdaptiveStepSettings::output_every, dt the initial step): a step that would cross an
+// (every = AdaptiveStepSettings::output_every, dt the initial step; computed as t_start +
+// (k every) dt, the fixed-step run's times bit for bit): a step that would cross an
 // output time is shortened to it (and a remainder below two steps split in two halves, so
 // no sliver step follows). The observer sees every accepted step; a state on the grid
 // carries step = k every (the step number of the same time in the fixed-step run), a
@@ -122,8 +123,10 @@ class AdaptiveTimeIntegrator {
     cur.a = fixed_.initial_acceleration(u0, v0);
     cur.step = 0;
     record(res, cur, observer, true);
-    const double T = s_.t_end, dt_out = s_.dt * a_.output_every, eps = 1e-12 * s_.dt;
-    const long n_out = std::max(1L, std::lround((T - s_.t_start) / dt_out));
+    const double T = s_.t_end, eps = 1e-12 * s_.dt;
+    // The fixed-step run's rows: steps k every of its lround((T - t_start) / dt) steps, and t_end.
+    const long nominal = std::max(1L, std::lround((T - s_.t_start) / s_.dt));
+    const long n_out = (nominal + a_.output_every - 1) / a_.output_every;
     long k = 0;           // index of the last output time reached
     double h = s_.dt;     // the controller's proposal
     auto stop = [&](const std::string& why) {
@@ -148,7 +151,8 @@ class AdaptiveTimeIntegrator {
         os << "interrupted at t = " << cur.t;
         return stop(os.str());
       }
-      const double target = k + 1 >= n_out ? T : s_.t_start + static_cast<double>(k + 1) * dt_out;
+      // t_start + (k every) dt: the fixed-step run's times to the last bit (TimeIntegrator::run)
+      const double target = k + 1 >= n_out ? T : s_.t_start + static_cast<double>((k + 1) * a_.output_every) * s_.dt;
       const double remaining = target - cur.t;
       double hs = std::min(h, a_.dt_max);
       bool lands = false;
@@ -203,7 +207,7 @@ class AdaptiveTimeIntegrator {
       if (lands) {
         ++k;
         next.t = target;
-        next.step = static_cast<int>(k * a_.output_every);
+        next.step = static_cast<int>(k >= n_out ? nominal : k * a_.output_every);
       } else {
         next.step = -1;
       }
