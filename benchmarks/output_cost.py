@@ -17,26 +17,11 @@ mass, about 4 us per step) at dt = 0.01 s, t_end = rows / 100 s: the run is most
 import argparse
 import json
 import os
-import resource
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 
-
-def child_cpu():
-    r = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return r.ru_utime + r.ru_stime
-
-
-def run(cmd):
-    c0, w0 = child_cpu(), time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    w1, c1 = time.perf_counter(), child_cpu()
-    if proc.returncode != 0:
-        raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}: {proc.stderr.strip()}")
-    return c1 - c0, w1 - w0
+from python_vs_cli import run_child as run  # the child's CPU (getrusage) and wall time of one command
 
 
 def main():

@@ -17,26 +17,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 
-# 10^7 load increments of a 200-element cantilever: minutes, rows arriving all the time
-LONG_CASE = """title = "long run to be stopped"
-[material]
-E = 1.0
-[section]
-A = 1000.0
-I = 1.0
-[mesh]
-start = [0.0, 0.0]
-end = [1.0, 0.0]
-elements = 200
-[[supports]]
-node = "start"
-fix = ["u1", "u2", "theta"]
-[[loads]]
-node = "end"
-force = [0.0, 1.0]
-[analysis]
-increments = 10000000
-"""
+from test_reliability import LONG_CASE  # 10^7 load increments of a 200-element cantilever: rows all the time
 
 
 def commands():
