@@ -241,7 +241,10 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
     const bool at_roundoff = k > 1 && std::isfinite(dx_norm) && dx_norm <= settings.increment_tolerance * state_norm(x);
     // The round-off floor (see the header). previous_norm is ||R|| before this update.
     const bool relative_energy_ok = rep.first_energy > 0.0 && E <= settings.energy_tolerance * rep.first_energy;
-    const bool at_floor = k > 1 && rep.residual_norm <= scale && E <= floor_energy * rep.first_energy &&
+    // Full Newton only: modified Newton contracts linearly and its energy need not fall
+    // monotonically, so a stall there is not the floor (static_cantilever.test.cpp).
+    const bool at_floor = settings.method == NewtonMethod::Full && k > 1 && rep.residual_norm <= scale &&
+                          E <= floor_energy * rep.first_energy &&
                           ((relative_energy_ok && rep.residual_norm > 0.5 * previous_norm) || E >= previous_energy);
     previous_energy = E;
     if ((energy_ok && rep.residual_norm <= guard) || at_roundoff || at_floor) {

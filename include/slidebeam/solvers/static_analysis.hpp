@@ -31,9 +31,11 @@ struct StaticSettings {
   /// Keep every converged state in StaticResult::steps; false: on_step alone sees them
   /// (memory independent of the number of increments, as the case runner streams rows).
   bool store_states = true;
-  /// A failed increment is tried once more with the energy line search before it is cut
-  /// back (when newton.line_search is off): a run that converges is unchanged, a fine mesh
-  /// whose first iterates diverge (16 000 elements: docs/reliability.md) is rescued.
+  /// A failed increment of full Newton is tried once more with the energy line search
+  /// before it is cut back (when newton.line_search is off): a run that converges is
+  /// unchanged, a fine mesh whose first iterates diverge (16 000 elements:
+  /// docs/reliability.md) is rescued. (Modified Newton fails by slow contraction, not
+  /// divergence; searched, it stops 1e-5 away: static_cantilever.test.cpp.)
   bool line_search_retry = true;
 };
 
@@ -136,7 +138,7 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
         continue;  // a cut-back sub-step: keep the reduced step until the target
       }
       if (cancel_requested()) continue;  // Newton stopped for a signal: reported at the loop's head
-      if (settings.line_search_retry && !newton.line_search) {
+      if (settings.line_search_retry && !newton.line_search && newton.method == NewtonMethod::Full) {
         newton.line_search = true;
         continue;
       }
