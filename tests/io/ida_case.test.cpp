@@ -46,28 +46,34 @@ ResultTable run_table(const CaseSpec& c) {
 
 }  // namespace
 
-TEST_CASE("ida case: rtol, atol, max_order need integrator = \"ida\"", "[io][ida]") {
-  try {
-    ida_example("bathe-pendulum", {"analysis.rtol=1e-6"});
-    FAIL("no InputError");
-  } catch (const InputError& e) {
-    CHECK(e.field() == "analysis.rtol");
-    CHECK_THAT(e.what(), Catch::Contains("applies to integrator = \"ida\" only"));
+TEST_CASE("ida case: rtol, atol, max_order, max_steps need integrator = \"ida\"", "[io][ida]") {
+  for (const char* key : {"rtol", "max_steps"}) {
+    INFO(key);
+    try {
+      const std::string set = std::string("analysis.") + key + "=10";
+      ida_example("bathe-pendulum", {set.c_str()});
+      FAIL("no InputError");
+    } catch (const InputError& e) {
+      CHECK(e.field() == std::string("analysis.") + key);
+      CHECK_THAT(e.what(), Catch::Contains("applies to integrator = \"ida\" only"));
+    }
   }
 }
 
 #if defined(SLIDEBEAM_HAVE_IDA)
 
 TEST_CASE("ida case: the analysis keys reach the IDA settings", "[io][ida]") {
-  const CaseSpec c = ida_example("bathe-pendulum", {"analysis.integrator=ida", "analysis.rtol=1e-7", "analysis.atol=1e-9", "analysis.max_order=3"});
+  const CaseSpec c = ida_example("bathe-pendulum", {"analysis.integrator=ida", "analysis.rtol=1e-7", "analysis.atol=1e-9", "analysis.max_order=3",
+                                                          "analysis.max_steps=5000"});
   REQUIRE(c.frame().dyn.ida.enabled);
   const IdaSettings s = ida_settings(c.frame().dyn.ida, c.frame().dyn.settings);
   CHECK(s.rtol == 1e-7);
   CHECK(s.atol == 1e-9);
   CHECK(s.max_order == 3);
+  CHECK(s.max_steps == 5000);  // the key the step-limit message names
   CHECK(s.dt_out == 0.01);  // the case's dt is the output interval
   CHECK(s.t_end == 10.0);
-  for (const char* bad : {"analysis.max_order=6", "analysis.rtol=0", "analysis.rtol=1.5", "analysis.rtol=1e-30", "analysis.atol=-1"}) {
+  for (const char* bad : {"analysis.max_order=6", "analysis.max_steps=0", "analysis.rtol=0", "analysis.rtol=1.5", "analysis.rtol=1e-30", "analysis.atol=-1"}) {
     INFO(bad);
     CHECK_THROWS_AS(ida_example("bathe-pendulum", {"analysis.integrator=ida", bad}), InputError);
   }

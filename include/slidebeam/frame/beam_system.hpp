@@ -127,6 +127,19 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
     for (int eq = 0; eq < size(); ++eq) F[eq] = full_F_[dofs_.global_of_equation(eq)];
   }
 
+  /// The force each support exerts on the structure at the state (t, u, v, a), full length
+  /// (node * 3 + dof; the moment in the third entry): at a prescribed DOF the equation the
+  /// support closes, internal + inertia + damping forces minus the applied loads and gravity;
+  /// zero at free DOFs. Reactions + loads + gravity = internal + inertia + damping, summed
+  /// over the structure, is global equilibrium (tests/frame/support_reactions.test.cpp).
+  Vector support_reactions(double t, const Vector& u, const Vector& v, const Vector& a, bool dynamic) {
+    Vector R;
+    evaluate_into(t, u, v, a, dynamic, JacobianCoefficients{}, &R, nullptr, nullptr);
+    Vector reactions = full_R_ - full_F_;
+    for (int eq = 0; eq < size(); ++eq) reactions[dofs_.global_of_equation(eq)] = 0.0;
+    return reactions;
+  }
+
   /// Total strain energy at the free-DOF state u (updated Lagrangian beams: the energy
   /// stored in the current stresses, path dependent).
   double strain_energy(const Vector& u) {

@@ -63,7 +63,7 @@ inline LoadHistory read_history(const TableReader& r, const std::string& default
 }
 
 /// The [analysis] time-integration keys. With `ida` given, integrator = "ida" and its keys
-/// rtol, atol, max_order are accepted (the Newmark/generalized-alpha keys are then ignored).
+/// rtol, atol, max_order, max_steps are accepted (the Newmark/generalized-alpha keys are then ignored).
 /// With `adaptive` given, adaptive = true|false (default false) and, with it, rtol, atol,
 /// dt_min, dt_max (solvers/adaptive_time_integration.hpp; dt is then the initial step).
 /// [analysis] balance_check = "stop" (default) | "warn" | "off", balance_tolerance (energy
@@ -118,12 +118,15 @@ inline void read_dynamic_analysis(const TableReader& a, TimeIntegrationSettings&
       if (a.has(k) && !ida->enabled && !adapt)
         throw InputError(a.field(k), adaptive ? "applies to integrator = \"ida\" only (or with analysis.adaptive = true)"
                                               : "applies to integrator = \"ida\" only");
-    if (a.has("max_order") && !ida->enabled) throw InputError(a.field("max_order"), "applies to integrator = \"ida\" only");
+    for (const char* k : {"max_order", "max_steps"})
+      if (a.has(k) && !ida->enabled) throw InputError(a.field(k), "applies to integrator = \"ida\" only");
     if (ida->enabled) {
       ida->rtol = a.number("rtol", ida->rtol);
       ida->atol = a.number("atol", ida->atol);
     }
     ida->max_order = a.integer("max_order", ida->max_order);
+    ida->max_steps = a.integer("max_steps", static_cast<int>(ida->max_steps));
+    if (ida->max_steps < 1) throw InputError(a.field("max_steps"), "must be >= 1, got " + std::to_string(ida->max_steps));
     require_relative_tolerance(a.field("rtol"), ida->rtol);
     require_positive(a.field("atol"), ida->atol);
     if (ida->max_order < 1 || ida->max_order > 5)

@@ -3,6 +3,7 @@
 // what to record. The same parsed case runs from the CLI and from Python. Every key is
 // checked; see docs/case-files.md for the reference of keys, units and defaults.
 #include <Eigen/Core>
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -59,6 +60,15 @@ struct FrameCase {
   int record_every = 1;
   int tip_node = -1;               ///< node whose state is written as tip_*; default: last node
   std::vector<int> record_nodes;   ///< further nodes written as n<i>_u1, n<i>_u2, n<i>_theta
+  bool reactions = false;          ///< [output] reactions: r<i>_f1, r<i>_f2, r<i>_moment of every supported node
+  /// The supported nodes, ascending, once each (the nodes of the reaction columns).
+  std::vector<int> supported_nodes() const {
+    std::vector<int> n;
+    for (const auto& s : supports) n.push_back(s.node);
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    return n;
+  }
 
   int num_nodes() const { return straight ? elements + 1 : static_cast<int>(nodes.size()); }
 };
@@ -254,14 +264,14 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
     const std::string type = TableReader(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance",
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
                                                            "max_cutbacks", "energy_residual", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
-                                                           "rtol", "atol", "max_order", "balance_check", "balance_tolerance", "line_search",
+                                                           "rtol", "atol", "max_order", "max_steps", "balance_check", "balance_tolerance", "line_search",
                                                            "adaptive", "dt_min", "dt_max"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
       const TableReader a(*at, "analysis", {"type", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
                                             "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks",
-                                            "energy_residual", "rtol", "atol", "max_order", "balance_check", "balance_tolerance",
+                                            "energy_residual", "rtol", "atol", "max_order", "max_steps", "balance_check", "balance_tolerance",
                                             "adaptive", "dt_min", "dt_max"});
       read_dynamic_analysis(a, c.dyn.settings, &c.dyn.ida, &c.dyn.adaptive);
       read_balance_check(a, c.dyn.balance, false);
@@ -391,8 +401,9 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
   }
   c.tip_node = c.num_nodes() - 1;
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"tip_node", "nodes", "every"});
+    const TableReader o(*ot, "output", {"tip_node", "nodes", "every", "reactions"});
     c.record_every = o.integer("every", 1);
+    c.reactions = o.boolean("reactions", false);
     if (c.record_every < 1) throw InputError("output.every", "must be >= 1, got " + std::to_string(c.record_every));
     if (o.has("tip_node")) c.tip_node = detail::node_ref(o, "tip_node", c);
     if (const toml::node* n = o.node("nodes")) {

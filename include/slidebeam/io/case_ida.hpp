@@ -18,6 +18,7 @@ inline IdaSettings ida_settings(const IdaCaseSettings& c, const TimeIntegrationS
   is.rtol = c.rtol;
   is.atol = c.atol;
   is.max_order = c.max_order;
+  is.max_steps = c.max_steps;
   is.dt_out = s.dt;
   is.t_start = s.t_start;
   is.t_end = s.t_end;

@@ -23,12 +23,27 @@ struct RunOutcome : RunStatus {
 inline std::vector<std::string> result_columns(const GalerkinCase& c) { return galerkin_columns(c); }
 inline std::vector<std::string> result_columns(const SlidingCase&) { return sliding_columns(); }
 inline std::vector<std::string> result_columns(const Frame3DCase& c) { return frame3d_columns(c); }
+namespace detail {
+/// [output] reactions: r<node>_f1, r<node>_f2, r<node>_moment of every supported node.
+inline void append_reaction_columns(const FrameCase& c, std::vector<std::string>& cols) {
+  if (!c.reactions) return;
+  for (int n : c.supported_nodes())
+    for (const char* d : {"f1", "f2", "moment"}) cols.push_back("r" + std::to_string(n) + "_" + d);
+}
+/// The values of those columns at a state (BeamSystem2D::support_reactions, full length).
+inline void append_reactions(const FrameCase& c, const DofMap& dofs, const Eigen::VectorXd& reactions, std::vector<double>& row) {
+  for (int n : c.supported_nodes())
+    for (int d = 0; d < 3; ++d) row.push_back(reactions[dofs.index(n, d)]);
+}
+}  // namespace detail
+
 inline std::vector<std::string> result_columns(const FrameCase& c) {
   if (c.dynamic) {
     std::vector<std::string> cols = {"t",      "tip_u1", "tip_u2", "tip_theta", "tip_v1", "tip_v2", "tip_vtheta", "tip_a1", "tip_a2",
                                      "tip_atheta", "kinetic_energy", "strain_energy", "external_work", "damping_work", "iterations"};
     for (int n : c.record_nodes)
       for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
+    detail::append_reaction_columns(c, cols);
     if (c.dyn.adaptive.enabled) {  // analysis.adaptive only: the fixed-step columns stay as they were
       cols.push_back("dt");     // the step that reached the row (0 in the first row)
       cols.push_back("steps");  // accepted steps so far
@@ -38,6 +53,7 @@ inline std::vector<std::string> result_columns(const FrameCase& c) {
   std::vector<std::string> cols = {"load_factor", "tip_u1", "tip_u2", "tip_theta", "iterations"};
   for (int n : c.record_nodes)
     for (const char* d : {"u1", "u2", "theta"}) cols.push_back("n" + std::to_string(n) + "_" + d);
+  detail::append_reaction_columns(c, cols);
   return cols;
 }
 /// Column names of a case's rows, in order.
@@ -136,6 +152,7 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
                                  static_cast<double>(st.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full_u[dofs.index(n, d)]);
+      if (c.reactions) detail::append_reactions(c, dofs, system.support_reactions(st.t, st.u, st.v, st.a, true), row);
       if (c.dyn.adaptive.enabled) {
         row.push_back(h_last);
         row.push_back(static_cast<double>(accepted));
@@ -213,6 +230,10 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
                                  full[dofs.index(c.tip_node, THETA)], static_cast<double>(s.iterations)};
       for (int n : c.record_nodes)
         for (int d = 0; d < 3; ++d) row.push_back(full[dofs.index(n, d)]);
+      if (c.reactions) {
+        const Eigen::VectorXd zero = Eigen::VectorXd::Zero(system.size());
+        detail::append_reactions(c, dofs, system.support_reactions(s.load_factor, s.u, zero, zero, false), row);
+      }
       out.table.add(row);
       if (on_row) on_row(row);
     };

@@ -22,6 +22,7 @@ struct IdaCaseSettings {
   bool enabled = false;
   double rtol = 1e-6, atol = 1e-9;  ///< IDA's local error test (atol on every u and v component)
   int max_order = 5;                ///< BDF order 1..5 (1, 2: A-stable, dissipative)
+  long max_steps = 1000000;         ///< internal IDA steps allowed over the whole run
   /// Where the case's load histories jump or kink ([[loads]], [gravity]: LoadHistory::breakpoints);
   /// filled by the case runners, IDA stops and restarts there (IdaSettings::breakpoints).
   std::vector<double> breakpoints;

@@ -184,7 +184,7 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     const TableReader a(*top.subtable("analysis", true), "analysis",
                         {"t_start", "t_end", "dt", "integrator", "beta", "gamma", "rho_inf", "newton", "energy_tolerance",
                          "absolute_energy_tolerance", "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "rtol",
-                         "atol", "max_order", "balance_check", "balance_tolerance", "reach_tolerance", "adaptive"});
+                         "atol", "max_order", "max_steps", "balance_check", "balance_tolerance", "reach_tolerance", "adaptive"});
     if (a.boolean("adaptive", false))
       throw InputError(a.field("adaptive"), "adaptive time steps are available for planar frames only so far (the sliding runner keeps "
                                             "the fixed step); remove analysis.adaptive or set it to false");
