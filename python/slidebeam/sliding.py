@@ -68,8 +68,9 @@ class SlidingBeam:
 
     formulation: "cc" (co-rotational, section 5.2), "ul" (updated Lagrangian, 5.1.1),
     "stretched" (5.1.2) or "linear" (inextensible, 6.1). elements: the fixed number of
-    variable-domain elements on the free part. gravity: (g1, g2) in the channel frame
-    [m/s^2]. total_length: L_B [m] (default: the longest free length of the run)."""
+    variable-domain elements on the free part. gravity: (gx, gy) in global axes [m/s^2]
+    ((0, -9.81) is down whatever channel_angle is); gravity_channel: (g1, g2) along the
+    channel axes J1, J2 instead (give one of the two). total_length: L_B [m] (default: the longest free length of the run)."""
 
     E: float
     A: float
@@ -84,6 +85,7 @@ class SlidingBeam:
     total_length: Optional[float] = None
     channel_exit: Sequence[float] = (0.0, 0.0)
     channel_angle: float = 0.0  # degrees
+    gravity_channel: Optional[Sequence[float]] = None
 
     def case(self, motion: Union[dict, UserMotion], t_end: float, dt: float, *, t_start: float = 0.0,
              damping: Union[None, str, dict] = None, loads: Sequence[dict] = (),
@@ -100,6 +102,8 @@ class SlidingBeam:
             sliding["membrane"] = self.membrane
         if self.gravity is not None:
             sliding["gravity"] = list(self.gravity)
+        if self.gravity_channel is not None:
+            sliding["gravity_channel"] = list(self.gravity_channel)
         if isinstance(motion, UserMotion):
             mot = {"kind": "constant", "L0": float(motion.L(t_start))}  # replaced by the callables
         else:

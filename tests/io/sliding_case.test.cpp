@@ -370,3 +370,28 @@ TEST_CASE("sliding case: an unreachable preload deflection ends the run with a m
   CHECK(r.table.rows.empty());
   CHECK(r.table.columns.size() == sliding_columns().size());
 }
+
+TEST_CASE("sliding case: gravity is given in global axes (down is down whatever the channel angle), or along J1, J2", "[sliding][io]") {
+  // kFull: a channel at 30 degrees and sliding.gravity = [0, -9.81] (global): along
+  // J1 = (cos 30, sin 30) and J2 = (-sin 30, cos 30) that is (-9.81 sin 30, -9.81 cos 30).
+  const Eigen::Vector2d g = parse_case(kFull, "full.toml").sliding().gravity;
+  CHECK(g.x() == Approx(-9.81 * 0.5).epsilon(1e-15));
+  CHECK(g.y() == Approx(-9.81 * std::sqrt(3.0) / 2.0).epsilon(1e-15));
+  const std::string channel_axes = replace(kFull, "gravity = [0.0, -9.81]", "gravity_channel = [0.0, -9.81]");
+  CHECK(parse_case(channel_axes, "full.toml").sliding().gravity == Eigen::Vector2d(0.0, -9.81));
+  require_error(replace(kFull, "gravity = [0.0, -9.81]", "gravity = [0.0, -9.81]\ngravity_channel = [0.0, -9.81]"),
+                "sliding.gravity_channel", "not both");
+  // A beam extruded to the left (angle 180 degrees: J2 points down) under global gravity
+  // sags down, as the one extruded to the right: the same motion mirrored, so the tip
+  // deflection along J2 changes sign and the global tip height is the same.
+  const std::string base = replace(kMin, "elements = 4", "elements = 4\ngravity = [0.0, -9.81]");
+  const RunOutcome right = run_case(parse_case(base));
+  const RunOutcome left = run_case(parse_case(base + "[channel]\nangle = 180.0\n"));
+  REQUIRE(right.completed);
+  REQUIRE(left.completed);
+  const auto col = [](const RunOutcome& r, const char* name) { return r.table.rows.back()[r.table.column(name)]; };
+  CHECK(col(right, "tip_deflection") < -1e-6);
+  CHECK(col(left, "tip_deflection") == Approx(-col(right, "tip_deflection")).epsilon(1e-9));
+  CHECK(col(left, "tip_y") == Approx(col(right, "tip_y")).epsilon(1e-9));
+  CHECK(col(left, "tip_x") == Approx(-col(right, "tip_x")).epsilon(1e-9));
+}

@@ -8,7 +8,8 @@
 //   [sliding]  formulation = "cc" | "ul" | "stretched" | "linear"   (5.2, 5.1.1, 5.1.2, 6.1)
 //              elements = n (default 8), strain = "cgsm" | "cesm" (cc only), far_end = "free" | "clamped",
 //              membrane = "averaged" | "pointwise" (ul, stretched: docs/derivations/sliding-ul.md),
-//              gravity = [g1, g2] in the channel frame [m/s^2] (default none)
+//              gravity = [gx, gy] in global axes [m/s^2] ("down" is down whatever the channel
+//              angle), or gravity_channel = [g1, g2] along J1, J2 (default none)
 //   [damping]  kind = "none" | "rayleigh" (alpha, beta) | "yuh-young" (k1 = 0.4874, k2 = 3.124) (6.1.1)
 //   [[loads]]  f1, f2, moment (channel frame, at the tip) and history = ... (as dynamic cases)
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
@@ -50,7 +51,7 @@ struct SlidingCase {
   SlidingFormulation formulation = SlidingFormulation::Corotational;
   MotionSpec motion;
   SlidingBeamOptions options;
-  Eigen::Vector2d gravity = Eigen::Vector2d::Zero();  ///< channel frame
+  Eigen::Vector2d gravity = Eigen::Vector2d::Zero();  ///< along the channel axes J1, J2 (from sliding.gravity or gravity_channel)
   ChannelPlacement channel;
   std::vector<SlidingTipLoad> loads;
   SlidingRunSettings run;
@@ -92,7 +93,7 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   c.motion = parse_motion(*top.subtable("motion", true), "motion", MotionBeam{c.section.EI(), c.section.rho * c.section.A});
   {
     const toml::table* st = top.subtable("sliding", true);
-    const TableReader s(*st, "sliding", {"formulation", "elements", "strain", "membrane", "far_end", "gravity"});
+    const TableReader s(*st, "sliding", {"formulation", "elements", "strain", "membrane", "far_end", "gravity", "gravity_channel"});
     const std::string f = s.choice("formulation", {"cc", "ul", "stretched", "linear"}, std::string("cc"));
     c.formulation = f == "cc"          ? SlidingFormulation::Corotational
                     : f == "ul"        ? SlidingFormulation::UpdatedLagrangian
@@ -110,7 +111,16 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       throw InputError("sliding.membrane", "applies to formulation = \"ul\" or \"stretched\" only");
     c.membrane = parse_membrane_strain("sliding.membrane", s.choice("membrane", {"averaged", "pointwise"}, std::string("averaged")));
     c.options.far_end_clamped = s.choice("far_end", {"free", "clamped"}, std::string("free")) == "clamped";
-    if (s.has("gravity")) c.gravity = s.point2("gravity");
+    // The elements take gravity along the channel axes J1 = (cos a, sin a), J2 = (-sin a, cos a).
+    if (s.has("gravity") && s.has("gravity_channel"))
+      throw InputError(s.field("gravity_channel"), "give either sliding.gravity (global axes) or sliding.gravity_channel "
+                                                   "(channel axes J1, J2), not both");
+    if (s.has("gravity")) {
+      const Eigen::Vector2d g = s.point2("gravity");
+      const double ca = std::cos(c.channel.angle), sa = std::sin(c.channel.angle);
+      c.gravity = Eigen::Vector2d(ca * g.x() + sa * g.y(), -sa * g.x() + ca * g.y());
+    }
+    if (s.has("gravity_channel")) c.gravity = s.point2("gravity_channel");
     c.options.axially_rigid = c.formulation == SlidingFormulation::Linear;
   }
   if (const toml::table* dt = top.subtable("damping", false)) {
