@@ -70,7 +70,9 @@ class SlidingBeam:
     "stretched" (5.1.2) or "linear" (inextensible, 6.1). elements: the fixed number of
     variable-domain elements on the free part. gravity: (gx, gy) in global axes [m/s^2]
     ((0, -9.81) is down whatever channel_angle is); gravity_channel: (g1, g2) along the
-    channel axes J1, J2 instead (give one of the two). total_length: L_B [m] (default: the longest free length of the run)."""
+    channel axes J1, J2 instead (give one of the two). tip_mass [kg], tip_rotary_inertia
+    [kg m^2]: a rigid body at the free end (its inertia, weight and share of the drive
+    force). total_length: L_B [m] (default: the longest free length of the run)."""
 
     E: float
     A: float
@@ -86,6 +88,8 @@ class SlidingBeam:
     channel_exit: Sequence[float] = (0.0, 0.0)
     channel_angle: float = 0.0  # degrees
     gravity_channel: Optional[Sequence[float]] = None
+    tip_mass: float = 0.0            # kg, a rigid body at the free end
+    tip_rotary_inertia: float = 0.0  # kg m^2, its moment of inertia
 
     def case(self, motion: Union[dict, UserMotion], t_end: float, dt: float, *, t_start: float = 0.0,
              damping: Union[None, str, dict] = None, loads: Sequence[dict] = (),
@@ -120,6 +124,8 @@ class SlidingBeam:
             case["loads"] = [dict(l) for l in loads]
         if initial:
             case["initial"] = dict(initial)
+        if self.tip_mass or self.tip_rotary_inertia:
+            case["tip"] = {"mass": float(self.tip_mass), "rotary_inertia": float(self.tip_rotary_inertia)}
         return case
 
     @front_end(lambda message, *args, **kwargs: Table([], np.zeros((0, 0)), False, message))

@@ -11,6 +11,7 @@
 //              gravity = [gx, gy] in global axes [m/s^2] ("down" is down whatever the channel
 //              angle), or gravity_channel = [g1, g2] along J1, J2 (default none)
 //   [damping]  kind = "none" | "rayleigh" (alpha, beta) | "yuh-young" (k1 = 0.4874, k2 = 3.124) (6.1.1)
+//   [tip]      mass [kg], rotary_inertia [kg m^2]: a rigid body at the free end (default none)
 //   [[loads]]  f1, f2, moment (channel frame, at the tip) and history = ... (as dynamic cases)
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
 //              static deflection released at t_start (section 6.3); velocity = "mesh" | "material"
@@ -68,7 +69,7 @@ struct SlidingRunStatus : RunStatus {
 
 inline SlidingCase parse_sliding_case(const toml::table& root) {
   SlidingCase c;
-  const TableReader top(root, "", {"title", "description", "beam", "channel", "motion", "sliding", "damping", "loads", "initial",
+  const TableReader top(root, "", {"title", "description", "beam", "channel", "motion", "sliding", "damping", "tip", "loads", "initial",
                                    "analysis", "output"});
   c.title = top.string("title", std::string());
   c.description = top.string("description", std::string());
@@ -154,6 +155,15 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       l.history = read_history(r, "constant");
       c.loads.push_back(l);
     }
+  }
+  if (const toml::table* tt = top.subtable("tip", false)) {
+    const TableReader r(*tt, "tip", {"mass", "rotary_inertia"});
+    c.options.tip_mass = r.number("mass", 0.0);
+    c.options.tip_rotary_inertia = r.number("rotary_inertia", 0.0);
+    require_non_negative(r.field("mass"), c.options.tip_mass);
+    require_non_negative(r.field("rotary_inertia"), c.options.tip_rotary_inertia);
+    if (c.options.far_end_clamped && (c.options.tip_mass > 0.0 || c.options.tip_rotary_inertia > 0.0))
+      throw InputError(r.field("mass"), "a tip body needs a free far end (sliding.far_end = \"free\"): the clamped far end is held by a channel");
   }
   if (const toml::table* it = top.subtable("initial", false)) {
     const TableReader r(*it, "initial", {"tip_load", "tip_deflection", "velocity", "increments"});

@@ -61,6 +61,8 @@ struct SlidingBeamOptions {
   SlidingDamping damping = SlidingDamping::None;
   double alpha = 0.0, beta = 0.0;   ///< Rayleigh coefficients [1/s], [s]
   double yuh_young_k1 = kYuhYoungK1, yuh_young_k2 = kYuhYoungK2;  ///< (6.1.1) [m^2/s]
+  double tip_mass = 0.0;            ///< rigid body at the free end (antenna, gripper) [kg]
+  double tip_rotary_inertia = 0.0;  ///< its moment of inertia about the tip [kg m^2]
 };
 
 /// Per-step quantities written to the output (channel frame unless named otherwise).
@@ -113,6 +115,10 @@ class SlidingBeamSystem : public ResidualSystem {
     require_non_negative("damping.beta", options.beta);
     require_non_negative("damping.k1", options.yuh_young_k1);
     require_non_negative("damping.k2", options.yuh_young_k2);
+    require_non_negative("tip.mass", options.tip_mass);
+    require_non_negative("tip.rotary_inertia", options.tip_rotary_inertia);
+    if (options.far_end_clamped && (options.tip_mass > 0.0 || options.tip_rotary_inertia > 0.0))
+      throw InputError("tip.mass", "a tip mass needs a free far end (sliding.far_end = \"free\"): the clamped far end is held by a channel");
     for (const auto& l : loads_) {
       require_finite("loads.f1", l.f1);
       require_finite("loads.f2", l.f2);
@@ -205,6 +211,7 @@ class SlidingBeamSystem : public ResidualSystem {
         assembler_.scatter(e - 1, Je, *J);
       }
     }
+    if (has_tip_body()) add_tip_body(st, dynamic, c, R != nullptr, J);
     const Eigen::Vector3d P = (R || needK) ? tip_load(t) : Eigen::Vector3d::Zero();
     // The tip moment does the virtual work M d(theta), theta = E::rotation(dof3): its
     // generalized force is M dtheta/ddof3 (1 for CC; not 1 where dof3 is a slope).
@@ -305,6 +312,17 @@ class SlidingBeamSystem : public ResidualSystem {
         o.damping_power += qd.dot(fd);  // power of the damping force on the DOFs
       }
     }
+    if (has_tip_body()) {
+      // The tip body at x = (L + u1, u2) with velocity (V + u1', u2') and rotation theta(dof3).
+      const double m = opt_.tip_mass, Jr = opt_.tip_rotary_inertia;
+      const double v1 = full_v_[dofs_.index(n_, 0)], v2 = full_v_[dofs_.index(n_, 1)];
+      const double a1 = full_a_[dofs_.index(n_, 0)];
+      const double w = E::rotation_derivatives(SlidingElementMotion::at(st, n_, n_), full_u_[dofs_.index(n_, 2)])[0] *
+                       full_v_[dofs_.index(n_, 2)];
+      o.kinetic += 0.5 * m * ((st.V + v1) * (st.V + v1) + v2 * v2) + 0.5 * Jr * w * w;
+      o.gravity -= m * (g.x() * (st.L + o.tip_u1) + g.y() * o.tip_u2);
+      o.drive_force += m * (st.dV + a1 - g.x());  // d/dt dT/dV + dVg/dL
+    }
     o.drive_power = o.drive_force * st.V;
     const Eigen::Vector3d P = tip_load(t);
     const Eigen::Vector2d dth = E::rotation_derivatives(SlidingElementMotion::at(st, n_, n_), full_u_[dofs_.index(n_, 2)]);
@@ -317,6 +335,35 @@ class SlidingBeamSystem : public ResidualSystem {
   Eigen::VectorXd full(const Vector& u) const { return dofs_.expand(u); }
 
  private:
+  bool has_tip_body() const noexcept { return opt_.tip_mass > 0.0 || opt_.tip_rotary_inertia > 0.0; }
+  /// The tip body's Lagrange equations on the tip DOFs: T = 1/2 m |(V + u1', u2')|^2 +
+  /// 1/2 J theta'^2, potential -m g.(L + u1, u2) (channel frame, the tip material point
+  /// does not flow: g = 0 there), so m (dV + u1'') - m g1, m u2'' - m g2 and, with
+  /// theta = r(q3), J (r'^2 q3'' + r' r'' q3'^2) (r' = 1, r'' = 0 for the co-rotational
+  /// rotation DOF; for a slope DOF the small q3-derivative of that term is left out of K).
+  void add_tip_body(const AxialState& st, bool dynamic, const JacobianCoefficients& c, bool residual, Matrix* J) {
+    const double m = opt_.tip_mass, Jr = opt_.tip_rotary_inertia;
+    const Eigen::Vector2d g = element_.gravity();
+    const int i1 = dofs_.index(n_, 0), i2 = dofs_.index(n_, 1), i3 = dofs_.index(n_, 2);
+    const Eigen::Vector2d r = E::rotation_derivatives(SlidingElementMotion::at(st, n_, n_), full_u_[i3]);
+    if (residual) {
+      full_R_[i1] -= m * g.x();
+      full_R_[i2] -= m * g.y();
+      if (dynamic) {
+        full_R_[i1] += m * (st.dV + full_a_[i1]);
+        full_R_[i2] += m * full_a_[i2];
+        full_R_[i3] += Jr * (r[0] * r[0] * full_a_[i3] + r[0] * r[1] * full_v_[i3] * full_v_[i3]);
+      }
+    }
+    if (!J || !dynamic) return;
+    const auto add = [&](int global_dof, double value) {
+      const int eq = dofs_.equation(global_dof);
+      if (eq >= 0 && value != 0.0) J->coeffRef(eq, eq) += value;
+    };
+    add(i1, c.M * m);
+    add(i2, c.M * m);
+    add(i3, c.M * Jr * r[0] * r[0] + c.C * 2.0 * Jr * r[0] * r[1] * full_v_[i3]);
+  }
   int global(int e, int i) const noexcept { return dofs_.index(e - 1 + i / 3, i % 3); }
   void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
     for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
