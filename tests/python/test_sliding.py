@@ -84,3 +84,27 @@ def test_initial_velocity_conventions():
         err.append(abs(t["kinetic_energy"][0] - rigid) / rigid)
     assert err[-1] < 1e-4
     assert err[2] < 0.5 * err[1] < 0.25 * err[0]  # converges with the mesh (measured 1.05e-5, 4.8e-6, 1.5e-6)
+
+
+def test_tip_body_and_global_gravity_reach_the_case():
+    # A 50 g body at the tip of the frozen strip under gravity: the static sag it adds is
+    # linear beam theory's m g L^3 / (3 EI) (1e-5 L, so the nonlinearity is ~1e-10), and a
+    # channel pointing left (180 degrees) with gravity in global axes sags down too.
+    L, g, m = 0.5, -1e-3, 0.05
+    EI, rhoA = STRIP["E"] * STRIP["I"], STRIP["rho"] * STRIP["A"]
+    kw = dict(t_end=1e-3, dt=1e-3, initial={"tip_load": [0.0, 1e-5, 0.0]}, damping="none")
+    bare = sb.SlidingBeam(**STRIP, elements=8, gravity=(0.0, g))
+    body = sb.SlidingBeam(**STRIP, elements=8, gravity=(0.0, g), tip_mass=m)
+    assert body.case({"kind": "constant", "L0": L}, 1.0, 1e-3)["tip"] == {"mass": m, "rotary_inertia": 0.0}
+    w_bare = bare.run({"kind": "constant", "L0": L}, **kw)["tip_deflection"][0]
+    w_body = body.run({"kind": "constant", "L0": L}, **kw)["tip_deflection"][0]
+    assert w_bare == pytest.approx((1e-5 * L**3 / 3 + rhoA * g * L**4 / 8) / EI, rel=1e-8)
+    assert w_body - w_bare == pytest.approx(m * g * L**3 / (3 * EI), rel=1e-7)
+    left = sb.SlidingBeam(**STRIP, elements=8, gravity=(0.0, g), channel_angle=180.0)
+    t = left.run({"kind": "constant", "L0": L}, **dict(kw, initial={"tip_load": [0.0, -1e-5, 0.0]}))
+    assert t["tip_deflection"][0] == pytest.approx(-w_bare, rel=1e-8)  # J2 points down: the sag is -J2
+    assert t["tip_y"][0] < 0.0
+    with pytest.raises(sb.InputError, match="sliding.gravity_channel"):
+        sb.SlidingBeam(**STRIP, gravity=(0.0, g), gravity_channel=(0.0, g)).run({"kind": "constant", "L0": L}, **kw)
+    with pytest.raises(sb.InputError, match="tip.mass"):
+        sb.SlidingBeam(**STRIP, tip_mass=-1.0).run({"kind": "constant", "L0": L}, **kw)
