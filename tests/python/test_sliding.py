@@ -108,3 +108,18 @@ def test_tip_body_and_global_gravity_reach_the_case():
         sb.SlidingBeam(**STRIP, gravity=(0.0, g), gravity_channel=(0.0, g)).run({"kind": "constant", "L0": L}, **kw)
     with pytest.raises(sb.InputError, match="tip.mass"):
         sb.SlidingBeam(**STRIP, tip_mass=-1.0).run({"kind": "constant", "L0": L}, **kw)
+
+
+def test_a_run_can_start_in_a_mode_shape():
+    # [initial] mode, amplitude: the first row holds the amplitude at the tip, and the shape's
+    # nodes follow the cantilever's first eigenfunction (its tip rotation for a unit tip
+    # deflection is 1.3765 / L: phi'(1) / phi(1) of 1 + cos b cosh b = 0, b = 1.8751).
+    t = sb.SlidingBeam(**STRIP, elements=16).run({"kind": "constant", "L0": 0.5}, t_end=1e-3, dt=1e-3,
+                                                initial={"mode": 1, "amplitude": 1e-4}, damping="none")
+    assert t["tip_deflection"][0] == pytest.approx(1e-4, rel=1e-12)
+    b = 1.875104068711961
+    s = (math.cosh(b) + math.cos(b)) / (math.sinh(b) + math.sin(b))
+    ratio = b * (math.sinh(b) + math.sin(b) - s * (math.cosh(b) - math.cos(b))) / (math.cosh(b) - math.cos(b) - s * (math.sinh(b) - math.sin(b)))
+    assert t["tip_theta"][0] == pytest.approx(math.atan(1e-4 * ratio / 0.5), rel=1e-9)
+    with pytest.raises(sb.InputError, match="initial.mode"):
+        sb.SlidingBeam(**STRIP, elements=2).run({"kind": "constant", "L0": 0.5}, t_end=1e-3, dt=1e-3, initial={"mode": 3, "amplitude": 1e-4})

@@ -14,7 +14,8 @@
 //   [tip]      mass [kg], rotary_inertia [kg m^2]: a rigid body at the free end (default none)
 //   [[loads]]  f1, f2, moment (channel frame, at the tip) and history = ... (as dynamic cases)
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
-//              static deflection released at t_start (section 6.3); velocity = "mesh" | "material"
+//              static deflection released at t_start (section 6.3); or mode = k, amplitude = a
+//              (sliding/mode_shape_start.hpp); velocity = "mesh" | "material"
 //   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida", beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step)
@@ -36,6 +37,7 @@
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/io/toml_reader.hpp"
 #include "slidebeam/sliding/energy_balance.hpp"
+#include "slidebeam/sliding/mode_shape_start.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
 #include "slidebeam/solvers/balance_check.hpp"
 #include "slidebeam/io/ida_backend.hpp"
@@ -59,6 +61,8 @@ struct SlidingCase {
   IdaCaseSettings ida;                           ///< integrator = "ida" (run.time.dt: the output interval)
   BalanceCheckSettings balance;                  ///< [analysis] balance_check, balance_tolerance, reach_tolerance
   std::optional<double> initial_tip_deflection;  ///< solve the preload f2 for this deflection
+  int initial_mode = 0;            ///< [initial] mode: start in that mode shape (sliding/mode_shape_start.hpp); 0: none
+  double initial_amplitude = 0.0;  ///< its largest deflection [m]
 };
 
 struct SlidingRunStatus : RunStatus {
@@ -166,9 +170,21 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       throw InputError(r.field("mass"), "a tip body needs a free far end (sliding.far_end = \"free\"): the clamped far end is held by a channel");
   }
   if (const toml::table* it = top.subtable("initial", false)) {
-    const TableReader r(*it, "initial", {"tip_load", "tip_deflection", "velocity", "increments"});
-    if (r.has("tip_load") && r.has("tip_deflection"))
-      throw InputError("initial", "give either tip_load or tip_deflection, not both");
+    const TableReader r(*it, "initial", {"tip_load", "tip_deflection", "mode", "amplitude", "velocity", "increments"});
+    if (r.has("tip_load") + r.has("tip_deflection") + r.has("mode") > 1)
+      throw InputError("initial", "give one of tip_load, tip_deflection or mode (with amplitude), not several");
+    if (r.has("amplitude") && !r.has("mode")) throw InputError(r.field("amplitude"), "applies to initial.mode only");
+    if (r.has("mode")) {
+      c.initial_mode = r.integer("mode");
+      if (c.initial_mode < 1 || c.initial_mode > kMaxSlidingElements)
+        throw InputError(r.field("mode"), "must be a mode number >= 1, got " + std::to_string(c.initial_mode));
+      if (c.initial_mode > c.options.elements)
+        throw InputError(r.field("mode"), "mode " + std::to_string(c.initial_mode) + " needs at least as many elements (sliding.elements = " +
+                                              std::to_string(c.options.elements) + ")");
+      c.initial_amplitude = r.number("amplitude");
+      require_finite(r.field("amplitude"), c.initial_amplitude);
+      if (c.initial_amplitude == 0.0) throw InputError(r.field("amplitude"), "must be nonzero (omit [initial] to start straight)");
+    }
     if (r.has("tip_load")) {
       const toml::array* a = r.node("tip_load")->as_array();
       if (!a || a->size() != 3) throw InputError("initial.tip_load", "must be [f1, f2, moment]");
@@ -229,6 +245,9 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
   std::optional<double> LB;
   if (c.options.total_length > 0.0) LB = c.options.total_length;
   validate_motion(c.motion, c.run.time.t_start, c.run.time.t_end, 1e-3 * std::max(L0, 1e-300), LB);
+  if (c.initial_mode > 0 && !(std::abs(c.initial_amplitude) < L0))
+    throw InputError("initial.amplitude", "must be smaller than the initial free length " + slidebeam::detail::format_value(L0) +
+                                              " m, got " + slidebeam::detail::format_value(c.initial_amplitude));
   if (c.options.far_end_clamped) {
     // The clamped far end fixes the tip's u2 and theta: a transverse tip force or moment
     // would silently vanish, and there is no tip deflection to prescribe.
@@ -273,6 +292,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
       if (c.loads.empty() && rs.initial.preload.f1 == 0.0 && rs.initial.preload.moment == 0.0) rs.initial.preload_state = p.state;
     }
     SlidingBeamSystem<E> sys(element, c.motion.motion, c.options, c.loads);
+    if (c.initial_mode > 0) rs.initial.displacement = mode_shape_state(sys, rs.time.t_start, c.initial_mode, c.initial_amplitude);
     st.preload = rs.initial.preload.f2;
     SlidingIntegrate integrate;  // empty: Newmark / generalized-alpha
     IdaCaseSettings ida = c.ida;  // IDA stops and restarts where a tip-load history jumps or kinks

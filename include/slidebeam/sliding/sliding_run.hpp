@@ -32,6 +32,7 @@ struct SlidingInitialCondition {
   bool static_preload = false;   ///< start from the static deflection under `preload`, released at t_start
   SlidingTipLoad preload{};      ///< f1, f2, moment (its history is ignored)
   Eigen::VectorXd preload_state; ///< that deflection when already solved (find_tip_preload); empty: solved here
+  Eigen::VectorXd displacement;  ///< without a preload: a given initial state (free DOFs), e.g. a mode shape; empty: straight
   int preload_increments = 10;
   InitialVelocity velocity = InitialVelocity::Mesh;
 };
@@ -84,6 +85,11 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
              ? rs.initial.preload_state
              : static_preload_state(sys, rs.time.t_start, rs.initial.preload, rs.initial.preload_increments, rs.time.newton);
     out.preload_tip_deflection = sys.full(u0)[sys.dofs().index(sys.elements(), 1)];
+  } else if (rs.initial.displacement.size() > 0) {
+    if (rs.initial.displacement.size() != n)
+      throw InputError("initial.displacement", "has " + std::to_string(rs.initial.displacement.size()) + " entries, the model " +
+                                                   std::to_string(n) + " free DOFs");
+    u0 = rs.initial.displacement;
   }
   if (rs.initial.velocity == InitialVelocity::Material) {
     const AxialState st = sys.motion().at(rs.time.t_start);
