@@ -21,7 +21,7 @@ struct RunOutcome : RunStatus {
 };
 
 inline std::vector<std::string> result_columns(const GalerkinCase& c) { return galerkin_columns(c); }
-inline std::vector<std::string> result_columns(const SlidingCase&) { return sliding_columns(); }
+inline std::vector<std::string> result_columns(const SlidingCase& c) { return sliding_columns(c); }
 inline std::vector<std::string> result_columns(const Frame3DCase& c) { return frame3d_columns(c); }
 namespace detail {
 /// [output] reactions: r<node>_f1, r<node>_f2, r<node>_moment of every supported node.

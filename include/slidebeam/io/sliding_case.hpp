@@ -18,7 +18,7 @@
 //              (sliding/mode_shape_start.hpp); velocity = "mesh" | "material"
 //   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida", beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
-//   [output]   every = k (write every k-th step)
+//   [output]   every = k (write every k-th step), reactions = true (the exit_* columns)
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -63,6 +63,7 @@ struct SlidingCase {
   std::optional<double> initial_tip_deflection;  ///< solve the preload f2 for this deflection
   int initial_mode = 0;            ///< [initial] mode: start in that mode shape (sliding/mode_shape_start.hpp); 0: none
   double initial_amplitude = 0.0;  ///< its largest deflection [m]
+  bool reactions = false;          ///< [output] reactions: exit_f1, exit_f2, exit_moment columns
 };
 
 struct SlidingRunStatus : RunStatus {
@@ -234,8 +235,9 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"every"});
+    const TableReader o(*ot, "output", {"every", "reactions"});
     c.run.time.record_every = o.integer("every", 1);
+    c.reactions = o.boolean("reactions", false);
     if (c.run.time.record_every < 1)
       throw InputError("output.every", "must be >= 1, got " + std::to_string(c.run.time.record_every));
   }
@@ -274,6 +276,13 @@ inline std::vector<std::string> sliding_columns() {
   return {"t",           "L",           "V",         "tip_u1",          "tip_u2",      "tip_theta",   "tip_deflection",
           "tip_x",       "tip_y",       "kinetic_energy", "strain_energy", "gravity_energy", "drive_force", "drive_power",
           "load_power",  "damping_power", "iterations"};
+}
+/// The columns of a case: with [output] reactions = true also exit_f1, exit_f2, exit_moment.
+inline std::vector<std::string> sliding_columns(const SlidingCase& c) {
+  std::vector<std::string> cols = sliding_columns();
+  if (c.reactions)
+    for (const char* n : {"exit_f1", "exit_f2", "exit_moment"}) cols.push_back(n);
+  return cols;
 }
 
 namespace detail {
@@ -317,6 +326,10 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           std::vector<double> row = {s.t,        o.L,         o.V,           o.tip_u1,      o.tip_u2,       o.tip_theta,
                                      o.tip_deflection, tip.x(), tip.y(),     o.kinetic,     o.strain,       o.gravity,
                                      o.drive_force, o.drive_power, o.load_power, o.damping_power, static_cast<double>(s.iterations)};
+          if (c.reactions) {
+            const Eigen::Vector3d r = sys.exit_reaction(s.t, s.u, s.v, s.a);
+            row.insert(row.end(), {r[0], r[1], r[2]});
+          }
           table.add(row);
           if (on_row) on_row(row);
           // checked after the row is kept: a violation stops with the offending state written;
@@ -348,7 +361,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
 inline SlidingRunStatus run_sliding_case(const SlidingCase& c, ResultTable& table,
                                          const std::function<void(const std::vector<std::string>&)>& on_header,
                                          const std::function<void(const std::vector<double>&)>& on_row) {
-  table.columns = sliding_columns();
+  table.columns = sliding_columns(c);
   if (on_header) on_header(table.columns);
   switch (c.formulation) {
     case SlidingFormulation::Corotational:

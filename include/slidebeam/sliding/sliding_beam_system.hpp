@@ -331,6 +331,19 @@ class SlidingBeamSystem : public ResidualSystem {
     return o;
   }
 
+  /// The force (f1 along J1, f2 across) and moment the channel exerts on the beam at the
+  /// exit, at the state (t, u, v, a): the equations of the clamped exit DOFs, whose residual
+  /// holds the elastic, inertia (with the momentum carried through the exit by the moving
+  /// mesh), gravity and damping forces there. Reaction + loads + weight = the rate of
+  /// momentum of the free part (tests/sliding/exit_reaction.test.cpp).
+  Eigen::Vector3d exit_reaction(double t, const Vector& u, const Vector& v, const Vector& a) {
+    Vector R;
+    evaluate(t, u, v, a, true, JacobianCoefficients{}, &R, nullptr);
+    // A slope DOF's generalized force is the moment times dtheta/ddof3 (1 at the exit, where it is 0).
+    const double dth = E::rotation_derivatives(SlidingElementMotion::at(motion_.at(t), 1, n_), 0.0)[0];
+    return {full_R_[dofs_.index(0, 0)], full_R_[dofs_.index(0, 1)], full_R_[dofs_.index(0, 2)] / dth};
+  }
+
   /// Full nodal displacement vector (channel frame) from the free vector.
   Eigen::VectorXd full(const Vector& u) const { return dofs_.expand(u); }
 
