@@ -23,6 +23,7 @@
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/io/csv_writer.hpp"
+#include "modes_command.hpp"
 #include "progress.hpp"
 #include "run_summary.hpp"
 #include "stop_signals.hpp"
@@ -102,6 +103,19 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
   validate->add_option("case", case_path, "Case file (TOML)");
   validate->add_option("--example,-e", example, "Check a built-in example instead");
   validate->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
+  // modes (docs/modes.md): the lowest eigenfrequencies and, with -o, the mode shapes
+  int mode_count = 6;
+  double mode_time = 0.0;
+  bool unloaded = false;
+  CLI::App* modes = app.add_subcommand("modes", "Eigenfrequencies and mode shapes of a case: frames about their static equilibrium, "
+                                                "sliding beams frozen at a length");
+  modes->add_option("case", case_path, "Case file (TOML)");
+  modes->add_option("--example,-e", example, "A built-in example instead");
+  modes->add_option("--count,-k", mode_count, "Number of lowest modes (default 6)");
+  modes->add_option("-o,--output", csv_path, "Write the mode shapes to this CSV (one row per mode and node)");
+  CLI::Option* time_opt = modes->add_option("--time,-t", mode_time, "Sliding cases: freeze the free length L(t) at this time (default analysis.t_start)");
+  modes->add_flag("--unloaded", unloaded, "Static frame cases: about the undeformed state instead of the loaded equilibrium");
+  modes->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -119,7 +133,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       }
       return kOk;
     }
-    const char* command = *validate ? "validate" : "run";
+    const char* command = *validate ? "validate" : *modes ? "modes" : "run";
     if (case_path.empty() == example.empty()) {
       err << "slidebeam " << command << ": give either a case file or --example NAME\n";
       return kBadInput;
@@ -148,6 +162,34 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
                        out << name << ": ok (" << f.num_nodes() << " nodes, " << system.size() << " free DOFs)\n";
                      }},
                  c.model);
+      return kOk;
+    }
+    if (*modes) {
+      io::ModesOptions mo;
+      mo.modal.count = mode_count;
+      if (time_opt->count() > 0) mo.time = mode_time;
+      mo.unloaded = unloaded;
+      if (!csv_path.empty()) io::require_writable(csv_path, case_path);
+      io::CaseModes m;
+      try {
+        m = io::case_modes(c, mo);
+      } catch (const AnalysisError& e) {  // the static analysis before it failed (exit 3, as `run`)
+        err << "slidebeam: " << e.what() << "\n";
+        return kAnalysisFailed;
+      }
+      if (!c.title.empty()) out << c.title << "\n";
+      print_modes_table(out, m);
+      if (m.modes.unstable_count() > 0)
+        err << "slidebeam: warning: " << m.modes.unstable_count() << " mode(s) with omega^2 < 0: the state is unstable (past a buckling load)\n";
+      if (!csv_path.empty()) {
+        try {
+          io::write_mode_shapes(csv_path, m);
+        } catch (const io::OutputError& e) {
+          err << "slidebeam: " << e.what() << "\n";
+          return kOutputFailed;
+        }
+        out << m.modes.count() << " mode shapes written to " << csv_path << "\n";
+      }
       return kOk;
     }
     // run

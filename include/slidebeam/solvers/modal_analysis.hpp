@@ -39,6 +39,12 @@ namespace slidebeam {
 /// Without Spectra, a larger system is refused rather than left to exhaust memory (n^2 doubles).
 inline constexpr int kDenseFallbackLimit = 8000;
 
+/// M is singular or indefinite (a free DOF without mass): the model must change, not the solver.
+class MassMatrixError : public AnalysisError {
+ public:
+  using AnalysisError::AnalysisError;
+};
+
 enum class ModalMethod { Automatic, Dense, Sparse };
 
 struct ModalSettings {
@@ -123,7 +129,7 @@ inline void require_positive_definite_mass(const ResidualSystem::Matrix& M, cons
     const std::size_t shown = std::min<std::size_t>(massless.size(), 8);
     for (std::size_t i = 0; i < shown; ++i) list += (i ? ", " : "") + equation_name(name, massless[i]);
     if (massless.size() > shown) list += " and " + std::to_string(massless.size() - shown) + " more";
-    throw AnalysisError("modes: the mass matrix is singular: " + std::to_string(massless.size()) + " free DOF" +
+    throw MassMatrixError("modes: the mass matrix is singular: " + std::to_string(massless.size()) + " free DOF" +
                         (massless.size() > 1 ? "s have" : " has") + " no mass (" + list +
                         "); give them mass (a density, rotary inertia, a point mass) or fix them");
   }
@@ -133,7 +139,7 @@ inline void require_positive_definite_mass(const ResidualSystem::Matrix& M, cons
   const Eigen::VectorXd D = ldlt.vectorD();
   for (int i = 0; i < n; ++i)
     if (!(D[i] > 1e-13 * top))
-      throw AnalysisError("modes: the mass matrix is not positive definite (pivot " + format_value(D[i]) + " at " + equation_name(name, i) +
+      throw MassMatrixError("modes: the mass matrix is not positive definite (pivot " + format_value(D[i]) + " at " + equation_name(name, i) +
                           "): a negative mass, or masses that leave a motion without inertia");
 }
 
