@@ -475,6 +475,61 @@ PYBIND11_MODULE(_core, m) {
                           c.model);
       },
       py::arg("text"), py::arg("source") = "case");
+  m.def(
+      "modes_case_text",
+      [](const std::string& text, const std::string& source, int count, std::optional<double> time, bool unloaded, const std::string& method) {
+        // issue #18, io/case_modes.hpp: the lowest modes of a case, shapes as (mode, node, dof)
+        const io::CaseSpec c = io::parse_case(text, source);
+        io::ModesOptions o;
+        o.modal.count = count;
+        if (method == "auto")
+          o.modal.method = ModalMethod::Automatic;
+        else if (method == "dense")
+          o.modal.method = ModalMethod::Dense;
+        else if (method == "sparse")
+          o.modal.method = ModalMethod::Sparse;
+        else
+          throw InputError("method", "'" + method + "' is not allowed; choose 'auto', 'dense' or 'sparse'");
+        o.time = time;
+        o.unloaded = unloaded;
+        io::CaseModes r;
+        {
+          py::gil_scoped_release release;
+          r = io::case_modes(c, o);
+        }
+        const ModalResult& mr = r.modes;
+        const py::ssize_t k = mr.count(), nn = r.nodes.rows();
+        py::array_t<double> shapes({k, nn, py::ssize_t(3)});
+        auto sh = shapes.mutable_unchecked<3>();
+        for (py::ssize_t i = 0; i < k; ++i)
+          for (py::ssize_t n = 0; n < nn; ++n)
+            for (py::ssize_t d = 0; d < 3; ++d) sh(i, n, d) = r.shapes[static_cast<std::size_t>(i)](n, d);
+        Eigen::VectorXd omega(k), freq(k), period(k);
+        std::vector<std::string> stability;
+        for (int i = 0; i < k; ++i) {
+          omega[i] = mr.omega(i);
+          freq[i] = mr.frequency(i);
+          period[i] = mr.period(i);
+          stability.emplace_back(stability_name(mr.stability[static_cast<std::size_t>(i)]));
+        }
+        py::dict out;
+        out["omega2"] = Eigen::VectorXd(mr.omega2);
+        out["omega"] = omega;
+        out["frequency"] = freq;
+        out["period"] = period;
+        out["stability"] = stability;
+        out["shapes"] = shapes;
+        out["nodes"] = r.nodes;
+        out["displacement"] = r.displacement;
+        out["state"] = r.state;
+        out["method"] = mr.method;
+        out["model"] = r.model;
+        out["free_dofs"] = r.free_dofs;
+        out["neutral_tolerance"] = mr.neutral_tolerance;
+        return out;
+      },
+      py::arg("text"), py::arg("source") = "case", py::arg("count") = 6, py::arg("time") = py::none(), py::arg("unloaded") = false,
+      py::arg("method") = "auto");
   m.def("examples", []() {
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [name, text] : app::builtin_examples()) out.emplace_back(name, text);

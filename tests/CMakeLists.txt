@@ -46,6 +46,19 @@ if(TARGET slidebeam_cli_exe)
   set_tests_properties(cli_validate_sliding PROPERTIES PASS_REGULAR_EXPRESSION "ok \\(sliding beam, formulation ul, 4 elements, 12 free DOFs, motion quadratic\\)")
   add_test(NAME cli_sliding_bad_motion COMMAND slidebeam_cli_exe validate ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/sliding_retracts_to_zero.toml)
   set_tests_properties(cli_sliding_bad_motion PROPERTIES WILL_FAIL TRUE)
+  # Modes (docs/modes.md): omega_1 = 1.875104^2 sqrt(EI / (rho A L^4)) = 52.4971 rad/s of the
+  # column's cantilever unloaded; beyond its Euler load (431.8 N) the first mode is unstable;
+  # a static example without density names the massless DOFs and the field (exit 2)
+  add_test(NAME cli_modes_cantilever COMMAND slidebeam_cli_exe modes ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/column_modes.toml --unloaded -k 2
+           -o ${CMAKE_CURRENT_BINARY_DIR}/cli-modes.csv)
+  set_tests_properties(cli_modes_cantilever PROPERTIES PASS_REGULAR_EXPRESSION "\n +1 +52\\.497[0-9]* +8\\.355[0-9]* .*2 mode shapes written")
+  add_test(NAME cli_modes_buckled COMMAND slidebeam_cli_exe modes ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/column_modes.toml -k 2
+           --set loads.0.force=[-500.0,0.0])
+  set_tests_properties(cli_modes_buckled PROPERTIES PASS_REGULAR_EXPRESSION "1 +unstable: omega\\^2 = -[0-9.]+ rad\\^2/s\\^2.*the state is unstable")
+  add_test(NAME cli_modes_massless COMMAND slidebeam_cli_exe modes --example tip-load)
+  set_tests_properties(cli_modes_massless PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_modes_massless_message COMMAND slidebeam_cli_exe modes --example tip-load)
+  set_tests_properties(cli_modes_massless_message PROPERTIES PASS_REGULAR_EXPRESSION "material\\.rho: modes: the mass matrix is singular: 48 free DOFs have no mass \\(node 1 u1")
 endif()
 
 # --set overrides (io/case_overrides.hpp), --progress and integrator = "ida" from the CLI

@@ -55,3 +55,9 @@ from . import shapes, storage  # noqa: E402
 from .storage import load  # noqa: E402
 
 __all__ += ["load", "shapes", "storage"]
+
+# Eigenfrequencies and mode shapes about a state (issue #18, docs/modes.md).
+from . import modal  # noqa: E402
+from .modal import Modes, modes  # noqa: E402
+
+__all__ += ["modal", "Modes", "modes"]

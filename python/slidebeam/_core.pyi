@@ -7,7 +7,7 @@ docstrings). tests/python/test_stubs.py runs mypy.stubtest on this file."""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any, TypedDict, Union
+from typing import Any, Optional, TypedDict, Union
 
 import numpy
 import numpy.typing
@@ -144,6 +144,11 @@ def run_sliding_case_text(text: str, source: str, L: Callable[[float], float], V
 
 def validate_case_text(text: str, source: str = 'case') -> int:
     """Validates a TOML case without running it; returns the number of free DOFs (modes for Galerkin)."""
+
+def modes_case_text(text: str, source: str = 'case', count: int = 6, time: Optional[float] = None, unloaded: bool = False,
+                    method: str = 'auto') -> dict[str, Any]:
+    """The lowest modes of a TOML case (io/case_modes.hpp): omega2, omega, frequency, period (k,), stability (k str),
+    shapes (k, nodes, 3), nodes (nodes, 2), displacement (nodes, 3), state, method, model, free_dofs, neutral_tolerance."""
 
 def examples() -> list[tuple[str, str]]:
     """(name, TOML text) of every built-in example."""

@@ -189,7 +189,9 @@ TEST_CASE("modes: a compressed column's omega_1^2 falls to zero at the buckling 
   SECTION("cantilever column: P_cr = pi^2 EI / (4 L^2)") {
     const double euler = M_PI * M_PI / 4.0;
     const double Pfe = fe_buckling_load(16, Ends::Cantilever, 0.5 * euler, 1.5 * euler);
-    CHECK(Pfe == Approx(euler).epsilon(1e-6));  // measured: 1.5e-8 (h^4 of the cubic elements)
+    // measured 2.6e-6 above: the axial strain P / EA = 2.5e-6 of this extensible column (the
+    // cubic elements' h^4 error is 1e-8 at 16 elements)
+    CHECK(Pfe == Approx(euler).epsilon(5e-6));
     const double w0 = loaded_modes(16, Ends::Cantilever, 0.0, 1).omega2[0];
     // omega_1^2 -> 0 linearly near P_cr: at 0.999 P_cr and 1.001 P_cr it has fallen below
     // 1 % and changed sign; beyond it is reported unstable, not dropped
