@@ -9,7 +9,7 @@ SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
 if [ "${SLIDEBEAM_SKIP_APT:-0}" != 1 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends build-essential cmake ninja-build pkg-config \
-    libeigen3-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
+    libeigen3-dev libspectra-dev libsundials-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev \
     python3-dev python3-pip python3-venv >/dev/null
 fi
 PY=${PYTHON:-python3}
