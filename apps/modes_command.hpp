@@ -21,7 +21,7 @@ inline void print_modes_table(std::ostream& out, const io::CaseModes& m) {
                     r.growth_rate(i));
     else
       std::snprintf(buf, sizeof buf, "%5d %16.7g %16.7g %16.7g%s\n", i + 1, r.omega(i), r.frequency(i), r.period(i),
-                    r.stability[static_cast<std::size_t>(i)] == ModeStability::Neutral ? "   (neutral: omega^2 ~ 0)" : "");
+                    r.stability[static_cast<std::size_t>(i)] == ModeStability::Neutral ? "   (neutral: |omega^2| <= its error bound)" : "");
     out << buf;
   }
 }

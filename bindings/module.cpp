@@ -525,7 +525,7 @@ PYBIND11_MODULE(_core, m) {
         out["method"] = mr.method;
         out["model"] = r.model;
         out["free_dofs"] = r.free_dofs;
-        out["neutral_tolerance"] = mr.neutral_tolerance;
+        out["error_bound"] = Eigen::VectorXd(mr.error_bound);
         return out;
       },
       py::arg("text"), py::arg("source") = "case", py::arg("count") = 6, py::arg("time") = py::none(), py::arg("unloaded") = false,

@@ -148,7 +148,7 @@ def validate_case_text(text: str, source: str = 'case') -> int:
 def modes_case_text(text: str, source: str = 'case', count: int = 6, time: Optional[float] = None, unloaded: bool = False,
                     method: str = 'auto') -> dict[str, Any]:
     """The lowest modes of a TOML case (io/case_modes.hpp): omega2, omega, frequency, period (k,), stability (k str),
-    shapes (k, nodes, 3), nodes (nodes, 2), displacement (nodes, 3), state, method, model, free_dofs, neutral_tolerance."""
+    shapes (k, nodes, 3), nodes (nodes, 2), displacement (nodes, 3), state, method, model, free_dofs, error_bound (k,)."""
 
 def examples() -> list[tuple[str, str]]:
     """(name, TOML text) of every built-in example."""

@@ -28,6 +28,7 @@ UNITS: Dict[str, str] = {
     "omega": "rad/s",
     "frequency": "Hz",
     "period": "s",
+    "error_bound": "rad^2/s^2",
     "shapes": "mass-normalized: phi^T M phi = 1 (length / sqrt(mass) for u1, u2; 1/sqrt(mass) for theta)",
     "nodes": "length",
     "displacement": "length (u1, u2), rad (theta)",
@@ -40,7 +41,10 @@ class Modes:
 
     omega2, omega, frequency, period: (k,) arrays [rad^2/s^2, rad/s, Hz, s]; an unstable
     mode (omega^2 < 0: the state is past a buckling load) has omega, frequency and period
-    NaN and stability "unstable"; a mode with |omega^2| at round-off is "neutral".
+    NaN and stability "unstable"; a mode with |omega^2| <= its error bound is "neutral"
+    (a rigid-body mode, a state at a stability limit, or a mesh so fine that round-off
+    swamps it). error_bound: (k,) the residual bound on the error of omega2 [rad^2/s^2] (its
+    round-off floor: large for very fine or slender meshes).
     shapes: (k, nodes, 3) mode shapes (u1, u2, theta per node; supports 0), mass-normalized.
     nodes: (nodes, 2) reference coordinates (sliding cases: the channel frame, along J1).
     displacement: (nodes, 3) the state the modes are about. state: that state in words;
@@ -58,7 +62,7 @@ class Modes:
     method: str
     model: str
     free_dofs: int
-    neutral_tolerance: float
+    error_bound: np.ndarray
     dofs: Tuple[str, str, str] = ("u1", "u2", "theta")
     units: Dict[str, str] = field(default_factory=lambda: dict(UNITS))
 
@@ -95,4 +99,4 @@ def modes(case: Union[str, os.PathLike, dict], count: int = 6, time: Optional[fl
                  period=np.asarray(r["period"]), stability=list(r["stability"]), shapes=np.asarray(r["shapes"]),
                  nodes=np.asarray(r["nodes"]), displacement=np.asarray(r["displacement"]), state=r["state"],
                  method=r["method"], model=r["model"], free_dofs=int(r["free_dofs"]),
-                 neutral_tolerance=float(r["neutral_tolerance"]))
+                 error_bound=np.asarray(r["error_bound"]))

@@ -40,7 +40,8 @@ TEST_CASE("case modes: a static frame case about its loaded and its undeformed s
   CHECK(loaded.shapes[0].rows() == 17);
   CHECK(loaded.shapes[0].row(0).norm() == 0.0);
   CHECK(loaded.nodes(16, 0) == 1.0);
-  CHECK(loaded.displacement(16, 0) == Approx(-215.89759627382972 / (210e9 * 1e-4)).epsilon(1e-6));
+  // -P L / EA to the strain's own size (1e-5: the Green-Lagrange axial force, measured 1.5e-5)
+  CHECK(loaded.displacement(16, 0) == Approx(-215.89759627382972 / (210e9 * 1e-4)).epsilon(5e-5));
   // past the Euler load the first mode is reported unstable
   const io::CaseSpec over = io::load_case_file(kColumn, {io::parse_override("loads.0.force=[-500.0, 0.0]")});
   const io::CaseModes u = io::case_modes(over, o);

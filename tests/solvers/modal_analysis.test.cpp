@@ -276,3 +276,26 @@ TEST_CASE("modes: a sliding beam at a frozen length is a cantilever of that leng
   CHECK(r.omega(1) / (kCantilever[1] * kCantilever[1] * c) - 1.0 == Approx(0.0).margin(1.1e-5));
   CHECK(r.omega(2) / (kCantilever[2] * kCantilever[2] * c) - 1.0 == Approx(0.0).margin(8e-5));
 }
+
+TEST_CASE("modes: a free-free beam has three neutral rigid-body modes, then beta L = 4.730", "[modes]") {
+  // free-free bending roots equal the clamped-clamped ones (cos bL cosh bL = 1; Blevins table 8-1)
+  Model2D m;
+  m.add_straight_beam({0, 0}, {1, 0}, 16, unit_section());
+  m.add_spring(0, U1, 0.0);  // a model needs a support; a spring of stiffness 0 holds nothing
+  for (ModalMethod method : {ModalMethod::Dense, ModalMethod::Sparse}) {
+#if !SLIDEBEAM_HAVE_SPECTRA
+    if (method == ModalMethod::Sparse) continue;
+#endif
+    BeamSystem2D system(m);
+    ModalSettings s;
+    s.count = 5;
+    s.method = method;
+    const ModalResult r = modal_analysis(system, 0.0, Eigen::VectorXd::Zero(system.size()), s);
+    INFO(r.method);
+    for (int i = 0; i < 3; ++i) CHECK(r.stability[static_cast<std::size_t>(i)] == ModeStability::Neutral);
+    CHECK(r.stability[3] == ModeStability::Stable);
+    // 16 elements, dense and sparse alike: measured 5.24e-6 and 3.93e-5 (h^4, as clamped-clamped)
+    CHECK(r.omega(3) / (kClampedClamped[0] * kClampedClamped[0]) - 1.0 == Approx(0.0).margin(1.1e-5));
+    CHECK(r.omega(4) / (kClampedClamped[1] * kClampedClamped[1]) - 1.0 == Approx(0.0).margin(8e-5));
+  }
+}

@@ -66,8 +66,12 @@ inline const char* stability_name(ModeStability s) {
 struct ModalResult {
   Eigen::VectorXd omega2;   ///< eigenvalues omega^2 [rad^2/s^2], ascending (negative: unstable)
   Eigen::MatrixXd shapes;   ///< free-DOF mode shapes as columns, phi^T M phi = 1, largest entry > 0
-  std::vector<ModeStability> stability;  ///< per mode: |omega^2| <= neutral_tolerance is Neutral
-  double neutral_tolerance = 0.0;        ///< round-off level of omega^2 (1e3 eps x the largest K_ii / M_ii)
+  /// Per mode: Neutral when |omega^2| <= error_bound (not distinguishable from 0: a rigid-body
+  /// mode, a state at a stability limit, or a mesh so fine that round-off swamps the mode).
+  std::vector<ModeStability> stability;
+  /// Per mode, the residual bound |K phi - omega^2 M phi| in the diag(M)^-1 norm (phi^T M phi = 1),
+  /// an estimate of the absolute error of omega^2: the round-off floor of a fine or slender mesh.
+  Eigen::VectorXd error_bound;
   std::string method;                    ///< "dense" or "sparse (Spectra shift-invert, sigma = ...)"
 
   int count() const { return static_cast<int>(omega2.size()); }
@@ -247,12 +251,19 @@ inline ModalResult solve_modes(const ResidualSystem::Matrix& K_in, const Residua
   detail::dense_modes(K, M, k, r);
 #endif
   detail::fix_sign(r.shapes);
-  r.neutral_tolerance = 1e3 * std::numeric_limits<double>::epsilon() * scale;
+  // The eigen-residual bounds the error of omega^2 (rigorously for a diagonal M); it includes
+  // the round-off of K phi itself, so it is pessimistic (measured 10-1000x the true error).
+  const Eigen::VectorXd dinv = M.diagonal().cwiseSqrt().cwiseInverse();
+  r.error_bound.resize(r.omega2.size());
   r.stability.resize(static_cast<std::size_t>(r.omega2.size()));
-  for (int i = 0; i < r.omega2.size(); ++i)
-    r.stability[static_cast<std::size_t>(i)] = std::abs(r.omega2[i]) <= r.neutral_tolerance ? ModeStability::Neutral
-                                               : r.omega2[i] < 0.0                           ? ModeStability::Unstable
-                                                                                             : ModeStability::Stable;
+  for (int i = 0; i < r.omega2.size(); ++i) {
+    const Eigen::VectorXd phi = r.shapes.col(i);
+    const Eigen::VectorXd res = K * phi - r.omega2[i] * (M * phi);
+    r.error_bound[i] = dinv.cwiseProduct(res).norm();
+    r.stability[static_cast<std::size_t>(i)] = std::abs(r.omega2[i]) <= r.error_bound[i] ? ModeStability::Neutral
+                                               : r.omega2[i] < 0.0                       ? ModeStability::Unstable
+                                                                                         : ModeStability::Stable;
+  }
   return r;
 }
 
