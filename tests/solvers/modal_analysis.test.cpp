@@ -183,6 +183,18 @@ TEST_CASE("modes: the sparse shift-invert path agrees with the dense one", "[mod
   CHECK_THAT(b.method, Catch::Matchers::StartsWith("sparse"));
   for (double x : omega_errors(b, kCantilever, 3)) CHECK(std::abs(x) < 1e-7);
 }
+#else
+TEST_CASE("modes: without Spectra the sparse method is refused and the dense one used", "[modes]") {
+  CHECK_THROWS_AS(undeformed_modes(beam_model(8, Ends::Cantilever), 2, ModalMethod::Sparse), InputError);
+  BeamSystem2D big(beam_model(100, Ends::Cantilever));  // 300 DOFs, above dense_limit
+  ModalSettings ms;
+  ms.count = 3;
+  ms.dense_limit = 100;
+  const ModalResult b = modal_analysis(big, 0.0, Eigen::VectorXd::Zero(big.size()), ms);
+  CHECK(b.method == "dense");
+  // the dense round-off, 1e-8 at 64 and 1.2e-7 at 128 elements (docs/modes.md), bounds these
+  for (double x : omega_errors(b, kCantilever, 3)) CHECK(std::abs(x) < 3e-7);
+}
 #endif
 
 TEST_CASE("modes: a compressed column's omega_1^2 falls to zero at the buckling load", "[modes]") {

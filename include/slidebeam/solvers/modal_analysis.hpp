@@ -25,7 +25,8 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 
-#if __has_include(<Spectra/SymGEigsShiftSolver.h>)
+// -DSLIDEBEAM_NO_SPECTRA builds the fallback even where Spectra is installed (to test it).
+#if !defined(SLIDEBEAM_NO_SPECTRA) && __has_include(<Spectra/SymGEigsShiftSolver.h>)
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
