@@ -117,8 +117,12 @@ if(TARGET slidebeam_cli_exe)
                                              -o ${CMAKE_CURRENT_BINARY_DIR}/cli-energy-conserving.csv)
   set_tests_properties(cli_energy_conserving PROPERTIES PASS_REGULAR_EXPRESSION "states written")
   add_test(NAME cli_energy_conserving_sliding_refused COMMAND slidebeam_cli_exe validate ${CMAKE_SOURCE_DIR}/examples/reverse-spaghetti.toml
-                                                             --set analysis.integrator=energy-conserving)
-  set_tests_properties(cli_energy_conserving_sliding_refused PROPERTIES PASS_REGULAR_EXPRESSION "analysis.integrator: \"energy-conserving\" is available for planar frames only")
+                                                             --set analysis.integrator=energy-conserving --set sliding.formulation=ul)
+  set_tests_properties(cli_energy_conserving_sliding_refused PROPERTIES PASS_REGULAR_EXPRESSION "sliding.formulation: integrator = \"energy-conserving\" needs the consistent co-rotational element")
+  add_test(NAME cli_energy_conserving_sliding COMMAND slidebeam_cli_exe run ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/large_amplitude_reverse_spaghetti.toml
+                                                     --set analysis.integrator=energy-conserving --set analysis.t_end=0.2 --set sliding.elements=8
+                                                     -o ${CMAKE_CURRENT_BINARY_DIR}/cli-energy-conserving-sliding.csv)
+  set_tests_properties(cli_energy_conserving_sliding PROPERTIES PASS_REGULAR_EXPRESSION "states written")
 endif()
 
 # Statics at scale (issue #22 item 11, docs/reliability.md "Static Newton on fine meshes"):

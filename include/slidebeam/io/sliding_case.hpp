@@ -191,9 +191,17 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     c.run.time.t_start = a.number("t_start", 0.0);
     read_dynamic_analysis(a, c.run.time, &c.ida);
     read_balance_check(a, c.balance, true);
-    if (c.run.time.scheme == TimeScheme::EnergyConserving)
-      throw InputError(a.field("integrator"), "\"energy-conserving\" is available for planar frames only so far (the discrete drive work of "
-                                              "the sliding elements is not yet derived); use \"generalized-alpha\" with rho_inf < 1");
+    if (c.run.time.scheme == TimeScheme::EnergyConserving) {
+      // The discrete-gradient step needs the element Lagrangian (docs/derivations/energy-conserving.md section 8).
+      if (c.formulation != SlidingFormulation::Corotational)
+        throw InputError("sliding.formulation", "integrator = \"energy-conserving\" needs the consistent co-rotational element "
+                                                "(formulation = \"cc\"): the \"ul\", \"stretched\" and \"linear\" sliding elements "
+                                                "have no Lagrangian to take discrete gradients of");
+      if (a.has("rho_inf") && a.number("rho_inf") != 1.0)
+        throw InputError(a.field("rho_inf"), "the energy-conserving step of sliding beams has no energy-decaying variant yet: use rho_inf = 1 "
+                                             "(or \"generalized-alpha\" with rho_inf < 1 for numerical dissipation), got " +
+                                                 slidebeam::detail::format_value(a.number("rho_inf")));
+    }
     for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }

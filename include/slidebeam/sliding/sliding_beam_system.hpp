@@ -25,13 +25,21 @@
 //    1/2 rhoA (L_B - L) V^2), strain and gravity energy, and the drive force F that the
 //    axial drive applies along J1 to keep L(t) prescribed (Lagrange's equation of the
 //    prescribed coordinate L). Without damping and loads d(T + Pi + Vg)/dt = F V exactly.
+//  * The discrete-step seam (fem/discrete_step.hpp) for integrator = "energy-conserving":
+//    the element steps of elements/sliding_discrete_step2d.hpp in the extended coordinates
+//    (q, L), damping at the mid-step state, tip loads averaged; the L rows define the
+//    discrete drive force (docs/derivations/energy-conserving.md section 8).
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "slidebeam/elements/sliding_discrete_step2d.hpp"
+#include "slidebeam/fem/discrete_step.hpp"
 #include "slidebeam/fem/dof_map.hpp"
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/load_history.hpp"
@@ -94,11 +102,13 @@ inline int sliding_free_dofs(const SlidingBeamOptions& options) {
 }
 
 template <class E>
-class SlidingBeamSystem : public ResidualSystem {
+class SlidingBeamSystem : public ResidualSystem, public DiscreteStepSystem {
   static_assert(is_sliding_element_v<E>, "E breaks the sliding element contract (fem/element_contract.hpp, part 2)");
 
  public:
   static constexpr int kDofsPerNode = 3;
+  using Vector = ResidualSystem::Vector;
+  using Matrix = ResidualSystem::Matrix;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   using Mat6 = Eigen::Matrix<double, 6, 6>;
 
@@ -132,6 +142,9 @@ class SlidingBeamSystem : public ResidualSystem {
     full_v_.setZero(dofs_.num_total());
     full_a_.setZero(dofs_.num_total());
     full_R_.setZero(dofs_.num_total());
+    step_u0_.setZero(dofs_.num_total());
+    step_v0_.setZero(dofs_.num_total());
+    step_v1_.setZero(dofs_.num_total());
   }
 
   const E& element() const noexcept { return element_; }
@@ -313,10 +326,115 @@ class SlidingBeamSystem : public ResidualSystem {
     return o;
   }
 
+  // --- the discrete-step seam (fem/discrete_step.hpp): integrator = "energy-conserving" ---
+  int step_size() const override { return size(); }
+  Matrix make_step_jacobian() const override { return assembler_.make_matrix(); }
+  std::string discrete_step_unsupported() const override {
+    if constexpr (!detail::has_lagrangian_parts<E>::value)
+      return "the sliding element has no templated Lagrangian (lagrangian_parts) to take discrete gradients of; use "
+             "sliding.formulation = \"cc\"";
+    return {};
+  }
+  void evaluate_step(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients&, Vector* R, Matrix* J) override {
+    step_pass(st, u1, R, J, nullptr);
+  }
+  StepBalance step_balance(const DiscreteStep& st, const Vector& u1) override {
+    StepBalance b;
+    step_pass(st, u1, nullptr, nullptr, &b);
+    return b;
+  }
+
   /// Full nodal displacement vector (channel frame) from the free vector.
   Eigen::VectorXd full(const Vector& u) const { return dofs_.expand(u); }
 
  private:
+  /// One pass over the elements for the step residual (D29) and its exact Jacobian dR/du1
+  /// (the damping matrix's q-dependence left out, as in evaluate), or for the audit (D30).
+  void step_pass(const DiscreteStep& st, const Vector& u1, Vector* R, Matrix* J, StepBalance* audit) {
+    if constexpr (!detail::has_lagrangian_parts<E>::value) {
+      (void)st, (void)u1, (void)R, (void)J, (void)audit;
+      throw std::logic_error("SlidingBeamSystem::evaluate_step: " + discrete_step_unsupported());
+    } else {
+      if (st.xi != 0.0)
+        throw InputError("analysis.rho_inf", "the energy-conserving step of sliding beams has no energy-decaying variant yet: use rho_inf = 1");
+      const double h = st.h, t0 = st.t0, t1 = st.t0 + h;
+      dofs_.scatter_free(*st.u0, step_u0_);
+      dofs_.scatter_free(u1, full_u_);
+      dofs_.scatter_free(*st.v0, step_v0_);
+      step_v1_ = 2.0 * (full_u_ - step_u0_) / h - step_v0_;  // (D1), xi = 0; prescribed DOFs stay 0
+      const AxialState A0 = motion_.at(t0), A1 = motion_.at(t1), Am = motion_.at(t0 + 0.5 * h);
+      check_state(A0, t0);
+      check_state(A1, t1);
+      double alpha = 0.0, beta = 0.0;
+      damping_coefficients(Am, alpha, beta);  // damping at the mid-step state: its work is >= 0 (D29)
+      if (R) full_R_.setZero();
+      if (J) SparseAssembler::set_zero(*J);
+      SlidingStepElementInput in;
+      in.L0 = A0.L;
+      in.L1 = A1.L;
+      in.V0 = A0.V;
+      in.V1 = A1.V;
+      in.h = h;
+      in.dv_dq = 2.0 / h;
+      SlidingStepElementOutput out;
+      double F_bar = 0.0, dpL = 0.0, W_damp = 0.0, E0 = 0.0, E1 = 0.0;
+      Vec6 Re;
+      Mat6 Je;
+      for (int e = 1; e <= n_; ++e) {
+        gather(e, step_u0_, in.q0);
+        gather(e, full_u_, in.q1);
+        gather(e, step_v0_, in.v0);
+        gather(e, step_v1_, in.v1);
+        sliding_step_element(element_, SlidingElementMotion::at(A0, e, n_), in, out);
+        Re = out.r.template head<6>();
+        Je = out.J.template topRows<6>();
+        if (alpha > 0.0 || beta > 0.0) {
+          const SlidingElementMotion mm = SlidingElementMotion::at(Am, e, n_);
+          const Vec6 qm = 0.5 * (in.q0 + in.q1), dq = in.q1 - in.q0;
+          const Mat6 Cd = damping_matrix(mm, qm, alpha, beta);
+          Vec6 fd = Cd * (dq / h);
+          if (beta > 0.0) add_damping_rate_offset(mm, qm, beta, fd);
+          Re += fd;
+          Je += Cd / h;
+          W_damp += dq.dot(fd);
+        }
+        F_bar += out.r[6];
+        dpL += out.pL1 - out.pL0;
+        E0 += out.T0 + out.Pi0 + out.Vg0;
+        E1 += out.T1 + out.Pi1 + out.Vg1;
+        if (R)
+          for (int i = 0; i < 6; ++i) full_R_[global(e, i)] += Re[i];
+        if (J) assembler_.scatter(e - 1, Je, *J);
+      }
+      // Tip loads: the step average (the tip moment on the rotation DOF, dtheta/ddof3 = 1 for CC).
+      const Eigen::Vector3d P = 0.5 * (tip_load(t0) + tip_load(t1));
+      const int tip[3] = {dofs_.index(n_, 0), dofs_.index(n_, 1), dofs_.index(n_, 2)};
+      if (R) {
+        for (int c = 0; c < 3; ++c) full_R_[tip[c]] -= P[c];
+        R->resize(dofs_.num_free());
+        for (int i = 0; i < dofs_.num_free(); ++i) (*R)[i] = full_R_[dofs_.global_of_equation(i)];
+      }
+      if (audit) {
+        // The rigid part in the channel, exactly: its energy change is work of the drive.
+        const auto& s = element_.section();
+        const double rhoA = s.rho * s.A, g1 = element_.gravity().x();
+        auto rigid = [&](const AxialState& a) {
+          const double LB = std::max(total_length(), a.L);
+          return 0.5 * rhoA * (LB - a.L) * a.V * a.V + 0.5 * rhoA * g1 * (LB - a.L) * (LB - a.L);
+        };
+        const double dL = A1.L - A0.L, delta = dL - 0.5 * h * (A0.V + A1.V);
+        audit->E0 = E0 + rigid(A0);
+        audit->E1 = E1 + rigid(A1);
+        audit->drive_work = dL * F_bar - delta * dpL / h + rigid(A1) - rigid(A0);  // (D30)
+        audit->damping_work = W_damp;
+        double W = 0.0;
+        for (int c = 0; c < 3; ++c)
+          if (dofs_.equation(tip[c]) >= 0) W += P[c] * (full_u_[tip[c]] - step_u0_[tip[c]]);
+        audit->load_work = W;
+      }
+    }
+  }
+
   int global(int e, int i) const noexcept { return dofs_.index(e - 1 + i / 3, i % 3); }
   void gather(int e, const Eigen::VectorXd& full, Vec6& x) const {
     for (int i = 0; i < 6; ++i) x[i] = full[global(e, i)];
@@ -347,6 +465,7 @@ class SlidingBeamSystem : public ResidualSystem {
   int n_ = 0;
   double LB_ = 0.0;
   Eigen::VectorXd full_u_, full_v_, full_a_, full_R_;
+  Eigen::VectorXd step_u0_, step_v0_, step_v1_;  ///< scratch of the discrete step
 };
 
 }  // namespace slidebeam

@@ -22,6 +22,7 @@
 #include "slidebeam/sliding/energy_balance.hpp"
 #include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
+#include "slidebeam/solvers/energy_conserving.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
 namespace slidebeam {
@@ -71,6 +72,12 @@ using SlidingIntegrate = std::function<DynamicResult(const Eigen::VectorXd&, con
 /// With `balance`, every step (not only the recorded ones) is added to that energy account
 /// before the recorded states are handed on, so that its work integral has the accuracy of
 /// the step (fixed-step integrators; `integrate` must be empty).
+/// rs.time.scheme = EnergyConserving runs EnergyConservingIntegrator on the system's
+/// discrete-step seam; `balance` then takes the step audits (SlidingEnergyBalance::add_step),
+/// and each state is handed on one step late with the acceleration (v_{k+1} - v_{k-1}) /
+/// (t_{k+1} - t_{k-1}) (one-sided at the two ends), so that the drive-force column, which
+/// depends on it, is second-order accurate like the states (the scheme's own (v1 - v0)/h is
+/// the acceleration of the mid-step, first order at the step ends).
 template <class E>
 SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSettings& rs, const SlidingObserver& on_state = {},
                               const SlidingIntegrate& integrate = {}, SlidingEnergyBalance* balance = nullptr) {
@@ -102,6 +109,42 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
   }
   TimeIntegrationSettings ts = rs.time;
   ts.store_states = false;
+  if (ts.scheme == TimeScheme::EnergyConserving && !integrate) {
+    const int every = ts.record_every;
+    EnergyConservingSettings es = energy_conserving_settings(ts);
+    es.record_every = 1;
+    es.store_states = false;
+    EnergyConservingIntegrator ec(sys, es);
+    std::vector<StepBalance> pending;  // audits of the steps after the state not yet handed on
+    bool have_prev = false, have_before = false;
+    DynamicState prev;
+    Eigen::VectorXd v_before;
+    double t_before = 0.0;
+    auto emit = [&](DynamicState s, const Eigen::VectorXd& a, bool last) {
+      s.a = a;
+      const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
+      if (balance) balance->add(s.t, o);
+      if (on_state && (last || s.step % every == 0 || s.t >= ts.t_end - 1e-12 * ts.dt)) on_state(s, o);
+    };
+    auto each_step = [&](const DynamicState& s) {
+      if (have_prev) {
+        const Eigen::VectorXd a = have_before ? Eigen::VectorXd((s.v - v_before) / (s.t - t_before)) : Eigen::VectorXd((s.v - prev.v) / (s.t - prev.t));
+        emit(prev, a, false);
+        v_before = prev.v;
+        t_before = prev.t;
+        have_before = true;
+      }
+      if (balance)
+        for (const auto& b : pending) balance->add_step(b);
+      pending.clear();
+      prev = s;
+      have_prev = true;
+    };
+    out.result = ec.run(u0, v0, each_step, [&](double, const StepBalance& b) { pending.push_back(b); });
+    if (have_prev)
+      emit(prev, have_before ? Eigen::VectorXd((prev.v - v_before) / (prev.t - t_before)) : Eigen::VectorXd::Zero(n), true);
+    return out;
+  }
   if (balance && !integrate) {
     const int every = ts.record_every;
     ts.record_every = 1;
