@@ -200,6 +200,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
         out << "no state computed: " << csv_path << " not written\n";
     }
     for (const auto& w : r.warnings) err << "slidebeam: warning: " << w << "\n";
+    for (const auto& m : r.notes) err << "slidebeam: note: " << m << "\n";
     if (r.interrupted) {
       const int sig = received_stop_signal();
       err << "slidebeam: " << r.message << (sig ? std::string(" (stopped by ") + stop_signal_name(sig) + ")" : std::string()) << "\n";

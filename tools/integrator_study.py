@@ -5,10 +5,21 @@ static deflection under a 3.63 N tip load (27.5 % of L0), run to 10 s with each 
 mesh and step. Prints a Markdown table (docs/integrators.md).
 
     python3 tools/integrator_study.py --exe build/apps/slidebeam [--elements 8 16 32 64] [--dt 1e-3 5e-4]
+    python3 tools/integrator_study.py --schemes energy-conserving          # the new scheme only
+    python3 tools/integrator_study.py --case steel-tape --schemes newmark energy-conserving \
+        --elements 8 16 --dt 1e-3 5e-4 2.5e-4
 
 Each cell: how far the run got and why it stopped (the energy balance check, Newton), the
-largest |E - E0 - W| / E0 of the history, and the maximum |tip_deflection| in each 1 s window
-from 8 s to 10 s (the windowed amplitude that should converge with the mesh).
+largest |E - E0 - W| / E0 of the history (W the trapezoidal integral of the drive, load and
+damping power columns, i.e. of the code's continuous drive force F V: an account independent
+of the scheme's own), for "energy-conserving" the largest per-step defect of the scheme's own
+step audit |E1 - E0 - W_step| / E (the CLI's note), and the maximum |tip_deflection| in each
+1 s window from 8 s to 10 s (the windowed amplitude that should converge with the mesh; for
+the steel tape the windows 1-2 s and 2-3 s).
+
+--case steel-tape: a steel tape measure blade (E = 200 GPa, rho = 7850 kg/m^3, 20 mm x 0.2 mm)
+deployed from 0.1 m to 1.2 m in 3 s by the repositional law (4.1.33), under gravity across the
+channel (0, -9.81) m/s^2, Rayleigh alpha = 1 1/s, from rest and straight.
 """
 from __future__ import annotations
 
@@ -26,7 +37,34 @@ SCHEMES = {
     "generalized-alpha 0.9": ["--set", "analysis.integrator=generalized-alpha", "--set", "analysis.rho_inf=0.9"],
     "generalized-alpha 0.5": ["--set", "analysis.integrator=generalized-alpha", "--set", "analysis.rho_inf=0.5"],
     "ida": ["--set", "analysis.integrator=ida", "--set", "analysis.rtol=1e-6", "--set", "analysis.atol=1e-9"],
+    "energy-conserving": ["--set", "analysis.integrator=energy-conserving"],
 }
+
+STEEL_TAPE = """title = "Steel tape measure blade deployed under gravity (issue #17)"
+[beam]
+E = 200e9
+A = 4.0e-6          # 20 mm x 0.2 mm
+I = 1.3333333333333333e-14
+rho = 7850.0
+total_length = 1.3
+[motion]
+kind = "repositional"
+L0 = 0.1
+c0 = 1.1
+t0 = 3.0
+[sliding]
+formulation = "cc"
+elements = 8
+gravity = [0.0, -9.81]
+[damping]
+kind = "rayleigh"
+alpha = 1.0
+[analysis]
+t_end = 3.0
+dt = 1.0e-3
+[output]
+every = 1
+"""
 
 
 def case_text() -> str:
@@ -36,12 +74,16 @@ def case_text() -> str:
     return text
 
 
-def run(exe: str, case: pathlib.Path, n: int, dt: float, extra: list[str], out: pathlib.Path) -> dict:
+def run(exe: str, case: pathlib.Path, n: int, dt: float, extra: list[str], out: pathlib.Path, windows=(8, 9)) -> dict:
     p = subprocess.run([exe, "run", str(case), "--quiet", "-o", str(out), "--set", f"sliding.elements={n}",
                         "--set", f"analysis.dt={dt}", "--set", "output.every=1", "--set", "analysis.balance_check=off", *extra],
                        capture_output=True, text=True)
     rows = list(csv.DictReader(open(out))) if out.exists() else []
-    res = {"exit": p.returncode, "message": p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ""}
+    lines = [l for l in p.stderr.strip().splitlines() if "note:" not in l]
+    res = {"exit": p.returncode, "message": lines[-1] if lines else ""}
+    m = re.search(r"largest per-step defect \|E1 - E0 - W_step\| / E = ([0-9.eE+-]+)", p.stderr)
+    if m:
+        res["step_defect"] = float(m.group(1))
     if not rows:
         return res
     t = [float(r["t"]) for r in rows]
@@ -54,7 +96,7 @@ def run(exe: str, case: pathlib.Path, n: int, dt: float, extra: list[str], out: 
     res["t_last"] = t[-1]
     res["balance"] = worst
     res["windows"] = [max((abs(float(r["tip_deflection"])) for r in rows if k <= float(r["t"]) < k + 1), default=float("nan"))
-                      for k in (8, 9)]
+                      for k in windows]
     return res
 
 
@@ -64,20 +106,25 @@ def main() -> int:
     ap.add_argument("--elements", type=int, nargs="*", default=[8, 16, 32, 64])
     ap.add_argument("--dt", type=float, nargs="*", default=[1e-3, 5e-4])
     ap.add_argument("--schemes", nargs="*", default=list(SCHEMES))
+    ap.add_argument("--case", choices=["large-amplitude", "steel-tape"], default="large-amplitude")
     args = ap.parse_args()
+    tape = args.case == "steel-tape"
+    windows = (1, 2) if tape else (8, 9)
     with tempfile.TemporaryDirectory() as d:
         case = pathlib.Path(d) / "large.toml"
-        case.write_text(case_text())
-        print("| integrator | n | dt [s] | reached t [s] | max \\|E − E0 − W\\| / E0 | max \\|tip\\| 8–9 s, 9–10 s [cm] | stop |")
-        print("|---|---|---|---|---|---|---|")
+        case.write_text(STEEL_TAPE if tape else case_text())
+        wins = "1–2 s, 2–3 s" if tape else "8–9 s, 9–10 s"
+        print("| integrator | n | dt [s] | reached t [s] | max \\|E − E0 − W\\| / E0 | per-step defect / E | max \\|tip\\| %s [cm] | stop |" % wins)
+        print("|---|---|---|---|---|---|---|---|")
         for s in args.schemes:
             for n in args.elements:
                 for dt in args.dt:
-                    r = run(args.exe, case, n, dt, SCHEMES[s], pathlib.Path(d) / "out.csv")
+                    r = run(args.exe, case, n, dt, SCHEMES[s], pathlib.Path(d) / "out.csv", windows)
                     win = ", ".join("%.3f" % (100 * w) for w in r.get("windows", []))
                     stop = "" if r["exit"] == 0 else r["message"][:90].replace("|", "/")
-                    print("| %s | %d | %g | %s | %s | %s | %s |" % (s, n, dt, "%.3f" % r["t_last"] if "t_last" in r else "—",
-                                                                 "%.2e" % r["balance"] if "balance" in r else "—", win, stop),
+                    print("| %s | %d | %g | %s | %s | %s | %s | %s |" % (s, n, dt, "%.3f" % r["t_last"] if "t_last" in r else "—",
+                                                                      "%.2e" % r["balance"] if "balance" in r else "—",
+                                                                      "%.1e" % r["step_defect"] if "step_defect" in r else "—", win, stop),
                           flush=True)
     return 0
 

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -272,6 +273,9 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingEnergyBalance balance;
     BalanceMonitor monitor(c.balance);
     const bool check_energy = c.balance.action != BalanceAction::Off && !c.ida.enabled;
+    const bool ec = rs.time.scheme == TimeScheme::EnergyConserving;
+    double E_start = 0.0;
+    bool first_row = true;
     // A floor for the energy scale of a run that starts from rest under gravity: the weight's
     // potential over the whole beam (otherwise round-off-sized startup errors of nJ would count).
     double LB = sys.total_length();
@@ -287,14 +291,23 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
                                      o.drive_force, o.drive_power, o.load_power, o.damping_power, static_cast<double>(s.iterations)};
           table.add(row);
           if (on_row) on_row(row);
+          if (first_row) E_start = o.kinetic + o.strain + o.gravity;
+          first_row = false;
           // checked after the row is kept: a violation stops with the offending state written;
           // IDA reports its output times only, too coarse a quadrature for the energy test
           if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work() + gravity_scale);
           monitor.reach(s.t, std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
         },
-        integrate, check_energy ? &balance : nullptr);
+        integrate, (check_energy || ec) ? &balance : nullptr);
     st.status() = out.result.status();
     st.warnings = monitor.warnings();
+    if (ec) {  // the scheme's own account: per-step defect (D30) and E - E0 - W from the step audits
+      std::ostringstream os;
+      os.precision(3);
+      os << "energy-conserving step audit: largest per-step defect |E1 - E0 - W_step| / E = " << balance.max_step_defect()
+         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start << " J)";
+      st.notes.push_back(os.str());
+    }
     st.steps = out.result.steps;
     st.total_iterations = out.result.total_iterations;
   } catch (const AnalysisError& e) {

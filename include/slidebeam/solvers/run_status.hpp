@@ -14,6 +14,7 @@ struct RunStatus {
   bool interrupted = false;  ///< stopped by a cancellation request (Ctrl-C); the converged states are kept
   std::string message;       ///< why the run stopped early (empty if completed)
   std::vector<std::string> warnings;  ///< balances violated in a run told to go on (analysis.balance_check = "warn")
+  std::vector<std::string> notes;     ///< facts about a run that completed (e.g. the energy-conserving step audit)
 
   RunStatus& status() noexcept { return *this; }
   const RunStatus& status() const noexcept { return *this; }

@@ -1,0 +1,47 @@
+"""integrator = "energy-conserving" for sliding beams through the case front end
+(slidebeam.run_case passes [analysis] integrator to the C++ case reader;
+docs/derivations/energy-conserving.md section 8)."""
+import tomllib
+
+import numpy as np
+import pytest
+
+import slidebeam as sb
+
+
+def _large_amplitude(**analysis):
+    case = tomllib.loads(sb.example_text("reverse-spaghetti"))
+    case["damping"] = {"kind": "none"}
+    case["initial"] = {"tip_load": [0.0, 3.6302504967543547, 0.0]}  # 27.5 % of L0
+    case["sliding"]["elements"] = 4
+    case["output"] = {"every": 1}
+    case["analysis"].update({"t_end": 0.3, "dt": 1e-3, **analysis})
+    return case
+
+
+def test_energy_conserving_sliding_run_has_the_newmark_columns_and_closes_its_balance():
+    ec = sb.run_case(_large_amplitude(integrator="energy-conserving"))
+    nm = sb.run_case(_large_amplitude())
+    assert ec.completed and nm.completed
+    assert ec.columns == nm.columns
+    assert len(ec["t"]) == len(nm["t"])
+    # the same prescribed motion and release state
+    assert np.array_equal(ec["L"], nm["L"])
+    assert ec["tip_deflection"][0] == nm["tip_deflection"][0]
+    # The trapezoidal account of the written columns (drive, load and damping power: the
+    # continuous F V, an account independent of the scheme's audit) closes to O(dt^2):
+    # exact identity for the audit, second-order quadrature for the columns.
+    E = ec["kinetic_energy"] + ec["strain_energy"] + ec["gravity_energy"]
+    P = ec["drive_power"] + ec["load_power"] - ec["damping_power"]
+    W = np.concatenate([[0.0], np.cumsum(0.5 * (P[1:] + P[:-1]) * np.diff(ec["t"]))])
+    assert np.max(np.abs(E - E[0] - W)) < 0.3 * E[0]
+
+
+def test_energy_conserving_sliding_refuses_other_formulations_and_rho_inf():
+    case = _large_amplitude(integrator="energy-conserving")
+    case["sliding"]["formulation"] = "ul"
+    with pytest.raises(sb.InputError, match=r"sliding.formulation: integrator = \"energy-conserving\" needs the consistent co-rotational"):
+        sb.run_case(case)
+    case = _large_amplitude(integrator="energy-conserving", rho_inf=0.9)
+    with pytest.raises(sb.InputError, match=r"analysis.rho_inf: the energy-conserving step of sliding beams has no energy-decaying variant"):
+        sb.run_case(case)
