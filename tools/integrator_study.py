@@ -90,9 +90,10 @@ def run(exe: str, case: pathlib.Path, n: int, dt: float, extra: list[str], out: 
     E = [float(r["kinetic_energy"]) + float(r["strain_energy"]) + float(r["gravity_energy"]) for r in rows]
     P = [float(r["drive_power"]) + float(r["load_power"]) - float(r["damping_power"]) for r in rows]
     W, worst = 0.0, 0.0
+    scale = abs(E[0]) if E[0] != 0.0 else max(abs(e) for e in E)  # a start from rest, straight: E0 = 0, use max |E|
     for i in range(1, len(t)):
         W += 0.5 * (P[i] + P[i - 1]) * (t[i] - t[i - 1])
-        worst = max(worst, abs(E[i] - E[0] - W) / abs(E[0]))
+        worst = max(worst, abs(E[i] - E[0] - W) / scale)
     res["t_last"] = t[-1]
     res["balance"] = worst
     res["windows"] = [max((abs(float(r["tip_deflection"])) for r in rows if k <= float(r["t"]) < k + 1), default=float("nan"))

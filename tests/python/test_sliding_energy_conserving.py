@@ -45,3 +45,15 @@ def test_energy_conserving_sliding_refuses_other_formulations_and_rho_inf():
     case = _large_amplitude(integrator="energy-conserving", rho_inf=0.9)
     with pytest.raises(sb.InputError, match=r"analysis.rho_inf: the energy-conserving step of sliding beams has no energy-decaying variant"):
         sb.run_case(case)
+
+
+def test_sliding_beam_run_passes_the_integrator_through():
+    # slidebeam.SlidingBeam.run builds the case dict: integrator reaches the same C++ reader.
+    beam = sb.SlidingBeam(E=68.96e9, A=4.3434e-5, I=1.059e-11, rho=3144.3858, elements=4)
+    kw = dict(t_end=0.2, dt=1e-3, initial={"tip_deflection": 0.05})
+    ec = beam.run(sb.sliding.quadratic(0.4255, 0.041, 0.0), integrator="energy-conserving", **kw)
+    nm = beam.run(sb.sliding.quadratic(0.4255, 0.041, 0.0), **kw)
+    assert ec.completed and nm.completed
+    # an independent scheme on the same equations: close at this dt, not equal
+    assert np.max(np.abs(ec["tip_deflection"] - nm["tip_deflection"])) < 1e-3 * 0.05
+    assert not np.array_equal(ec["tip_deflection"], nm["tip_deflection"])

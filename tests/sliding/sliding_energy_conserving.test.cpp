@@ -8,12 +8,14 @@
 //  * the discrete drive work converges to the trapezoidal quadrature of the code's continuous
 //    drive power F V (drive_force, Lagrange's equation of L) at second order as h -> 0;
 //  * V = 0, constant L: an undamped free beam keeps T + U to the Newton tolerance at a large step;
-//  * small amplitude: the scheme and Newmark's trapezoidal rule converge to the same solution
-//    of the reverse-spaghetti beam (their difference falls like dt^2).
+//  * small amplitude: the scheme and Newmark's trapezoidal rule converge (each at second
+//    order) to the same solution of the reverse-spaghetti beam (their difference falls at
+//    least like dt^2: an independent scheme on the same equations).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/elements/sliding_discrete_step2d.hpp"
@@ -320,22 +322,34 @@ std::vector<double> spaghetti_tip(TimeScheme scheme, double dt) {
 }  // namespace
 
 TEST_CASE("sliding EC: small amplitude, the same solution as Newmark's trapezoidal rule", "[sliding][energy-conserving]") {
-  double d[3];
   const double dts[3] = {4e-3, 2e-3, 1e-3};
-  double tip = 0.0;
+  std::vector<double> ec[3], nm[3];
   for (int k = 0; k < 3; ++k) {
-    const std::vector<double> a = spaghetti_tip(TimeScheme::EnergyConserving, dts[k]), b = spaghetti_tip(TimeScheme::Newmark, dts[k]);
-    REQUIRE(a.size() == b.size());
-    d[k] = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      d[k] = std::max(d[k], std::abs(a[i] - b[i]));
-      tip = std::max(tip, std::abs(b[i]));
-    }
+    ec[k] = spaghetti_tip(TimeScheme::EnergyConserving, dts[k]);
+    nm[k] = spaghetti_tip(TimeScheme::Newmark, dts[k]);
+    REQUIRE(ec[k].size() == nm[k].size());
   }
-  INFO("max |tip| " << tip << "; max |EC - Newmark| " << d[0] << ", " << d[1] << ", " << d[2] << "; ratios " << d[0] / d[1] << ", "
-                    << d[1] / d[2]);
+  auto max_diff = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    return d;
+  };
+  double tip = 0.0;
+  for (double x : nm[2]) tip = std::max(tip, std::abs(x));
+  const double d[3] = {max_diff(ec[0], nm[0]), max_diff(ec[1], nm[1]), max_diff(ec[2], nm[2])};
+  // each scheme's own convergence: successive differences fall like dt^2
+  const double se[2] = {max_diff(ec[0], ec[1]), max_diff(ec[1], ec[2])}, sn[2] = {max_diff(nm[0], nm[1]), max_diff(nm[1], nm[2])};
+  INFO("max |tip| " << tip << "; max |EC - Newmark| " << d[0] << ", " << d[1] << ", " << d[2] << " (ratios " << d[0] / d[1] << ", "
+                    << d[1] / d[2] << "); EC self-convergence ratio " << se[0] / se[1] << ", Newmark " << sn[0] / sn[1]);
   CHECK(tip > 5e-3);
   CHECK(d[2] < 1e-3 * tip);
+  // Both second order; their difference falls at least as fast (measured ~16 per halving:
+  // in the linear limit both are the midpoint rule, derivation section 6, so they share the
+  // leading error term and differ only at higher order).
+  CHECK(se[0] / se[1] > 3.4);
+  CHECK(se[0] / se[1] < 4.6);
+  CHECK(sn[0] / sn[1] > 3.4);
+  CHECK(sn[0] / sn[1] < 4.6);
   CHECK(d[0] / d[1] > 3.4);
   CHECK(d[1] / d[2] > 3.4);
 }

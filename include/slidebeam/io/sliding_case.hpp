@@ -13,7 +13,7 @@
 //   [[loads]]  f1, f2, moment (channel frame, at the tip) and history = ... (as dynamic cases)
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
 //              static deflection released at t_start (section 6.3); velocity = "mesh" | "material"
-//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida", beta, gamma,
+//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc, rho_inf = 1), beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step)
 #include <cmath>
