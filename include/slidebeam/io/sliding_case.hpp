@@ -16,12 +16,13 @@
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
 //              static deflection released at t_start (section 6.3); or mode = k, amplitude = a
 //              (sliding/mode_shape_start.hpp); velocity = "mesh" | "material"
-//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida", beta, gamma,
+//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc, rho_inf = 1), beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step), reactions = true (the exit_* columns)
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -228,9 +229,20 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     c.run.time.t_start = a.number("t_start", 0.0);
     read_dynamic_analysis(a, c.run.time, &c.ida);
     read_balance_check(a, c.balance, true);
-    if (c.run.time.scheme == TimeScheme::EnergyConserving)
-      throw InputError(a.field("integrator"), "\"energy-conserving\" is available for planar frames only so far (the discrete drive work of "
-                                              "the sliding elements is not yet derived); use \"generalized-alpha\" with rho_inf < 1");
+    if (c.run.time.scheme == TimeScheme::EnergyConserving) {
+      // The discrete-gradient step needs the element Lagrangian (docs/derivations/energy-conserving.md section 8).
+      if (c.formulation != SlidingFormulation::Corotational)
+        throw InputError("sliding.formulation", "integrator = \"energy-conserving\" needs the consistent co-rotational element "
+                                                "(formulation = \"cc\"): the \"ul\", \"stretched\" and \"linear\" sliding elements "
+                                                "have no Lagrangian to take discrete gradients of");
+      if (a.has("rho_inf") && a.number("rho_inf") != 1.0)
+        throw InputError(a.field("rho_inf"), "the energy-conserving step of sliding beams has no energy-decaying variant yet: use rho_inf = 1 "
+                                             "(or \"generalized-alpha\" with rho_inf < 1 for numerical dissipation), got " +
+                                                 slidebeam::detail::format_value(a.number("rho_inf")));
+      if (c.options.tip_mass > 0.0 || c.options.tip_rotary_inertia > 0.0)
+        throw InputError("tip.mass", "a tip body is not in the energy-conserving step of sliding beams yet: use integrator = "
+                                     "\"generalized-alpha\" (or \"newmark\") with [tip]");
+    }
     for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
@@ -313,6 +325,9 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingEnergyBalance balance;
     BalanceMonitor monitor(c.balance);
     const bool check_energy = c.balance.action != BalanceAction::Off && !c.ida.enabled;
+    const bool ec = rs.time.scheme == TimeScheme::EnergyConserving;
+    double E_start = 0.0;
+    bool first_row = true;
     // A floor for the energy scale of a run that starts from rest under gravity: the weight's
     // potential over the whole beam (otherwise round-off-sized startup errors of nJ would count).
     double LB = sys.total_length();
@@ -332,14 +347,23 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           }
           table.add(row);
           if (on_row) on_row(row);
+          if (first_row) E_start = o.kinetic + o.strain + o.gravity;
+          first_row = false;
           // checked after the row is kept: a violation stops with the offending state written;
           // IDA reports its output times only, too coarse a quadrature for the energy test
           if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work() + gravity_scale);
           monitor.reach(s.t, std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
         },
-        integrate, check_energy ? &balance : nullptr);
+        integrate, (check_energy || ec) ? &balance : nullptr);
     st.status() = out.result.status();
     st.warnings = monitor.warnings();
+    if (ec) {  // the scheme's own account: per-step defect (D30) and E - E0 - W from the step audits
+      std::ostringstream os;
+      os.precision(3);
+      os << "energy-conserving step audit: largest per-step defect |E1 - E0 - W_step| / E = " << balance.max_step_defect()
+         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start << " J)";
+      st.notes.push_back(os.str());
+    }
     st.steps = out.result.steps;
     st.total_iterations = out.result.total_iterations;
   } catch (const AnalysisError& e) {
