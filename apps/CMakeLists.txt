@@ -19,7 +19,7 @@ if(TARGET slidebeam_ida)  # integrator = "ida" in case files (SLIDEBEAM_HAVE_IDA
 endif()
 
 if(SLIDEBEAM_BUILD_APPS)
-  add_executable(slidebeam_cli_exe main.cpp)
+  add_executable(slidebeam_cli_exe main.cpp sliding_step.cpp)
   set_target_properties(slidebeam_cli_exe PROPERTIES OUTPUT_NAME slidebeam)
   target_link_libraries(slidebeam_cli_exe PRIVATE slidebeam_cli)
   target_compile_options(slidebeam_cli_exe PRIVATE -Wall -Wextra ${SLIDEBEAM_SANITIZER_FLAGS})

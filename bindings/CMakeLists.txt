@@ -1,5 +1,5 @@
 find_package(Python 3.8 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_core MODULE module.cpp modal_bindings.cpp)
+pybind11_add_module(_core MODULE module.cpp modal_bindings.cpp sliding_step.cpp)
 target_link_libraries(_core PRIVATE slidebeam_cli)
 install(TARGETS _core LIBRARY DESTINATION slidebeam)

@@ -177,6 +177,7 @@ py::tuple run_case_polling(const io::CaseSpec& c) {
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "slidebeam native core (use the 'slidebeam' package)";
+  void register_sliding_step() noexcept; register_sliding_step();  // bindings/sliding_step.cpp (its own translation unit)
 #if defined(SLIDEBEAM_HAVE_IDA)
   slidebeam::io::register_ida_backend();
 #endif

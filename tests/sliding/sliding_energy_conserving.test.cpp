@@ -21,6 +21,7 @@
 #include "slidebeam/elements/sliding_discrete_step2d.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
+#include "slidebeam/sliding/sliding_step_system.hpp"
 #include "slidebeam/solvers/energy_conserving.hpp"
 
 using namespace slidebeam;
@@ -225,7 +226,8 @@ DriveRun drive_run(double h, double t_end) {
   s.t_end = t_end;
   s.newton.energy_tolerance = 1e-20;
   s.newton.residual_tolerance = 1e-12;
-  EnergyConservingIntegrator ec(sys, s);
+  SlidingStepSystem<SlidingCorotationalBeam2D> step(sys);
+  EnergyConservingIntegrator ec(step, s);
   DriveRun out;
   double defect = 0.0;
   const auto res = ec.run(u0, v0, {}, [&](double, const StepBalance& b) {
@@ -278,7 +280,8 @@ TEST_CASE("sliding EC: V = 0 and constant L keep T + U of an undamped free beam"
   s.t_end = 1.0;
   s.newton.energy_tolerance = 1e-24;
   s.newton.residual_tolerance = 1e-12;
-  EnergyConservingIntegrator ec(sys, s);
+  SlidingStepSystem<SlidingCorotationalBeam2D> step(sys);
+  EnergyConservingIntegrator ec(step, s);
   double worst = 0.0, W = 0.0;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
   const SlidingOutputs o0 = sys.outputs(0.0, u0, v0, zero);

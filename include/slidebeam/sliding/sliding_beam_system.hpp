@@ -104,7 +104,7 @@ inline int sliding_free_dofs(const SlidingBeamOptions& options) {
 }
 
 template <class E>
-class SlidingBeamSystem : public ResidualSystem, public DiscreteStepSystem {
+class SlidingBeamSystem : public ResidualSystem {
   static_assert(is_sliding_element_v<E>, "E breaks the sliding element contract (fem/element_contract.hpp, part 2)");
 
  public:
@@ -358,19 +358,22 @@ class SlidingBeamSystem : public ResidualSystem, public DiscreteStepSystem {
   }
 
   // --- the discrete-step seam (fem/discrete_step.hpp): integrator = "energy-conserving" ---
-  int step_size() const override { return size(); }
-  Matrix make_step_jacobian() const override { return assembler_.make_matrix(); }
-  std::string discrete_step_unsupported() const override {
+  // Not virtual here: SlidingStepSystem (sliding/sliding_step_system.hpp) puts them on the
+  // seam, so that only the programs that register that integrator compile the step kernel
+  // (its nested-dual Jacobian costs minutes of compile time in every translation unit).
+  int step_size() const { return size(); }
+  Matrix make_step_jacobian() const { return assembler_.make_matrix(); }
+  std::string discrete_step_unsupported() const {
     if constexpr (!detail::has_lagrangian_parts<E>::value)
       return "the sliding element has no templated Lagrangian (lagrangian_parts) to take discrete gradients of; use "
              "sliding.formulation = \"cc\"";
     if (has_tip_body()) return "a tip body ([tip] mass, rotary_inertia) is not in the energy-conserving step yet; use \"generalized-alpha\"";
     return {};
   }
-  void evaluate_step(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients&, Vector* R, Matrix* J) override {
+  void evaluate_step(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients&, Vector* R, Matrix* J) {
     step_pass(st, u1, R, J, nullptr);
   }
-  StepBalance step_balance(const DiscreteStep& st, const Vector& u1) override {
+  StepBalance step_balance(const DiscreteStep& st, const Vector& u1) {
     StepBalance b;
     step_pass(st, u1, nullptr, nullptr, &b);
     return b;

@@ -17,8 +17,10 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/sliding/energy_balance.hpp"
 #include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
@@ -68,6 +70,38 @@ struct ChannelPlacement {
 /// (io/case_ida.hpp); empty: TimeIntegrator with rs.time.
 using SlidingIntegrate = std::function<DynamicResult(const Eigen::VectorXd&, const Eigen::VectorXd&,
                                                      const std::function<void(const DynamicState&)>&)>;
+
+/// The energy-conserving run of a co-rotational sliding beam, registered by the program
+/// (sliding/sliding_step_system.hpp: register_sliding_energy_conserving()); empty until then.
+using SlidingEnergyConservingRun = DynamicResult (*)(SlidingBeamSystem<SlidingCorotationalBeam2D>&, const EnergyConservingSettings&,
+                                                     const Eigen::VectorXd&, const Eigen::VectorXd&,
+                                                     const std::function<void(const DynamicState&)>&,
+                                                     const std::function<void(double, const StepBalance&)>&);
+inline SlidingEnergyConservingRun& sliding_energy_conserving_slot() noexcept {
+  static SlidingEnergyConservingRun run = nullptr;
+  return run;
+}
+
+namespace detail {
+template <class E>
+DynamicResult run_sliding_energy_conserving(SlidingBeamSystem<E>& sys, const EnergyConservingSettings& s, const Eigen::VectorXd& u0,
+                                            const Eigen::VectorXd& v0, const std::function<void(const DynamicState&)>& observer,
+                                            const std::function<void(double, const StepBalance&)>& audit) {
+  if constexpr (std::is_same_v<E, SlidingCorotationalBeam2D>) {
+    const std::string why = sys.discrete_step_unsupported();
+    if (!why.empty()) throw InputError("analysis.integrator", "\"energy-conserving\" is not available for this model: " + why);
+    if (!sliding_energy_conserving_slot())
+      throw InputError("analysis.integrator", "\"energy-conserving\" for sliding beams is not registered in this program: call "
+                                              "slidebeam::register_sliding_energy_conserving() (sliding/sliding_step_system.hpp) once "
+                                              "in its main translation unit, as the CLI and the Python module do");
+    return sliding_energy_conserving_slot()(sys, s, u0, v0, observer, audit);
+  } else {
+    (void)s, (void)u0, (void)v0, (void)observer, (void)audit;
+    throw InputError("sliding.formulation", "integrator = \"energy-conserving\" needs the consistent co-rotational element (formulation = \"cc\"): " +
+                                                sys.discrete_step_unsupported());
+  }
+}
+}  // namespace detail
 
 /// Runs the sliding beam from its initial condition; `on_state` sees every recorded state.
 /// With `balance`, every step (not only the recorded ones) is added to that energy account
@@ -120,7 +154,6 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
     EnergyConservingSettings es = energy_conserving_settings(ts);
     es.record_every = 1;
     es.store_states = false;
-    EnergyConservingIntegrator ec(sys, es);
     std::vector<StepBalance> pending;  // audits of the steps after the state not yet handed on
     bool have_prev = false, have_before = false;
     DynamicState prev;
@@ -146,7 +179,7 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
       prev = s;
       have_prev = true;
     };
-    out.result = ec.run(u0, v0, each_step, [&](double, const StepBalance& b) { pending.push_back(b); });
+    out.result = detail::run_sliding_energy_conserving(sys, es, u0, v0, each_step, [&](double, const StepBalance& b) { pending.push_back(b); });
     if (have_prev)
       emit(prev, have_before ? Eigen::VectorXd((prev.v - v_before) / (prev.t - t_before)) : Eigen::VectorXd::Zero(n), true);
     return out;
