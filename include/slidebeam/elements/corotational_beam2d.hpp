@@ -121,6 +121,14 @@ class CorotationalBeam2D {
     return st;
   }
 
+  /// The effective Green-Lagrange axial strain (2.1.111) of the local state, e = u_bar / lo,
+  /// in the operation order of the energies (energy_of, the discrete gradient, the sliding
+  /// element's drive force); the gradient paths keep their own order h = d eps / d theta.
+  template <class S>
+  static S effective_strain(const S& e, const S& theta1, const S& theta2) {
+    return e + 0.5 * e * e + (theta1 * (4.0 * theta1 - theta2) + theta2 * (4.0 * theta2 - theta1)) / 60.0;
+  }
+
   /// Strain energy of the local state for an element of undeformed length lo, with any
   /// scalar type (also for lo: the sliding element differentiates it with respect to the
   /// free length). CESM: EA u^2 / (2 lo) (2.1.49); CGSM: EA lo eps^2 / 2 with eps of
@@ -131,7 +139,7 @@ class CorotationalBeam2D {
     const S Ub = EI / lo * (2.0 * theta1 * theta1 + 2.0 * theta1 * theta2 + 2.0 * theta2 * theta2);
     if (measure == StrainMeasure::Engineering) return 0.5 * EA * u_bar * u_bar / lo + Ub;
     const S e = u_bar / lo;
-    const S eps = e + 0.5 * e * e + (theta1 * (4.0 * theta1 - theta2) + theta2 * (4.0 * theta2 - theta1)) / 60.0;
+    const S eps = effective_strain(e, theta1, theta2);
     return 0.5 * EA * lo * eps * eps + Ub;
   }
 

@@ -118,10 +118,7 @@ inline void corotational_discrete_force(const CorotationalBeam2D& el, const Eige
     g << EA_lo * 0.5 * (ub0 + ub1), mb1, mb2;
     Dg(0, 0) = 0.5 * EA_lo;
   } else {
-    auto eps_of = [&](double ub, double t1, double t2) {  // (2.1.111)
-      const double e = ub / lo;
-      return e + 0.5 * e * e + (t1 * (4.0 * t1 - t2) + t2 * (4.0 * t2 - t1)) / 60.0;
-    };
+    auto eps_of = [&](double ub, double t1, double t2) { return CorotationalBeam2D::effective_strain(ub / lo, t1, t2); };  // (2.1.111)
     const double e1 = ub1 / lo, eb = 0.5 * (ub0 + ub1) / lo;
     const double Pb = EA * 0.5 * (eps_of(ub0, a0, b0) + eps_of(ub1, a1, b1));  // average of P, not P(average)
     const double hb1 = (4.0 * tb1 - tb2) / 30.0, hb2 = (4.0 * tb2 - tb1) / 30.0;

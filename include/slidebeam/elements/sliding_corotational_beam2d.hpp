@@ -400,7 +400,7 @@ class SlidingCorotationalBeam2D {
       dPi_dlo = EA * u_bar * ub_lo / lo - 0.5 * EA * u_bar * u_bar / (lo * lo) + dUb_dlo;
     } else {
       const double e = u_bar / lo;
-      const double eps = e + 0.5 * e * e + (t1 * (4.0 * t1 - t2) + t2 * (4.0 * t2 - t1)) / 60.0;
+      const double eps = CorotationalBeam2D::effective_strain(e, t1, t2);  // (2.1.111)
       const double eps_lo = (1.0 + e) * (ub_lo / lo - u_bar / (lo * lo)) + 6.0 * (t1 + t2) * tl / 60.0;
       dPi_dlo = 0.5 * EA * eps * eps + EA * lo * eps * eps_lo + dUb_dlo;
     }
