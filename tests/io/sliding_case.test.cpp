@@ -206,7 +206,7 @@ TEST_CASE("sliding case: strain measure and membrane strain belong to their form
 
 TEST_CASE("sliding case: the initial static deflection", "[sliding][io]") {
   const std::string both = replace(kFull, "tip_deflection = 0.01", "tip_deflection = 0.01\ntip_load = [0.0, 1.0, 0.0]");
-  require_error(both, "initial", "give either tip_load or tip_deflection, not both");
+  require_error(both, "initial", "give one of tip_load, tip_deflection or mode (with amplitude), not several");
   require_error(replace(kFull, "tip_deflection = 0.01", "tip_deflection = 0.0"), "initial.tip_deflection", "must be nonzero");
   require_error(replace(kFull, "tip_deflection = 0.01", "tip_deflection = -0.0"), "initial.tip_deflection", "must be nonzero");
   // a cantilever's tip under a tip load stays within |d| < L(t_start) = 0.4255 m

@@ -177,7 +177,7 @@ balance_check = "off"
 
 TEST_CASE("tip body: refused with the energy-conserving step, which does not contain it yet", "[sliding][tip]") {
   const std::string text = "[beam]\nE = 68.96e9\nA = 4.3434e-5\nI = 1.059e-11\nrho = 3144.3858\n[motion]\nkind = \"constant\"\nL0 = 0.5\n"
-                           "[tip]\nmass = 0.01\n[analysis]\nt_end = 0.01\ndt = 0.001\nintegrator = \"energy-conserving\"\n";
+                           "[sliding]\nelements = 4\n[tip]\nmass = 0.01\n[analysis]\nt_end = 0.01\ndt = 0.001\nintegrator = \"energy-conserving\"\n";
   try {
     (void)io::parse_case(text);
     FAIL("no InputError");
