@@ -23,6 +23,7 @@
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/io/csv_writer.hpp"
+#include "slidebeam/io/shape_csv.hpp"
 #include "modes_command.hpp"
 #include "progress.hpp"
 #include "run_summary.hpp"
@@ -205,6 +206,12 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
     // first row (bad input or an analysis failure found while it is set up, a signal)
     // leaves an existing file untouched and creates none; the case file is never the output.
     io::require_writable(csv_path, case_path);
+    std::optional<io::ShapeCsv> shape;  // [output] shape = true: <stem>-shape.csv beside the CSV
+    if (io::case_wants_shape(c)) {
+      const std::string shape_path = io::shape_csv_path(csv_path);
+      io::require_writable(shape_path, case_path);
+      shape.emplace(shape_path, io::result_columns(c).front());
+    }
     std::optional<io::CsvWriter> csv;
     RunSummary summary;
     if (!quiet && !c.title.empty()) out << c.title << "\n";
@@ -225,8 +232,9 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
             summary.add(row);
             meter.row(row);
           },
-          /*keep_rows=*/false);
+          /*keep_rows=*/false, [&](const NodalShape2D& s) { shape->write(s); });
       if (csv) csv->close();  // every stop path: the buffered rows reach the file, or the failure is reported
+      if (shape) shape->close();
     } catch (const io::OutputError& e) {
       err << "slidebeam: " << e.what() << "; the run was stopped\n";
       return kOutputFailed;
@@ -240,6 +248,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
         out << summary.count() << " states written to " << csv_path << "\n";
       else
         out << "no state computed: " << csv_path << " not written\n";
+      if (shape && shape->written()) out << shape->rows() << " nodal shapes written to " << shape->path() << "\n";
     }
     for (const auto& w : r.warnings) err << "slidebeam: warning: " << w << "\n";
     for (const auto& m : r.notes) err << "slidebeam: note: " << m << "\n";

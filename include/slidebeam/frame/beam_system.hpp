@@ -13,6 +13,7 @@
 #include "slidebeam/fem/discrete_step.hpp"
 #include "slidebeam/fem/dof_map.hpp"
 #include "slidebeam/fem/element_group.hpp"
+#include "slidebeam/fem/nodal_shape.hpp"
 #include "slidebeam/frame/model.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/fem/sparse_assembler.hpp"
@@ -118,6 +119,21 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
 
   /// Full-length vector (all nodes x 3) from a free-DOF vector; prescribed DOFs are zero.
   Vector expand(const Vector& free) const { return dofs_.expand(free); }
+
+  /// The shape at a state from its full-length displacement vector (expand): node k at
+  /// X_k + (u1, u2) in global axes, rotated by theta (0 where the rotation is eliminated).
+  void nodal_shape(double time, const Vector& full_u, NodalShape2D& shape) const {
+    const auto& X = model_.nodes();
+    shape.resize(model_.num_nodes(), false);
+    shape.time = time;
+    for (int k = 0; k < model_.num_nodes(); ++k) {
+      shape.u1[k] = full_u[dofs_.index(k, 0)];
+      shape.u2[k] = full_u[dofs_.index(k, 1)];
+      shape.theta[k] = full_u[dofs_.index(k, 2)];
+      shape.x[k] = X[k].x() + shape.u1[k];
+      shape.y[k] = X[k].y() + shape.u2[k];
+    }
+  }
 
   /// External load vector on the free equations at time / load factor t.
   void external_load(double t, Vector& F) const {

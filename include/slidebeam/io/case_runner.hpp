@@ -12,6 +12,7 @@
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 #include "slidebeam/io/ida_backend.hpp"
+#include "slidebeam/fem/nodal_shape.hpp"
 
 namespace slidebeam::io {
 
@@ -102,7 +103,7 @@ inline void require_mass_on_free_dofs(BeamSystem2D& system, const FrameCase& c, 
 /// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
 /// Fills `out` as it goes, so that the rows survive an AnalysisError (see run_case).
 inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                  const std::function<void(const std::vector<double>&)>& on_row) {
+                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {}) {
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);
   BeamSystem2D system(build_model(c));
@@ -117,6 +118,7 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   FrameEnergyBalance balance(system);
   BalanceMonitor monitor(c.dyn.balance);
   Eigen::VectorXd full_u, full_v, full_a;
+  NodalShape2D shape;  // [output] shape: filled at the written rows only
   bool first = true;
   double t_prev = s.t_start, h_last = 0.0;
   long accepted = 0;
@@ -159,6 +161,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
       }
       out.table.add(row);
       if (on_row) on_row(row);
+      if (c.shape && on_shape) {
+        system.nodal_shape(st.t, full_u, shape);
+        on_shape(shape);
+      }
       // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it).
       // Not with IDA (docs/integrators.md): its work columns are the trapezoidal rule on the
       // output grid, too coarse a quadrature for the test (a step load with dt = 0.5 s
@@ -185,9 +191,9 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
 }
 
 inline RunOutcome run_dynamic_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                   const std::function<void(const std::vector<double>&)>& on_row) {
+                                   const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {}) {
   RunOutcome out;
-  run_dynamic_case_into(c, out, on_header, on_row);
+  run_dynamic_case_into(c, out, on_header, on_row, on_shape);
   return out;
 }
 
@@ -203,14 +209,16 @@ inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
 }
 }  // namespace detail
 
-/// A static or dynamic run of a planar frame case.
+/// A static or dynamic run of a planar frame case; with [output] shape = true each row's
+/// nodal shape reaches `on_shape` right after the row.
 inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                 const std::function<void(const std::vector<double>&)>& on_row, bool keep_rows = true) {
+                                 const std::function<void(const std::vector<double>&)>& on_row, bool keep_rows = true,
+                                 const ShapeObserver& on_shape = {}) {
   RunOutcome out;
   out.table.keep_rows = keep_rows;
   try {
     if (c.dynamic) {
-      run_dynamic_case_into(c, out, on_header, on_row);
+      run_dynamic_case_into(c, out, on_header, on_row, on_shape);
       return out;
     }
     out.table.columns = result_columns(c);
@@ -224,6 +232,7 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
     for (const auto& l : c.loads) load_norm += l.fx * l.fx + l.fy * l.fy + l.moment * l.moment;
     load_norm = std::sqrt(load_norm);
     Eigen::VectorXd full;
+    NodalShape2D shape;  // [output] shape: filled at the written rows only
     auto record = [&](const StaticStep& s) {
       full = system.expand(s.u);
       std::vector<double> row = {s.load_factor, full[dofs.index(c.tip_node, U1)], full[dofs.index(c.tip_node, U2)],
@@ -236,6 +245,10 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
       }
       out.table.add(row);
       if (on_row) on_row(row);
+      if (c.shape && on_shape) {
+        system.nodal_shape(s.load_factor, full, shape);
+        on_shape(shape);
+      }
     };
     StaticSettings settings = c.analysis;
     settings.store_states = false;  // the rows are the record
@@ -266,13 +279,27 @@ RunOutcome model_run(const Model& m, Runner&& runner, const std::function<void(c
 
 /// Runs a parsed case: rows reach `on_row` as soon as a state has converged. With
 /// keep_rows = false the outcome's table only counts them and holds the last (memory
-/// independent of the run length; the CLI streams the rows to its CSV).
+/// independent of the run length; the CLI streams the rows to its CSV). Planar frame and
+/// sliding cases with [output] shape = true hand each row's nodal shape to `on_shape`
+/// right after the row (case_wants_shape).
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
-                           const std::function<void(const std::vector<double>&)>& on_row = {}, bool keep_rows = true) {
-  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row, keep_rows); },
+                           const std::function<void(const std::vector<double>&)>& on_row = {}, bool keep_rows = true,
+                           const ShapeObserver& on_shape = {}) {
+  const auto sliding = [&](const SlidingCase& m, ResultTable& table, const std::function<void(const std::vector<std::string>&)>& header,
+                           const std::function<void(const std::vector<double>&)>& row) {
+    return run_sliding_case(m, table, header, row, on_shape);
+  };
+  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row, keep_rows, on_shape); },
                                [&](const GalerkinCase& m) { return detail::model_run(m, run_galerkin_case, on_header, on_row, keep_rows); },
-                               [&](const SlidingCase& m) { return detail::model_run(m, run_sliding_case, on_header, on_row, keep_rows); },
+                               [&](const SlidingCase& m) { return detail::model_run(m, sliding, on_header, on_row, keep_rows); },
                                [&](const Frame3DCase& m) { return detail::model_run(m, run_frame3d_case, on_header, on_row, keep_rows); }},
+                    c.model);
+}
+
+/// Whether a case records the nodal shape ([output] shape = true; planar frames and sliding beams).
+inline bool case_wants_shape(const CaseSpec& c) {
+  return std::visit(overloaded{[](const FrameCase& m) { return m.shape; }, [](const SlidingCase& m) { return m.shape; },
+                               [](const auto&) { return false; }},
                     c.model);
 }
 

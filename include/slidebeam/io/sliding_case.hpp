@@ -18,7 +18,8 @@
 //              (sliding/mode_shape_start.hpp); velocity = "mesh" | "material"
 //   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc, rho_inf = 1), beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
-//   [output]   every = k (write every k-th step), reactions = true (the exit_* columns)
+//   [output]   every = k (write every k-th step), reactions = true (the exit_* columns),
+//              shape = true (every node at each written row: channel frame and global, fem/nodal_shape.hpp)
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -65,6 +66,7 @@ struct SlidingCase {
   int initial_mode = 0;            ///< [initial] mode: start in that mode shape (sliding/mode_shape_start.hpp); 0: none
   double initial_amplitude = 0.0;  ///< its largest deflection [m]
   bool reactions = false;          ///< [output] reactions: exit_f1, exit_f2, exit_moment columns
+  bool shape = false;              ///< [output] shape: every node's shape per row, channel frame and global (fem/nodal_shape.hpp)
 };
 
 struct SlidingRunStatus : RunStatus {
@@ -247,9 +249,10 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"every", "reactions"});
+    const TableReader o(*ot, "output", {"every", "reactions", "shape"});
     c.run.time.record_every = o.integer("every", 1);
     c.reactions = o.boolean("reactions", false);
+    c.shape = o.boolean("shape", false);
     if (c.run.time.record_every < 1)
       throw InputError("output.every", "must be >= 1, got " + std::to_string(c.run.time.record_every));
   }
@@ -301,7 +304,7 @@ namespace detail {
 
 template <class E>
 SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, ResultTable& table,
-                                  const std::function<void(const std::vector<double>&)>& on_row) {
+                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape) {
   SlidingRunStatus st;
   SlidingRunSettings rs = c.run;
   try {
@@ -334,6 +337,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     for (int k = 0; k <= 64; ++k)
       LB = std::max(LB, c.motion.motion.at(rs.time.t_start + (rs.time.t_end - rs.time.t_start) * k / 64.0).L);
     const double gravity_scale = 0.5 * c.section.rho * c.section.A * c.gravity.norm() * LB * LB;
+    NodalShape2D shape;  // [output] shape: filled at the written rows only (its vectors keep their size)
     auto out = run_sliding(
         sys, rs,
         [&](const DynamicState& s, const SlidingOutputs& o) {
@@ -347,6 +351,11 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           }
           table.add(row);
           if (on_row) on_row(row);
+          if (c.shape && on_shape) {
+            sys.nodal_shape(s.t, s.u, shape);
+            c.channel.place(shape);
+            on_shape(shape);
+          }
           if (first_row) E_start = o.kinetic + o.strain + o.gravity;
           first_row = false;
           // checked after the row is kept: a violation stops with the offending state written;
@@ -381,22 +390,24 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
 
 }  // namespace detail
 
-/// Runs a sliding case, streaming rows to `on_row` as they are computed.
+/// Runs a sliding case, streaming rows to `on_row` as they are computed and, with
+/// [output] shape = true, each row's nodal shape to `on_shape` right after it.
 inline SlidingRunStatus run_sliding_case(const SlidingCase& c, ResultTable& table,
                                          const std::function<void(const std::vector<std::string>&)>& on_header,
-                                         const std::function<void(const std::vector<double>&)>& on_row) {
+                                         const std::function<void(const std::vector<double>&)>& on_row,
+                                         const ShapeObserver& on_shape = {}) {
   table.columns = sliding_columns(c);
   if (on_header) on_header(table.columns);
   switch (c.formulation) {
     case SlidingFormulation::Corotational:
-      return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row);
+      return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row, on_shape);
     case SlidingFormulation::UpdatedLagrangian:
-      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity, c.membrane), table, on_row);
+      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape);
     case SlidingFormulation::Stretched:
-      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity, c.membrane), table, on_row);
+      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape);
     case SlidingFormulation::Linear:
       // with the axial force of the inextensible beam: Tabarrok's (3.1.54)
-      return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row);
+      return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row, on_shape);
   }
   return {};
 }

@@ -49,6 +49,7 @@
 #include "slidebeam/modal/yuh_young.hpp"
 #include "slidebeam/fem/axial_motion.hpp"
 #include "slidebeam/fem/element_contract.hpp"
+#include "slidebeam/fem/nodal_shape.hpp"
 
 namespace slidebeam {
 
@@ -381,6 +382,25 @@ class SlidingBeamSystem : public ResidualSystem {
 
   /// Full nodal displacement vector (channel frame) from the free vector.
   Eigen::VectorXd full(const Vector& u) const { return dofs_.expand(u); }
+
+  /// The channel-frame shape at (t, u): node k is the material at the mesh point
+  /// s_k = k L(t)/n, at x1 = s_k + u1, x2 = u2, its section rotated by theta from J1
+  /// (E::rotation of the third DOF: a rotation or a slope). Fills time, u1, u2, theta,
+  /// x1, x2; ChannelPlacement::place adds the global x, y (sliding/sliding_run.hpp).
+  void nodal_shape(double t, const Vector& u, NodalShape2D& shape) {
+    dofs_.scatter_free(u, full_u_);
+    const AxialState st = motion_.at(t);
+    shape.resize(n_ + 1, true);
+    shape.time = t;
+    for (int k = 0; k <= n_; ++k) {
+      const double s = st.L * (static_cast<double>(k) / n_);  // exactly L at the tip (k = n)
+      shape.u1[k] = full_u_[dofs_.index(k, 0)];
+      shape.u2[k] = full_u_[dofs_.index(k, 1)];
+      shape.theta[k] = E::rotation(SlidingElementMotion::at(st, std::max(k, 1), n_), full_u_[dofs_.index(k, 2)]);
+      shape.x1[k] = s + shape.u1[k];
+      shape.x2[k] = shape.u2[k];
+    }
+  }
 
  private:
   bool has_tip_body() const noexcept { return opt_.tip_mass > 0.0 || opt_.tip_rotary_inertia > 0.0; }

@@ -64,6 +64,15 @@ struct ChannelPlacement {
     const double x = o.L + o.tip_u1, y = o.tip_u2;
     return {exit.x() + ca * x - sa * y, exit.y() + sa * x + ca * y};
   }
+  /// The global x, y of a channel-frame shape (SlidingBeamSystem::nodal_shape), placed as
+  /// tip_position places the tip: x = exit + R(angle) (x1, x2).
+  void place(NodalShape2D& shape) const {
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    for (int k = 0; k < shape.nodes(); ++k) {
+      shape.x[k] = exit.x() + ca * shape.x1[k] - sa * shape.x2[k];
+      shape.y[k] = exit.y() + sa * shape.x1[k] + ca * shape.x2[k];
+    }
+  }
 };
 
 /// Another integrator for run_sliding: (u0, v0, observer) -> result, e.g. SUNDIALS IDA
