@@ -156,21 +156,73 @@ py::array_t<double> rows_to_array(const std::vector<std::vector<double>>& rows, 
   return a;
 }
 
+// The nodal shapes of a run ([output] shape = true), one (rows, nodes) array per field
+// (fem/nodal_shape.hpp); slidebeam.results.NodalHistory names them and gives their units.
+struct ShapeRecord {
+  static constexpr const char* kFields[] = {"x", "y", "theta", "u1", "u2", "x1", "x2"};
+  std::vector<double> values[7];
+  std::size_t rows = 0;
+  int nodes = 0;
+  bool channel = false;
+
+  void add(const NodalShape2D& s) {
+    nodes = s.nodes();
+    channel = s.in_channel();
+    const Eigen::VectorXd* v[7] = {&s.x, &s.y, &s.theta, &s.u1, &s.u2, &s.x1, &s.x2};
+    for (int f = 0; f < (channel ? 7 : 5); ++f) values[f].insert(values[f].end(), v[f]->data(), v[f]->data() + nodes);
+    ++rows;
+  }
+  py::object to_python() const {
+    if (rows == 0) return py::none();
+    py::dict d;
+    for (int f = 0; f < (channel ? 7 : 5); ++f) {
+      py::array_t<double> a({rows, static_cast<std::size_t>(nodes)});
+      std::copy(values[f].begin(), values[f].end(), a.mutable_data());
+      d[kFields[f]] = a;
+    }
+    return std::move(d);
+  }
+};
+
 // Runs a parsed case with the GIL released, polling Ctrl-C at every converged row;
 // returns (columns, rows, completed, message, interrupted, warnings) (Python raises
-// KeyboardInterrupt with the rows as .partial when interrupted).
-py::tuple run_case_polling(const io::CaseSpec& c) {
+// KeyboardInterrupt with the rows as .partial when interrupted), and with `with_shape` a
+// seventh entry: None, or with [output] shape = true the dict of ShapeRecord.
+py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false) {
   io::RunOutcome r;
   InterruptPoller poller;
+  ShapeRecord shape;
   clear_cancel();
   {
     py::gil_scoped_release release;
-    r = io::run_case(c, {}, [&](const std::vector<double>&) { poller.poll(); });
+    r = io::run_case(c, {}, [&](const std::vector<double>&) { poller.poll(); }, true, [&](const NodalShape2D& s) { shape.add(s); });
   }
   const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
   clear_cancel();
+  if (!with_shape)
+    return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
+                          r.warnings);
   return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
-                        r.warnings);
+                        r.warnings, shape.to_python());
+}
+
+// A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
+// (pybind11 re-acquires the GIL for each call); the [motion] table of the case is replaced.
+py::tuple run_sliding_user_motion(const std::string& text, const std::string& source, const py::function& L, const py::function& V,
+                                  const py::function& dV, bool with_shape) {
+  io::CaseSpec c = io::parse_case(text, source);
+  if (c.kind() != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
+  io::SlidingCase& sc = c.sliding();
+  sc.motion.kind = "user";
+  sc.motion.motion = AxialMotion::user(time_callable(L, "motion.L", "the motion callable L", false),
+                                       time_callable(V, "motion.V", "the motion callable V", false),
+                                       time_callable(dV, "motion.dV", "the motion callable dV", false));
+  const double L0 = sc.motion.motion.at(sc.run.time.t_start).L;
+  require_positive("motion.L(t_start)", L0);
+  std::optional<double> LB;
+  if (sc.options.total_length > 0.0) LB = sc.options.total_length;
+  io::validate_motion(sc.motion, sc.run.time.t_start, sc.run.time.t_end, 1e-3 * L0, LB);
+  return run_case_polling(c, with_shape);
 }
 
 }  // namespace
@@ -443,23 +495,19 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("text"), py::arg("source") = "case");
   m.def(
+      "run_case_text_with_shape",
+      [](const std::string& text, const std::string& source) { return run_case_polling(io::parse_case(text, source), true); },
+      py::arg("text"), py::arg("source") = "case");
+  m.def(
       "run_sliding_case_text",
       [](const std::string& text, const std::string& source, const py::function& L, const py::function& V, const py::function& dV) {
-        // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
-        // (pybind11 re-acquires the GIL for each call); the [motion] table of `text` is replaced.
-        io::CaseSpec c = io::parse_case(text, source);
-        if (c.kind() != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
-        io::SlidingCase& sc = c.sliding();
-        sc.motion.kind = "user";
-        sc.motion.motion = AxialMotion::user(time_callable(L, "motion.L", "the motion callable L", false),
-                                             time_callable(V, "motion.V", "the motion callable V", false),
-                                             time_callable(dV, "motion.dV", "the motion callable dV", false));
-        const double L0 = sc.motion.motion.at(sc.run.time.t_start).L;
-        require_positive("motion.L(t_start)", L0);
-        std::optional<double> LB;
-        if (sc.options.total_length > 0.0) LB = sc.options.total_length;
-        io::validate_motion(sc.motion, sc.run.time.t_start, sc.run.time.t_end, 1e-3 * L0, LB);
-        return run_case_polling(c);
+        return run_sliding_user_motion(text, source, L, V, dV, false);
+      },
+      py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"));
+  m.def(
+      "run_sliding_case_text_with_shape",
+      [](const std::string& text, const std::string& source, const py::function& L, const py::function& V, const py::function& dV) {
+        return run_sliding_user_motion(text, source, L, V, dV, true);
       },
       py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"));
   m.def(

@@ -60,6 +60,7 @@ class _ChartOutput(TypedDict):
 
 # (columns, rows (n, columns), completed, message): the table the CLI writes to CSV.
 _RunOutput = tuple[list[str], _Array, bool, str, bool, list[str]]
+_RunOutputWithShape = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]]]
 
 class InputError(ValueError):
     """Invalid input; the message starts with the field, e.g. 'material.E: must be ... got -1'."""
@@ -138,9 +139,16 @@ def solve_dynamic(model: Model, dt: float, t_end: float, integrator: str = 'newm
 def run_case_text(text: str, source: str = 'case') -> _RunOutput:
     """Parses and runs a TOML case (GIL released, Ctrl-C polled); returns (columns, rows, completed, message, interrupted, warnings)."""
 
+def run_case_text_with_shape(text: str, source: str = 'case') -> _RunOutputWithShape:
+    """As run_case_text, plus the nodal shape: None, or with [output] shape = true {"x", "y", "theta", "u1", "u2"[, "x1", "x2"]: (rows, nodes) arrays}."""
+
 def run_sliding_case_text(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
                           dV: Callable[[float], float]) -> _RunOutput:
     """Runs a [sliding] case with the axial motion L(t), V(t), dV/dt(t) given by Python callables."""
+
+def run_sliding_case_text_with_shape(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
+                                     dV: Callable[[float], float]) -> _RunOutputWithShape:
+    """As run_sliding_case_text, plus the nodal shape (see run_case_text_with_shape)."""
 
 def validate_case_text(text: str, source: str = 'case') -> int:
     """Validates a TOML case without running it; returns the number of free DOFs (modes for Galerkin)."""

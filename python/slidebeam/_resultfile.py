@@ -7,7 +7,12 @@ Layout (format 1). npz: one array per entry, strings as 0-d unicode arrays; "kin
 "Table", "StaticResult" or "DynamicResult". h5: root attributes kind, format,
 slidebeam_version, completed, message, source; datasets case_text (string), and the
 arrays (Table: "data" with attribute "columns", plus one dataset per column under
-/columns for HDF5 browsers)."""
+/columns for HDF5 browsers).
+
+A Table with the nodal shape of its rows ([output] shape = true) adds the (rows, nodes)
+arrays nodal_x, nodal_y, nodal_theta, nodal_u1, nodal_u2 (and nodal_x1, nodal_x2 for
+sliding beams): npz entries of those names, h5 datasets /nodal/x, /nodal/y, ... (files
+without them read back as before)."""
 from __future__ import annotations
 
 import contextlib
@@ -23,11 +28,16 @@ from ._version import __version__
 FORMAT = 1
 #: The arrays each kind of result stores (the fields of the result classes of the same name).
 ARRAYS = {
-    "Table": ("data",),
+    "Table": ("data", "nodal_x", "nodal_y", "nodal_theta", "nodal_u1", "nodal_u2", "nodal_x1", "nodal_x2"),
     "StaticResult": ("load_factor", "displacements", "iterations", "nodes"),
     "DynamicResult": ("t", "displacements", "velocities", "accelerations", "kinetic_energy", "strain_energy", "iterations",
                       "nodes"),
 }
+
+
+def _h5_name(array: str) -> str:
+    """The HDF5 path of an array: the nodal shape in the group /nodal (nodal_x -> nodal/x)."""
+    return "nodal/" + array[len("nodal_"):] if array.startswith("nodal_") else array
 
 
 def format_of(path: str) -> str:
@@ -113,7 +123,7 @@ def write(path: str, kind: str, arrays: Dict[str, Any], strings: Dict[str, str],
         f.attrs["source"] = strings["source"]
         f.create_dataset("case_text", data=strings["case_text"], dtype=h5py.string_dtype())
         for k, v in arrays.items():
-            f.create_dataset(k, data=v)
+            f.create_dataset(_h5_name(k), data=v)
         if columns is not None:
             f["data"].attrs["columns"] = columns
             g = f.create_group("columns")
@@ -145,7 +155,7 @@ def read(path: str) -> Tuple[str, Dict[str, np.ndarray], Dict[str, Any], Optiona
                 raise _core.InputError(f"{path}: not a slidebeam result file (no 'kind' attribute)")
             kind = as_str(f.attrs["kind"])
             names = ARRAYS.get(kind, ())
-            arrays = {n: f[n][()] for n in names if n in f}
+            arrays = {n: f[_h5_name(n)][()] for n in names if _h5_name(n) in f}
             meta = {k: f.attrs[k] for k in ("format", "slidebeam_version", "completed", "message", "source")}
             meta["case_text"] = f["case_text"][()]
             columns = [as_str(c) for c in f["data"].attrs["columns"]] if kind == "Table" else None

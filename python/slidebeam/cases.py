@@ -41,14 +41,16 @@ def _no_rows(message: str, *args, **kwargs) -> Table:
 def run_case(case: Union[str, os.PathLike, dict]) -> Table:
     """Runs a case file path, a built-in example name, TOML text (a string with a newline)
     or a case dict (the same keys as a TOML case file) and returns the table the CLI
-    writes to CSV.
+    writes to CSV. With [output] shape = true (planar frames and sliding beams) the table
+    also holds every node's shape at each row: `table.nodal.x`, `.y`, `.theta`, ...
+    ((rows, nodes) arrays, slidebeam.results.NodalHistory).
 
     Raises InputError for invalid input and AnalysisError (with `.partial`, the rows
     computed so far) when the analysis stops early; Ctrl-C raises KeyboardInterrupt with
     `.partial`."""
     text, source = _case_text(case)
-    columns, rows, completed, message, stopped, warned = _core.run_case_text(text, source)
-    table = Table(columns, rows, completed, message, case_text=text, source=source)
+    columns, rows, completed, message, stopped, warned, shape = _core.run_case_text_with_shape(text, source)
+    table = Table(columns, rows, completed, message, case_text=text, source=source, nodal=shape)
     warn_balances(table, warned)
     if stopped:
         raise interrupted(message, table)

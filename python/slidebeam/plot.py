@@ -1,7 +1,14 @@
-"""Plots of result tables and stability charts (matplotlib, imported only when a plot is
-made). Figures are built with matplotlib.figure.Figure, never pyplot, so they need no
-display and work under any backend (Agg included). Every function returns the Figure and
-writes it to `path` when one is given."""
+"""Plots of results and stability charts (matplotlib, imported only when a plot is made).
+Figures are built with matplotlib.figure.Figure, never pyplot, so they need no display and
+work under any backend (Agg included). Every function returns the Figure (animations the
+FuncAnimation) and writes it to `path` when one is given.
+
+Every plot and animation takes any run's result: a Table (run_case, SlidingBeam.run,
+sweeps, Galerkin and 3D runs), a StaticResult or DynamicResult (solve_static,
+solve_dynamic), a saved result's path (.npz, .h5) or a CSV the CLI wrote (with its
+<stem>-shape.csv beside it when the case said [output] shape = true). Shapes and
+animations draw the computed nodes when the result has them (`result.nodal`), else a
+sliding run's reconstruction from its tip columns (slidebeam.shapes)."""
 from __future__ import annotations
 
 import os
@@ -12,10 +19,10 @@ import numpy as np
 from . import shapes, storage
 from ._core import InputError
 from .cases import case_with, history_value
-from .results import Table
+from .results import Result, Table
 from .stability import DISSERTATION_POINTS
 
-TableLike = Union[Table, str, os.PathLike]
+TableLike = Union[Result, str, os.PathLike]
 
 _LABELS = {
     "t": "time t [s]",
@@ -38,9 +45,7 @@ def _label(column: str) -> str:
     return _LABELS.get(column, column)
 
 
-def read_csv(path: Union[str, os.PathLike]) -> Table:
-    """A Table from a CSV the CLI (or Table.to_csv, or the Galerkin runner) wrote."""
-    path = os.fspath(path)
+def _read_columns(path: str):
     with open(path, encoding="utf-8") as f:
         header = f.readline().strip()
     if not header:
@@ -49,11 +54,49 @@ def read_csv(path: Union[str, os.PathLike]) -> Table:
     data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     if data.size == 0:
         data = np.zeros((0, len(columns)))
-    return Table(columns, data)
+    return columns, data
 
 
-def _table(t: TableLike) -> Table:
-    return t if isinstance(t, Table) else read_csv(t)
+def read_shape_csv(path: Union[str, os.PathLike]) -> dict:
+    """The (rows, nodes) arrays of a <stem>-shape.csv the CLI wrote ([output] shape = true;
+    long format, one line per row and node): {"x": ..., "y": ..., "theta": ..., ...}."""
+    path = os.fspath(path)
+    columns, data = _read_columns(path)
+    if len(columns) < 2 or columns[1] != "node":
+        raise InputError(f"{path}: not a shape file (its second column is not 'node')")
+    nodes = int(data[:, 1].max()) + 1 if len(data) else 0
+    rows = len(data) // nodes if nodes else 0
+    if rows * nodes != len(data) or (nodes and np.any(data[:, 1].reshape(rows, nodes) != np.arange(nodes))):
+        raise InputError(f"{path}: the lines are not rows of nodes 0..{nodes - 1} in order")
+    return {c: data[:, j].reshape(rows, nodes) for j, c in enumerate(columns) if j >= 2}
+
+
+def read_csv(path: Union[str, os.PathLike]) -> Table:
+    """A Table from a CSV the CLI (or Table.to_csv, or the Galerkin runner) wrote; with the
+    nodal shape of its rows when the CLI wrote <stem>-shape.csv beside it."""
+    path = os.fspath(path)
+    columns, data = _read_columns(path)
+    table = Table(columns, data)
+    shape_path = os.path.splitext(path)[0] + "-shape.csv"
+    if os.path.exists(shape_path):
+        table.set_nodal(read_shape_csv(shape_path))
+    return table
+
+
+def as_table(result: TableLike) -> Table:
+    """The Table view of any result: a Result (Table, StaticResult, DynamicResult), a saved
+    result's path (.npz, .h5, .hdf5) or a CSV path."""
+    if isinstance(result, Result):
+        return result.to_table()
+    if isinstance(result, (str, os.PathLike)):
+        if os.fspath(result).lower().endswith((".npz", ".h5", ".hdf5")):
+            return storage.load(result).to_table()
+        return read_csv(result)
+    raise TypeError(f"result: expected a slidebeam result (Table, StaticResult, DynamicResult) or a path to one, "
+                    f"got {type(result).__name__}")
+
+
+_table = as_table  # the name the plots used before every result was accepted
 
 
 def _figure(ax=None):
@@ -88,14 +131,14 @@ def default_column(table: Table) -> str:
 
 def plot_history(runs: Union[TableLike, Sequence[TableLike]], column: Optional[str] = None,
                  labels: Optional[Sequence[str]] = None, x: Optional[str] = None, path=None, ax=None, title: str = ""):
-    """Overlays `column` against time (or load factor) of several runs (Tables or CSV
-    paths). labels default to the file names (or run 1, 2, ...)."""
-    if isinstance(runs, (Table, str, os.PathLike)):
+    """Overlays `column` against time (or load factor) of several runs (any results or
+    their paths). labels default to the file names (or run 1, 2, ...)."""
+    if isinstance(runs, (Result, str, os.PathLike)):
         runs = [runs]
     runs = list(runs)
     tables = [_table(r) for r in runs]
     if labels is None:
-        labels = [os.path.basename(os.fspath(r)) if not isinstance(r, Table) else f"run {i + 1}" for i, r in enumerate(runs)]
+        labels = [os.path.basename(os.fspath(r)) if not isinstance(r, Result) else f"run {i + 1}" for i, r in enumerate(runs)]
     if len(labels) != len(tables):
         raise ValueError(f"labels: {len(labels)} labels for {len(tables)} runs")
     fig, ax = _figure(ax)
@@ -188,17 +231,19 @@ def plot_load_history(example: str, overrides: Optional[Mapping[str, object]] = 
     return _finish(fig, path)
 
 
-# --- sliding beams: deformed shapes, the channel, animation (shapes.py reconstructs the
-# free part from the tip columns a sliding run records) -----------------------------------
+# --- deformed shapes, the channel, animation: the computed nodes when the result has them
+# (result.nodal), else a sliding run's reconstruction from its tip columns (shapes.py) ----
+
+def _shape_source(result, points: int = 41) -> shapes.ShapeSource:
+    return shapes.ShapeSource(as_table(result), points)
+
 
 def _sliding_table(result) -> Table:
-    tab = _table(result)
-    if not shapes.is_sliding(tab):
-        missing = [c for c in shapes.SLIDING_COLUMNS if c not in tab.columns]
-        raise ValueError(f"result: not a sliding-beam run (missing columns {', '.join(missing)})")
-    if not len(tab):
-        raise ValueError("result: the run has no rows")
-    return tab
+    """The Table of a sliding run (kept for callers of the former helper)."""
+    src = _shape_source(result)
+    if not src.sliding:
+        raise ValueError("result: not a sliding-beam run")
+    return src.table
 
 
 def _channel_style(tab: Table, ch, scale: float):
@@ -236,58 +281,50 @@ def _fit_height(fig, aspect: float, panels: int = 1, extra: float = 1.3, lo: flo
 
 def plot_shapes(result, times: Sequence[float], scale: float = 1.0, channel: bool = True, points: int = 41, path=None,
                 ax=None, title: str = "", aspect: Optional[str] = "equal"):
-    """Deformed shapes at the recorded states nearest to `times`.
+    """Deformed shapes at the recorded states nearest to `times` (times, or load factors
+    of a static run).
 
-    result: a sliding run (Table from run_case / SlidingBeam.run / slidebeam.load, or its
-    CSV): the free part reconstructed from the tip row (slidebeam.shapes) with the
-    channel and the part inside it drawn; or a StaticResult / DynamicResult (solve_static,
-    solve_dynamic: the true nodal shapes, `times` being load factors or times). scale
-    magnifies the transverse deflection (sliding: the channel-frame u2; models: all
-    displacements). Each line is labelled with the time it shows (`line.slidebeam_time`)."""
+    result: any result (or its path): the computed nodes when it has them (solve_static,
+    solve_dynamic; case runs with [output] shape = true), drawn with markers; else a
+    sliding run's free part reconstructed from the tip row (slidebeam.shapes). Sliding
+    runs also show the channel and the part inside it. scale magnifies the deformation
+    (sliding: the channel-frame transverse coordinate; frames: all displacements). Each
+    line is labelled with the time it shows (`line.slidebeam_time`)."""
+    src = _shape_source(result, points)
+    tab, ch = src.table, src.channel
     own = ax is None
     fig, ax = _figure(ax)
     xs, ys = [], []
     cmap = _colormap()
     times = list(times)
-    if isinstance(result, (Table, str, os.PathLike)):
-        tab = _sliding_table(result)
-        ch = shapes.channel_of(tab)
-        if channel:
-            patch = _draw_channel(ax, tab, ch, scale)
-            xs.append(patch.get_xy()[:, 0])
-            ys.append(patch.get_xy()[:, 1])
-        for k, t in enumerate(times):
-            i = shapes.row_index(tab, t)
-            x, y = shapes.sliding_shape(tab, i, ch, points, scale)
-            color = cmap(k / max(len(times) - 1, 1))
-            ti = float(tab["t"][i])
-            (line,) = ax.plot(x, y, color=color, lw=1.6, label=f"t = {ti:.4g} s", zorder=3)
-            line.slidebeam_time = ti
-            if channel:
-                xi, yi = shapes.inner_part(tab, i, ch)
-                ax.plot(xi, yi, color=color, lw=1.2, alpha=0.6, zorder=2)
-            xs.append(x)
-            ys.append(y)
+    static = "t" not in tab.columns
+    if ch is not None and channel:
+        patch = _draw_channel(ax, tab, ch, scale)
+        xs.append(patch.get_xy()[:, 0])
+        ys.append(patch.get_xy()[:, 1])
+    for k, t in enumerate(times):
+        i = src.row_index(t)
+        x, y = src.xy(i, scale)
+        color = cmap(k / max(len(times) - 1, 1))
+        ti = float(src.times[i])
+        lab = f"load factor {ti:.4g}" if static else f"t = {ti:.4g} s"
+        (line,) = ax.plot(x, y, "-o" if src.computed else "-", ms=2.5, color=color, lw=1.6 if ch is not None else 1.4,
+                          label=lab, zorder=3)
+        line.slidebeam_time = ti
+        if ch is not None and channel:
+            xi, yi = src.inner(i)
+            ax.plot(xi, yi, color=color, lw=1.2, alpha=0.6, zorder=2)
+        xs.append(x)
+        ys.append(y)
+    if ch is not None:
         ax.plot(*ch.exit, "k|", ms=12, mew=1.5, zorder=4)
-    else:
-        key = "t" if hasattr(result, "t") else "load_factor"
-        tv = np.asarray(getattr(result, key))
-        for k, t in enumerate(times):
-            i = int(np.argmin(np.abs(tv - float(t))))
-            x, y = shapes.model_shape(result, i, scale)
-            color = cmap(k / max(len(times) - 1, 1))
-            lab = f"t = {tv[i]:.4g} s" if key == "t" else f"load factor {tv[i]:.4g}"
-            (line,) = ax.plot(x, y, "-o", ms=2.5, color=color, lw=1.4, label=lab)
-            line.slidebeam_time = float(tv[i])
-            xs.append(x)
-            ys.append(y)
     ratio = _limits(ax, xs, ys)
     if aspect:
         ax.set_aspect(aspect, adjustable="box")
         if own and aspect == "equal":
             _fit_height(fig, ratio)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    ax.set_xlabel("x [m]" if ch is not None else "x")
+    ax.set_ylabel("y [m]" if ch is not None else "y")
     sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
     ax.set_title((title or "deformed shapes") + sfx)
     ax.grid(True, alpha=0.3)
@@ -302,18 +339,22 @@ def _colormap():
 
 
 class _SlidingFrames:
-    """Frame drawer of animate_sliding (its artists are public for tests and callers)."""
+    """Frame drawer of animate_sliding (its artists are public for tests and callers):
+    draws a ShapeSource's row (the computed nodes, or the reconstruction)."""
 
-    def __init__(self, ax, tab, rows, ch, scale, points, channel, trace, label=True):
-        self.tab, self.rows, self.ch, self.scale, self.points = tab, rows, ch, scale, points
-        self.channel = _draw_channel(ax, tab, ch, scale) if channel else None
-        (self.beam,) = ax.plot([], [], color="C0", lw=2.0, zorder=3, label="free part")
-        (self.inner,) = ax.plot([], [], color="C0", lw=1.2, alpha=0.6, zorder=2, label="inside the channel") if channel \
+    def __init__(self, ax, src, rows, scale, channel, trace, label=True):
+        self.src, self.tab, self.rows, self.ch, self.scale = src, src.table, rows, src.channel, scale
+        has_channel = channel and self.ch is not None
+        self.channel = _draw_channel(ax, self.tab, self.ch, scale) if has_channel else None
+        style = dict(marker="o", ms=2.5) if src.computed else {}
+        (self.beam,) = ax.plot([], [], color="C0", lw=2.0, zorder=3, label="computed nodes" if src.computed else "free part",
+                               **style)
+        (self.inner,) = ax.plot([], [], color="C0", lw=1.2, alpha=0.6, zorder=2, label="inside the channel") if has_channel \
             else (None,)
         (self.trace,) = ax.plot([], [], color="C1", lw=0.8, alpha=0.8, zorder=2, label="tip path") if trace else (None,)
         (self.tip,) = ax.plot([], [], "o", color="C3", ms=5, zorder=4, label="tip")
         self.text = ax.text(0.02, 0.95, "", transform=ax.transAxes, va="top", fontsize=9) if label else None
-        tipx, tipy = shapes.channel_of(tab).to_global(tab["L"] + tab["tip_u1"], scale * tab["tip_u2"])
+        tipx, tipy = src.tip_path(scale)
         self._tip_path = (np.asarray(tipx), np.asarray(tipy))
         self.frame = -1
 
@@ -323,16 +364,19 @@ class _SlidingFrames:
     def __call__(self, k: int):
         """Draws frame k (row self.rows[k]); returns the changed artists."""
         i = int(self.rows[k])
-        x, y = shapes.sliding_shape(self.tab, i, self.ch, self.points, self.scale)
+        x, y = self.src.xy(i, self.scale)
         self.beam.set_data(x, y)
         self.tip.set_data([x[-1]], [y[-1]])
         if self.inner is not None:
-            self.inner.set_data(*shapes.inner_part(self.tab, i, self.ch))
+            self.inner.set_data(*self.src.inner(i))
         if self.trace is not None:
             self.trace.set_data(self._tip_path[0][: i + 1], self._tip_path[1][: i + 1])
-        t, L = float(self.tab["t"][i]), float(self.tab["L"][i])
         if self.text is not None:
-            self.text.set_text(f"t = {t:.3f} s   L = {L:.4f} m")
+            t = float(self.src.times[i])
+            if "L" in self.tab.columns:
+                self.text.set_text(f"t = {t:.3f} s   L = {float(self.tab['L'][i]):.4f} m")
+            else:
+                self.text.set_text(f"load factor {t:.4g}" if "t" not in self.tab.columns else f"t = {t:.4g} s")
         self.frame = k
         return self.artists()
 
@@ -340,22 +384,24 @@ class _SlidingFrames:
 def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = None, scale: float = 1.0,
                     channel: bool = True, trace: bool = True, points: int = 41, interval: float = 50.0, path=None,
                     fps: Optional[float] = None, dpi: float = 80, ax=None, title: str = "", blit: bool = False):
-    """A matplotlib FuncAnimation of a deploying / retracting sliding beam with the channel.
+    """A matplotlib FuncAnimation of any result's shape over its rows: a deploying /
+    retracting sliding beam with the channel, or a frame (static or dynamic).
 
-    result: a sliding run (Table, a saved result's path via slidebeam.load, or a CSV).
+    result: any result or its path (Table, StaticResult, DynamicResult, .npz/.h5, CSV).
     Frames are recorded rows: every `every`-th row, or `frames` rows evenly spread over the
-    run (the first and last included). The free part is reconstructed from the tip columns
-    (slidebeam.shapes; with scale = 1 it ends exactly at the row's tip_x, tip_y); the part
-    inside the channel is drawn dotted, the tip path so far in orange. scale magnifies the
-    transverse deflection. path: also writes the animation (.gif: pillow writer; .mp4:
+    run (the first and last included). The computed nodes are drawn when the result has
+    them (result.nodal); else a sliding run's free part is reconstructed from the tip
+    columns (slidebeam.shapes; with scale = 1 it ends exactly at the row's tip_x, tip_y).
+    The part inside the channel is drawn dotted, the tip path so far in orange. scale
+    magnifies the deflection. path: also writes the animation (.gif: pillow writer; .mp4:
     ffmpeg, which must be installed) at `fps` (default 1000/interval) and `dpi`.
     The returned animation has `.slidebeam_rows` (row of each frame), `.slidebeam_times`
-    and `.slidebeam_draw` (draws frame k and returns its artists)."""
+    and `.slidebeam_draw` (draws frame k and returns its artists). `animate` is the same
+    function."""
     from matplotlib.animation import FuncAnimation  # lazy: matplotlib is an optional dependency
 
-    if isinstance(result, (str, os.PathLike)) and os.fspath(result).lower().endswith((".npz", ".h5", ".hdf5")):
-        result = storage.load(result)
-    tab = _sliding_table(result)
+    src = _shape_source(result, points)
+    tab = src.table
     n = len(tab)
     if every is not None:
         if int(every) < 1:
@@ -364,7 +410,6 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
     else:
         k = max(1, min(int(frames or n), n))
         rows = np.unique(np.round(np.linspace(0, n - 1, k)).astype(int))
-    ch = shapes.channel_of(tab)
     own = ax is None
     if own:
         from matplotlib.backends.backend_agg import FigureCanvasAgg  # lazy (optional dependency); no pyplot: headless
@@ -374,11 +419,11 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
         FigureCanvasAgg(fig)
         ax = fig.add_subplot()
     fig = ax.figure
-    drawer = _SlidingFrames(ax, tab, rows, ch, scale, points, channel, trace)
+    drawer = _SlidingFrames(ax, src, rows, scale, channel, trace)
     # Fixed limits: every frame's shape, the channel and the tip path.
     xs, ys = [drawer._tip_path[0]], [drawer._tip_path[1]]
     for i in rows:
-        x, y = shapes.sliding_shape(tab, int(i), ch, points, scale)
+        x, y = src.xy(int(i), scale)
         xs.append(x)
         ys.append(y)
     if drawer.channel is not None:
@@ -388,23 +433,26 @@ def animate_sliding(result, frames: Optional[int] = 100, every: Optional[int] = 
     ax.set_aspect("equal", adjustable="box")
     if own:
         _fit_height(fig, ratio)
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
+    ax.set_xlabel("x [m]" if src.channel is not None else "x")
+    ax.set_ylabel("y [m]" if src.channel is not None else "y")
     sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
-    ax.set_title((title or "sliding beam") + sfx)
+    ax.set_title((title or ("sliding beam" if src.channel is not None else "deformed shape")) + sfx)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="best")
     drawer(0)
     anim = FuncAnimation(fig, drawer, frames=len(rows), init_func=lambda: drawer(0), interval=interval, blit=blit,
                          repeat=True)
     anim.slidebeam_rows = rows  # type: ignore[attr-defined]
-    anim.slidebeam_times = tab["t"][rows]  # type: ignore[attr-defined]
+    anim.slidebeam_times = src.times[rows]  # type: ignore[attr-defined]
     anim.slidebeam_draw = drawer  # type: ignore[attr-defined]
     if own:
         fig.canvas.draw()  # renders frame 0 (the animation counts as started: no "deleted without rendering" warning)
     if path is not None:
         save_animation(anim, path, fps=fps if fps is not None else 1000.0 / interval, dpi=dpi)
     return anim
+
+
+animate = animate_sliding  # the animation of any result's shape (sliding beams and frames)
 
 
 def save_animation(anim, path, fps: float = 20.0, dpi: float = 80) -> str:
@@ -429,25 +477,28 @@ def save_animation(anim, path, fps: float = 20.0, dpi: float = 80) -> str:
 def plot_frame_strip(result, times: Sequence[float], scale: float = 1.0, channel: bool = True, points: int = 41,
                      path=None, title: str = "", share: bool = True):
     """Frames of the animation side by side (one panel per time, the nearest recorded
-    row), on common axes limits: a still of animate_sliding for documents."""
+    row), on common axes limits: a still of animate_sliding for documents (any result
+    with a shape, as animate_sliding takes)."""
     from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
-    tab = _sliding_table(result)
+    src = _shape_source(result, points)
+    tab, ch = src.table, src.channel
     times = list(times)
     fig = Figure(figsize=(2.2 * len(times) + 0.6, 2.6), layout="constrained")
     axes = fig.subplots(1, len(times), sharex=share, sharey=share, squeeze=False)[0]
-    ch = shapes.channel_of(tab)
+    static = "t" not in tab.columns
     for ax, t in zip(axes, times):
-        i = shapes.row_index(tab, t)
-        drawer = _SlidingFrames(ax, tab, [i], ch, scale, points, channel, True, label=False)
+        i = src.row_index(t)
+        drawer = _SlidingFrames(ax, src, [i], scale, channel, True, label=False)
         drawer(0)
-        ax.set_title(f"t = {tab['t'][i]:.3g} s", fontsize=9)
+        ti = float(src.times[i])
+        ax.set_title(f"load factor {ti:.3g}" if static else f"t = {ti:.3g} s", fontsize=9)
         ax.tick_params(labelsize=7)
         ax.set_aspect("equal", adjustable="box")
         ax.grid(True, alpha=0.3)
-    xs = [shapes.sliding_shape(tab, shapes.row_index(tab, t), ch, points, scale)[0] for t in times]
-    ys = [shapes.sliding_shape(tab, shapes.row_index(tab, t), ch, points, scale)[1] for t in times]
-    if channel:
+    xs = [src.xy(src.row_index(t), scale)[0] for t in times]
+    ys = [src.xy(src.row_index(t), scale)[1] for t in times]
+    if channel and ch is not None:
         depth, hw = _channel_style(tab, ch, scale)
         corners = shapes.channel_outline(ch, depth, hw)
         xs.append(corners[:, 0])
@@ -455,43 +506,57 @@ def plot_frame_strip(result, times: Sequence[float], scale: float = 1.0, channel
     _fit_height(fig, _limits(axes[0], xs, ys), panels=len(times), extra=0.9)
     sfx = f" (deflection x {scale:g})" if scale != 1.0 else ""
     if title or sfx:
-        fig.suptitle((title or "sliding beam") + sfx, fontsize=10)
+        fig.suptitle((title or ("sliding beam" if ch is not None else "deformed shape")) + sfx, fontsize=10)
     return _finish(fig, path)
 
 
 def plot_energy(result, path=None, title: str = ""):
-    """Energy and power history of a sliding run (two panels): kinetic, strain and gravity
-    energy and their sum E; the drive, load and damping powers. The top panel also shows
-    E(0) + the integral of (drive + load - damping power) dt (trapezoidal rule), which
-    equals E(t) when the energy balance holds (drive_power = drive_force V)."""
+    """Energy history of any dynamic result (two panels).
+
+    Sliding runs: kinetic, strain and gravity energy and their sum E; the drive, load and
+    damping powers below, and on top E(0) + the integral of (drive + load - damping
+    power) dt (trapezoidal rule), which equals E(t) when the energy balance holds
+    (drive_power = drive_force V). Frame runs (case tables, solve_dynamic): T, U, E, and
+    with the case table's work columns E(0) + external_work - damping_work on top and the
+    works below. Galerkin runs: their energy column. A static run has no energy history:
+    ValueError."""
     from matplotlib.figure import Figure  # lazy: matplotlib is an optional dependency
 
-    tab = _table(result)
+    tab = as_table(result)
+    parts = [c for c in ("kinetic_energy", "strain_energy", "gravity_energy", "energy") if c in tab.columns]
+    if "t" not in tab.columns or not parts:
+        raise ValueError(f"result: no energy history to plot (a static run, or no energy columns); its columns are "
+                         f"{', '.join(tab.columns)}")
+    si = "L" in tab.columns
     t = tab["t"]
     fig = Figure(figsize=(7.0, 5.5), layout="constrained")
     top, bottom = fig.subplots(2, 1, sharex=True)
-    parts = [c for c in ("kinetic_energy", "strain_energy", "gravity_energy") if c in tab.columns]
     E = np.zeros_like(t)
     for part in parts:
         top.plot(t, tab[part], lw=1.0, label=part.replace("_", " "))
         E = E + tab[part]
-    top.plot(t, E, "k", lw=1.4, label="E (sum)")
+    if len(parts) > 1:
+        top.plot(t, E, "k", lw=1.4, label="E (sum)")
     powers = [c for c in ("drive_power", "load_power", "damping_power") if c in tab.columns]
+    works = [c for c in ("external_work", "damping_work") if c in tab.columns]
     if powers:
         net = np.zeros_like(t)
         for c in powers:
             net = net + (-tab[c] if c == "damping_power" else tab[c])
         work = np.concatenate([[0.0], np.cumsum(0.5 * (net[1:] + net[:-1]) * np.diff(t))])
         top.plot(t, E[0] + work, "--", color="C3", lw=1.0, label="E(0) + work in - dissipated")
-    top.set_ylabel("energy [J]")
+    elif works:
+        net = tab["external_work"] - (tab["damping_work"] if "damping_work" in tab.columns else 0.0)
+        top.plot(t, E[0] + net, "--", color="C3", lw=1.0, label="E(0) + external work - damping work")
+    top.set_ylabel("energy [J]" if si else "energy")
     top.grid(True, alpha=0.3)
     top.legend(fontsize=8)
-    for c in powers:
+    for c in powers or works:
         bottom.plot(t, tab[c], lw=1.0, label=c.replace("_", " "))
-    bottom.set_ylabel("power [W]")
+    bottom.set_ylabel("power [W]" if powers else ("work" if works else ""))
     bottom.set_xlabel(_label("t"))
     bottom.grid(True, alpha=0.3)
-    if powers:
+    if powers or works:
         bottom.legend(fontsize=8)
-    top.set_title(title or "energy and drive power")
+    top.set_title(title or ("energy and drive power" if powers else "energy"))
     return _finish(fig, path)

@@ -1,11 +1,19 @@
 """Result containers: named numpy columns, nodal states, and the partial result an
 AnalysisError carries when a run stops early; `front_end`, the one place that gives every
-failure of a front-end function its type (InputError or AnalysisError with `.partial`)."""
+failure of a front-end function its type (InputError or AnalysisError with `.partial`).
+
+Every run's result is a `Result` (Table from run_case / SlidingBeam.run / sweeps,
+StaticResult from solve_static, DynamicResult from solve_dynamic) with one interface:
+`t` (time, or load factor of a static run), columns by name (`result["tip_u2"]`,
+`result.columns`), `nodal` (the whole shape at the saved rows, NodalHistory), `to_table()`,
+`to_pandas()`, `to_xarray()` (units as attributes) and `save()` (slidebeam.load reads it
+back). Every plot and animation of slidebeam.plot takes any of them."""
 from __future__ import annotations
 
 import functools
 import importlib
 import os
+import re
 import warnings
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
@@ -16,7 +24,218 @@ from . import _resultfile
 from ._toml import loads
 
 
-class Table:
+class Result:
+    """The interface every run's result has (Table, StaticResult, DynamicResult): see the
+    module docstring. Subclasses give `to_table()`; the rest is defined from it."""
+
+    # `columns` and `t` are attributes or properties of each subclass (a property here
+    # would shadow the fields of the dataclasses).
+
+    def to_table(self) -> "Table":  # pragma: no cover - every subclass overrides it
+        raise NotImplementedError
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.to_table()[name]
+
+    @property
+    def has_nodal(self) -> bool:
+        """Whether the result holds the nodal shape of its rows (see `nodal`)."""
+        return self.to_table()._nodal is not None
+
+    @property
+    def nodal(self) -> "NodalHistory":
+        """The whole shape at the saved rows: NodalHistory of (rows, nodes) arrays x, y,
+        theta, u1, u2 (and x1, x2 for sliding beams). Runs of solve_static/solve_dynamic
+        always have it; case runs when the case says [output] shape = true
+        (SlidingBeam.run(..., shape=True))."""
+        nod = self.to_table()._nodal
+        if nod is None:
+            raise ValueError("result: this run recorded no nodal shape; set [output] shape = true in its case "
+                             "(SlidingBeam.run(..., shape=True)); solve_static/solve_dynamic results always have it")
+        return nod
+
+    def to_pandas(self):
+        """A pandas DataFrame of the columns (pandas must be installed); the nodal shape is
+        `result.nodal.to_pandas()` (long format)."""
+        tab = self.to_table()
+        pd = optional_module("pandas", f"{type(self).__name__}.to_pandas")
+        return pd.DataFrame(tab.data, columns=tab.columns)
+
+    def to_xarray(self):
+        """An xarray Dataset (xarray must be installed): every column a variable along the
+        row dimension (named as the independent column, t or load_factor), the nodal shape
+        (when recorded) as variables over (row, node), units in each variable's attrs."""
+        tab = self.to_table()
+        xr = optional_module("xarray", f"{type(self).__name__}.to_xarray")
+        dim = independent_column(tab.columns)
+        si = uses_si_units(tab.columns)
+        data_vars = {c: ((dim,), tab[c], {"units": column_unit(c, si)}) for c in tab.columns if c != dim}
+        coords = {dim: (dim, tab[dim], {"units": column_unit(dim, si)})}
+        if tab._nodal is not None:
+            nod = tab._nodal
+            coords["node"] = ("node", nod.node)
+            for f in nod.fields:
+                data_vars[f] = ((dim, "node"), getattr(nod, f), {"units": nod.units[f], "long_name": NODAL_DESCRIPTIONS[f]})
+        attrs = {"completed": int(tab.completed), "message": tab.message, "source": tab.source, "case_text": tab.case_text}
+        return xr.Dataset(data_vars, coords=coords, attrs=attrs)
+
+    def save(self, path) -> str:
+        """Writes the result to .npz or .h5 (slidebeam.load reads it back)."""
+        return write_result(self, path)
+
+
+def independent_column(columns: List[str]) -> str:
+    """"t" or "load_factor" (the first column of every run), else the first column."""
+    for c in ("t", "load_factor"):
+        if c in columns:
+            return c
+    return columns[0] if columns else "t"
+
+
+def uses_si_units(columns: List[str]) -> bool:
+    """Sliding-beam and Galerkin runs (a free-length column L) are in SI units; frames in
+    the model's consistent units."""
+    return "L" in columns
+
+
+_SI_UNITS = {
+    "t": "s", "L": "m", "V": "m/s", "dt": "s", "tip_deflection": "m", "tip_x": "m", "tip_y": "m", "energy": "J",
+    "kinetic_energy": "J", "strain_energy": "J", "gravity_energy": "J", "external_work": "J", "damping_work": "J",
+    "drive_force": "N", "drive_power": "W", "load_power": "W", "damping_power": "W", "exit_f1": "N", "exit_f2": "N",
+    "exit_moment": "N m",
+}
+
+
+def column_unit(column: str, si: bool) -> str:
+    """The unit of a column by its name: SI names for sliding and Galerkin runs; frames
+    (consistent model units) say "length", "force", ... of the model's system."""
+    if column in ("iterations", "steps", "load_factor") or (column.startswith("q") and column[1:].isdigit()):
+        return "1"
+    if column.endswith(("_theta", "_r1", "_r2", "_r3")):
+        return "rad"
+    if column.endswith(("_vtheta",)):
+        return "rad/s"
+    if column.endswith(("_atheta",)):
+        return "rad/s^2"
+    if si:
+        if column in _SI_UNITS:
+            return _SI_UNITS[column]
+        if column.startswith("tip_u") or column.startswith("tip_d"):
+            return "m"
+        return ""
+    if column == "t" or column == "dt":
+        return "s"
+    if column.endswith(("_u1", "_u2", "_u3")):
+        return "length"
+    if column.endswith(("_v1", "_v2")):
+        return "length/s"
+    if column.endswith(("_a1", "_a2")):
+        return "length/s^2"
+    if column.endswith("_moment"):
+        return "force length"
+    if column.endswith(("_f1", "_f2")):
+        return "force"
+    if column.endswith(("energy", "_work")):
+        return "force length"
+    return ""
+
+
+NODAL_FIELDS = ("x", "y", "theta", "u1", "u2", "x1", "x2")
+NODAL_DESCRIPTIONS = {
+    "x": "global x of the node",
+    "y": "global y of the node",
+    "theta": "rotation of the section from its undeformed orientation",
+    "u1": "displacement along axis 1 (frames: global x; sliding beams: J1 at the mesh point)",
+    "u2": "displacement along axis 2 (frames: global y; sliding beams: J2)",
+    "x1": "position along the channel axis J1 from the exit",
+    "x2": "position across the channel (J2)",
+}
+
+
+class NodalHistory:
+    """The whole shape at the saved rows of a run: (rows, nodes) numpy arrays.
+
+    x, y: global position of each node; theta: rotation of its section from the
+    undeformed orientation [rad] (a plane rotation: the same in the channel and the global
+    frame); u1, u2: the displacement DOFs (frames: global axes; sliding beams: channel axes
+    J1, J2 at the mesh point s_k = k L(t)/n, so the last node's are the tip_u1, tip_u2
+    columns); x1, x2 (sliding beams, None otherwise): position in the channel frame, x1
+    along J1 from the exit (node 0 sits there). time: the rows' t (or load factor),
+    node: 0..nodes-1, units: field -> unit (SI for sliding beams, the model's for frames)."""
+
+    x: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+    u1: np.ndarray
+    u2: np.ndarray
+    x1: Optional[np.ndarray]
+    x2: Optional[np.ndarray]
+
+    def __init__(self, time, arrays: Dict[str, np.ndarray], time_name: str = "t", si: bool = True):
+        self.time = np.asarray(time, dtype=float)
+        self.time_name = time_name
+        for f in NODAL_FIELDS:
+            a = arrays.get(f)
+            setattr(self, f, None if a is None else np.asarray(a, dtype=float).reshape(len(self.time), -1))
+        for f in ("x", "y", "theta", "u1", "u2"):
+            if getattr(self, f) is None:
+                raise ValueError(f"nodal: field {f!r} is missing")
+        length = "m" if si else "length"
+        self.units = {f: ("rad" if f == "theta" else length) for f in self.fields}
+        self.units[time_name] = "s" if time_name == "t" else "1"
+
+    @property
+    def fields(self) -> List[str]:
+        return [f for f in NODAL_FIELDS if getattr(self, f) is not None]
+
+    @property
+    def in_channel(self) -> bool:
+        """A sliding beam's shape (channel-frame x1, x2 present)."""
+        return self.x1 is not None
+
+    @property
+    def node(self) -> np.ndarray:
+        return np.arange(self.x.shape[1])
+
+    @property
+    def nodes(self) -> int:
+        return int(self.x.shape[1])
+
+    def __len__(self) -> int:
+        return int(self.x.shape[0])
+
+    def __repr__(self) -> str:
+        return f"NodalHistory({len(self)} rows x {self.nodes} nodes, fields={self.fields})"
+
+    def arrays(self) -> Dict[str, np.ndarray]:
+        return {f: getattr(self, f) for f in self.fields}
+
+    def rows(self, index) -> "NodalHistory":
+        """The same history at the rows `index` (a slice, an index array or a boolean mask)."""
+        idx = np.arange(len(self))[index]
+        return NodalHistory(self.time[idx], {f: a[idx] for f, a in self.arrays().items()}, self.time_name,
+                            self.units["x"] == "m")
+
+    def to_pandas(self):
+        """A long DataFrame: one line per row and node (time, node, x, y, theta, ...), as the
+        CLI's <stem>-shape.csv."""
+        pd = optional_module("pandas", "NodalHistory.to_pandas")
+        n, k = len(self), self.nodes
+        out = {self.time_name: np.repeat(self.time, k), "node": np.tile(self.node, n)}
+        out.update({f: a.reshape(-1) for f, a in self.arrays().items()})
+        return pd.DataFrame(out)
+
+    def to_xarray(self):
+        """An xarray Dataset over (time, node) with units in the attrs."""
+        xr = optional_module("xarray", "NodalHistory.to_xarray")
+        dim = self.time_name
+        data_vars = {f: ((dim, "node"), a, {"units": self.units[f], "long_name": NODAL_DESCRIPTIONS[f]})
+                     for f, a in self.arrays().items()}
+        coords = {dim: (dim, self.time, {"units": self.units[dim]}), "node": ("node", self.node)}
+        return xr.Dataset(data_vars, coords=coords)
+
+
+class Table(Result):
     """A result table: named columns (numpy arrays) of equal length, as the CLI writes
     to CSV (`load_factor`, `tip_u1`, `tip_u2`, `tip_theta`, `iterations`, ...).
 
@@ -25,7 +244,7 @@ class Table:
     .npz or .h5 (slidebeam.load reads it back)."""
 
     def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = "",
-                 case_text: str = "", source: str = ""):
+                 case_text: str = "", source: str = "", nodal: Optional[Dict[str, np.ndarray]] = None):
         self.columns = list(columns)
         data = np.asarray(data, dtype=float)
         self.data = data.reshape(-1, len(self.columns)) if self.columns else data.reshape(0, 0)
@@ -35,6 +254,28 @@ class Table:
         self.source = source
         self.metadata: Dict[str, object] = {}  # slidebeam.load: version and format of the file
         self.warnings: List[str] = []  # balances violated in a run told to go on (BalanceWarning)
+        self._nodal: Optional[NodalHistory] = None
+        if nodal is not None:
+            self.set_nodal(nodal)
+
+    def set_nodal(self, nodal) -> None:
+        """Attaches the nodal shape of the rows: a NodalHistory, or the dict of (rows, nodes)
+        arrays a case run returns ([output] shape = true)."""
+        if nodal is None or isinstance(nodal, NodalHistory):
+            self._nodal = nodal
+        else:
+            tc = independent_column(self.columns)
+            self._nodal = NodalHistory(self[tc], nodal, tc, uses_si_units(self.columns))
+        if self._nodal is not None and len(self._nodal) != len(self):
+            raise ValueError(f"nodal: {len(self._nodal)} rows of shapes for a table of {len(self)} rows")
+
+    def to_table(self) -> "Table":
+        return self
+
+    @property
+    def t(self) -> np.ndarray:
+        """The independent variable of the rows: time t [s], or the load factor of a static run."""
+        return self[independent_column(self.columns)]
 
     def __getitem__(self, name: str) -> np.ndarray:
         try:
@@ -51,11 +292,6 @@ class Table:
     def to_dict(self) -> Dict[str, np.ndarray]:
         return {c: self[c] for c in self.columns}
 
-    def to_pandas(self):
-        """A pandas DataFrame of the table (pandas must be installed)."""
-        pd = optional_module("pandas", "Table.to_pandas")
-        return pd.DataFrame(self.data, columns=self.columns)
-
     def case(self) -> dict:
         """The case dict parsed from case_text (tomllib; {} when there is none)."""
         if not self.case_text:
@@ -63,8 +299,9 @@ class Table:
         return loads(self.case_text, self.source or "case")
 
     def save(self, path) -> str:
-        """Writes columns, data, completed, message, case_text and the slidebeam version
-        to `path`: .npz (numpy, no pickles) or .h5/.hdf5 (h5py). Returns the path."""
+        """Writes columns, data, completed, message, case_text, the nodal shape (when
+        recorded) and the slidebeam version to `path`: .npz (numpy, no pickles) or
+        .h5/.hdf5 (h5py). Returns the path."""
         return write_result(self, path)
 
     def to_csv(self, path: str) -> None:
@@ -77,12 +314,42 @@ class Table:
                 f.write(",".join(repr(float(v)) for v in row) + "\n")
 
 
+def _model_table(result, time_name: str, time, columns: List[str], values: List[np.ndarray], source: str) -> "Table":
+    """The Table view of a solve_static / solve_dynamic result: the CLI's column names for
+    the last node (tip_*), the nodal shape of every node from the displacements."""
+    n = len(time)
+    data = np.column_stack([np.asarray(time, dtype=float)] + [np.asarray(v, dtype=float) for v in values]) if n else \
+        np.zeros((0, len(columns)))
+    tab = Table(columns, data, result.completed, result.message, source=source)
+    if result.nodes is not None:
+        tab.set_nodal(model_nodal(result, time_name, time))
+    return tab
+
+
+def model_nodal(result, time_name: str, time) -> NodalHistory:
+    """NodalHistory of a StaticResult/DynamicResult: x = X + u (global), theta, u1, u2."""
+    X = np.asarray(result.nodes, dtype=float).reshape(-1, 2)
+    u = np.asarray(result.displacements, dtype=float).reshape(len(time), X.shape[0], 3)
+    arrays = {"x": X[:, 0] + u[:, :, 0], "y": X[:, 1] + u[:, :, 1], "theta": u[:, :, 2], "u1": u[:, :, 0], "u2": u[:, :, 1]}
+    return NodalHistory(time, arrays, time_name, si=False)
+
+
+def _node_column(result, name: str):
+    """n<k>_u1, n<k>_u2, n<k>_theta of any node (the CLI's [output] nodes columns), or None."""
+    m = re.fullmatch(r"n(\d+)_(u1|u2|theta)", name)
+    if not m or int(m.group(1)) >= np.asarray(result.displacements).shape[1]:
+        return None
+    return np.asarray(result.displacements)[:, int(m.group(1)), ("u1", "u2", "theta").index(m.group(2))]
+
+
 @dataclass
-class StaticResult:
+class StaticResult(Result):
     """Converged states of a static analysis.
 
     load_factor: (n,) load factors; displacements: (n, nodes, 3) with u1, u2, theta per
-    node; iterations: Newton iterations of each state.
+    node; iterations: Newton iterations of each state. As every Result: columns by name
+    (load_factor, tip_u1, tip_u2, tip_theta, iterations, and n<k>_u1 ... of any node),
+    `t` (the load factor), `nodal`, to_table(), to_pandas(), to_xarray(), save().
     """
 
     load_factor: np.ndarray
@@ -96,6 +363,31 @@ class StaticResult:
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) history of node `node` (default: the last node): u1, u2, theta."""
         return self.displacements[:, node, :]
+
+    COLUMNS = ["load_factor", "tip_u1", "tip_u2", "tip_theta", "iterations"]
+
+    @property
+    def columns(self) -> List[str]:
+        return list(self.COLUMNS)
+
+    @property
+    def t(self) -> np.ndarray:
+        """The load factors (the independent variable of a static run)."""
+        return np.asarray(self.load_factor, dtype=float)
+
+    def __len__(self) -> int:
+        return len(self.load_factor)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        col = _node_column(self, name)
+        return col if col is not None else self.to_table()[name]
+
+    def to_table(self) -> "Table":
+        """The Table of the CLI's columns for the last node, with the nodal shape."""
+        u = np.asarray(self.displacements, dtype=float).reshape(len(self.load_factor), -1, 3)
+        tip = u[:, -1, :] if u.shape[1] else np.zeros((len(self.load_factor), 3))
+        return _model_table(self, "load_factor", self.load_factor, self.COLUMNS, [tip[:, 0], tip[:, 1], tip[:, 2], self.iterations],
+                            "solve_static")
 
     @classmethod
     def empty(cls, model, message: str = "") -> "StaticResult":
@@ -145,12 +437,14 @@ def front_end(empty):
 
 
 @dataclass
-class DynamicResult:
+class DynamicResult(Result):
     """Recorded states of a dynamic analysis.
 
     t: (n,) times; displacements, velocities, accelerations: (n, nodes, 3) with u1, u2,
     theta per node; kinetic_energy, strain_energy: (n,); iterations: Newton iterations of
-    the step that reached each state."""
+    the step that reached each state. As every Result: columns by name (t, tip_u1 ...
+    tip_atheta of the last node, kinetic_energy, strain_energy, iterations, and n<k>_u1 ...
+    of any node), `nodal`, to_table(), to_pandas(), to_xarray(), save()."""
 
     t: np.ndarray
     displacements: np.ndarray
@@ -166,6 +460,33 @@ class DynamicResult:
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) displacement history of node `node` (default: the last node)."""
         return self.displacements[:, node, :]
+
+    COLUMNS = ["t", "tip_u1", "tip_u2", "tip_theta", "tip_v1", "tip_v2", "tip_vtheta", "tip_a1", "tip_a2", "tip_atheta",
+               "kinetic_energy", "strain_energy", "iterations"]
+
+    @property
+    def columns(self) -> List[str]:
+        return list(self.COLUMNS)
+
+    def __len__(self) -> int:
+        return len(self.t)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        col = _node_column(self, name)
+        return col if col is not None else self.to_table()[name]
+
+    def to_table(self) -> "Table":
+        """The Table of the CLI's columns for the last node, with the nodal shape."""
+        n = len(self.t)
+
+        def last(a):
+            a = np.asarray(a, dtype=float).reshape(n, -1, 3)
+            return a[:, -1, :] if a.shape[1] else np.zeros((n, 3))
+
+        u, v, a = last(self.displacements), last(self.velocities), last(self.accelerations)
+        values = [u[:, 0], u[:, 1], u[:, 2], v[:, 0], v[:, 1], v[:, 2], a[:, 0], a[:, 1], a[:, 2], self.kinetic_energy,
+                  self.strain_energy, self.iterations]
+        return _model_table(self, "t", self.t, self.COLUMNS, values, "solve_dynamic")
 
     @classmethod
     def empty(cls, model, message: str = "") -> "DynamicResult":
@@ -211,6 +532,8 @@ def _file_contents(result):
     """(kind, arrays, strings, columns) of a result, as _resultfile.write stores them."""
     if isinstance(result, Table):
         arrays = {"data": result.data}
+        if result._nodal is not None:  # [output] shape = true: datasets nodal_x, nodal_y, ...
+            arrays.update({"nodal_" + f: a for f, a in result._nodal.arrays().items()})
         strings = {"case_text": result.case_text, "source": result.source}
         return "Table", arrays, strings, list(result.columns)
     for kind in ("StaticResult", "DynamicResult"):

@@ -94,8 +94,9 @@ class SlidingBeam:
     def case(self, motion: Union[dict, UserMotion], t_end: float, dt: float, *, t_start: float = 0.0,
              damping: Union[None, str, dict] = None, loads: Sequence[dict] = (),
              initial: Optional[dict] = None, integrator: str = "newmark", rho_inf: Optional[float] = None,
-             output_every: int = 1, **analysis) -> dict:
-        """The case dict (the keys of a TOML case file) for these settings."""
+             output_every: int = 1, shape: bool = False, **analysis) -> dict:
+        """The case dict (the keys of a TOML case file) for these settings; shape = True
+        records every node at each written row ([output] shape, the table's `.nodal`)."""
         beam = {"E": self.E, "A": self.A, "I": self.I, "rho": self.rho}
         if self.total_length is not None:
             beam["total_length"] = self.total_length
@@ -118,6 +119,8 @@ class SlidingBeam:
         an.update(analysis)
         case = {"beam": beam, "channel": {"exit": list(self.channel_exit), "angle": self.channel_angle},
                 "motion": mot, "sliding": sliding, "analysis": an, "output": {"every": output_every}}
+        if shape:
+            case["output"]["shape"] = shape
         if damping is not None:
             case["damping"] = {"kind": damping} if isinstance(damping, str) else dict(damping)
         if loads:
@@ -133,15 +136,16 @@ class SlidingBeam:
         """Runs the sliding beam and returns the history table (columns as the CLI's CSV:
         t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,
         strain_energy, gravity_energy, drive_force, drive_power, load_power, damping_power,
-        iterations). Raises InputError for bad input and AnalysisError (with `.partial`)
+        iterations); with shape=True also every node at each row (`table.nodal`: x, y global,
+        x1, x2 in the channel frame, theta, u1, u2; (rows, nodes) arrays). Raises InputError for bad input and AnalysisError (with `.partial`)
         when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
         text = dumps(self.case(motion, t_end, dt, **kwargs))
         if isinstance(motion, UserMotion):
-            columns, rows, completed, message, stopped, warned = _core.run_sliding_case_text(text, "sliding", motion.L, motion.V,
-                                                                                              motion.dV)
+            columns, rows, completed, message, stopped, warned, nodal = _core.run_sliding_case_text_with_shape(
+                text, "sliding", motion.L, motion.V, motion.dV)
         else:
-            columns, rows, completed, message, stopped, warned = _core.run_case_text(text, "sliding")
-        table = Table(columns, rows, completed, message)
+            columns, rows, completed, message, stopped, warned, nodal = _core.run_case_text_with_shape(text, "sliding")
+        table = Table(columns, rows, completed, message, nodal=nodal)
         warn_balances(table, warned)
         table.case_text, table.source = text, "sliding"  # the case that produced the run (Table.save keeps it)
         if isinstance(motion, UserMotion):

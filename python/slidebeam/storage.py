@@ -2,8 +2,9 @@
 DynamicResult to .npz (numpy, always available, no pickles) or .h5/.hdf5 (h5py, optional).
 
 Every file holds the arrays of the result, its completed flag and message, the TOML text
-of the case that produced it (Tables; "" for Model runs) and the slidebeam version that
-wrote it, so a saved run says how to reproduce itself::
+of the case that produced it (Tables; "" for Model runs), the nodal shape of its rows when
+recorded ([output] shape = true) and the slidebeam version that wrote it, so a saved run
+says how to reproduce itself::
 
     table = sb.run_case("reverse-spaghetti")
     table.save("rs.npz")                     # or "rs.h5"
@@ -37,6 +38,9 @@ def _build(kind: str, arrays: Dict[str, Any], meta: Dict[str, Any], columns, pat
     if kind == "Table":
         t = Table(columns, arrays["data"], completed, message, as_str(meta.get("case_text", "")),
                   as_str(meta.get("source", "")))
+        nodal = {n[len("nodal_"):]: a for n, a in arrays.items() if n.startswith("nodal_")}
+        if nodal:
+            t.set_nodal(nodal)
     elif kind in _resultfile.ARRAYS:
         cls = StaticResult if kind == "StaticResult" else DynamicResult
         kw: Dict[str, Any] = {n: arrays.get(n) for n in _resultfile.ARRAYS[kind]}
