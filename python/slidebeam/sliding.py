@@ -37,13 +37,17 @@ def repositional(L0: float, c0: float, t0: float) -> dict:
 
 
 def perturbed(L0: float, eps: float, V0: float = 0.0, omega_hat: Optional[float] = None,
-              omega_hat_over_omega1: Optional[float] = None) -> dict:
-    """L = L0 (1 + eps sin(omega_hat t)) + V0 t (6.1.4)."""
+              omega_hat_over_omega1: Optional[float] = None, omega: Optional[str] = None) -> dict:
+    """L = L0 (1 + eps sin(omega_hat t)) + V0 t (6.1.4). omega = "instantaneous" (with
+    omega_hat_over_omega1 = k): omega_hat = k omega_1(L0 + V0 t), its phase integrated;
+    "fixed" (the default) keeps k omega_1(L0)."""
     d = {"kind": "perturbed", "L0": L0, "eps": eps, "V0": V0}
     if omega_hat is not None:
         d["omega_hat"] = omega_hat
     if omega_hat_over_omega1 is not None:
         d["omega_hat_over_omega1"] = omega_hat_over_omega1
+    if omega is not None:
+        d["omega"] = omega
     return d
 
 

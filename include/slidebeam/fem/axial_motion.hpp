@@ -6,12 +6,21 @@
 //   quadratic    (4.1.32)/(6.1.2): L = L0 + V0 t + a0 t^2 / 2
 //   repositional (4.1.33)/(6.1.3): L = L0 + (c0/t0) [t - t0/(2 pi) sin(2 pi t / t0)]
 //   perturbed    (4.1.34)/(6.1.4): L = L0 (1 + eps sin(omega_hat t)) + V0 t
+//   perturbed, instantaneous omega_hat (the text's "omega_hat = 11 omega_1, omega_1 the
+//                instantaneous fundamental frequency", 4.1.4.3 / 4.2.3.1 / 6.1.3):
+//                L = L0 (1 + eps sin phi(t)) + V0 t, phi = int_0^t omega_hat, omega_hat(t) =
+//                K / Lbar(t)^2 with Lbar = L0 + V0 t (K = k beta_1^2 sqrt(EI / rho A), so
+//                omega_hat = k omega_1(Lbar), (4.1.31)); phi = K t / (L0 Lbar) in closed form
 //   parabolic    (6.1.5):          L = alpha sqrt(t)  (V infinite at t = 0: rejected there)
 //   periodic     (6.5.1):          L = L0 (1 - a cos(omega t))
 //   user-defined: L, V, dV/dt as std::function (d2V/dt2 by central differences of dV/dt
 //                 unless given).
-// The perturbed law's omega_hat is a constant here; the dissertation's "11 omega_1" is
-// the caller's choice of constant (e.g. 11 beta_1^2 sqrt(EI / (rho A L0^4))).
+// The perturbed law's omega_hat is a constant; the dissertation's "11 omega_1" is either the
+// caller's choice of constant (e.g. 11 beta_1^2 sqrt(EI / (rho A L0^4))) or, with
+// perturbed_instantaneous, 11 omega_1 of the mean length L0 + V0 t. The mean length, not
+// L(t) itself: the eps-ripple of L is the perturbation, and omega_1(L(t)) would make the
+// phase an implicit ODE whose frequency follows its own ripple.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -31,7 +40,7 @@ struct AxialState {
 
 class AxialMotion {
  public:
-  enum class Kind { Quadratic, Repositional, Perturbed, Parabolic, Periodic, User };
+  enum class Kind { Quadratic, Repositional, Perturbed, PerturbedInstantaneous, Parabolic, Periodic, User };
   using Function = std::function<double(double)>;
 
   /// (4.1.32)/(6.1.2): L = L0 + V0 t + a0 t^2 / 2.
@@ -61,6 +70,26 @@ class AxialMotion {
     AxialMotion m(Kind::Perturbed);
     m.p_[0] = L0, m.p_[1] = eps, m.p_[2] = omega_hat, m.p_[3] = V0;
     return m;
+  }
+  /// (4.1.34)/(6.1.4) with omega_hat tracking omega_1 of the mean length Lbar = L0 + V0 t:
+  /// omega_hat(t) = K / Lbar^2 (K [m^2/s] = k beta_1^2 sqrt(EI / rho A) for omega_hat = k omega_1),
+  /// phase phi(t) = int_0^t omega_hat = K t / (L0 Lbar), L = L0 (1 + eps sin phi) + V0 t.
+  /// With V0 = 0 it is perturbed(L0, eps, K / L0^2, 0). Lbar must stay positive: at(t) is not
+  /// finite where it is not (check_bounds reports the time).
+  static AxialMotion perturbed_instantaneous(double L0, double eps, double K, double V0) {
+    require_positive("axial_motion.L0", L0);
+    require_finite("axial_motion.eps", eps);
+    require_non_negative("axial_motion.K", K);
+    require_finite("axial_motion.V0", V0);
+    AxialMotion m(Kind::PerturbedInstantaneous);
+    m.p_[0] = L0, m.p_[1] = eps, m.p_[2] = K, m.p_[3] = V0;
+    return m;
+  }
+  /// Phase phi(t) of the perturbed laws (omega_hat t for the fixed one); 0 for the others.
+  double perturbation_phase(double t) const {
+    if (kind_ == Kind::Perturbed) return p_[2] * t;
+    if (kind_ == Kind::PerturbedInstantaneous) return p_[2] * t / (p_[0] * (p_[0] + p_[3] * t));
+    return 0.0;
   }
   /// (6.1.5): L = alpha sqrt(t), the similarity solution of Tabarrok et al. (1974).
   /// V = alpha / (2 sqrt t) is infinite at t = 0: evaluating at t <= 0 throws; start the
@@ -121,6 +150,24 @@ class AxialMotion {
         s.V = L0 * e * w * std::cos(w * t) + p_[3];
         s.dV = -L0 * e * w * w * std::sin(w * t);
         s.d2V = -L0 * e * w * w * w * std::cos(w * t);
+        break;
+      }
+      case Kind::PerturbedInstantaneous: {
+        const double L0 = p_[0], e = p_[1], K = p_[2], V0 = p_[3];
+        const double lb = L0 + V0 * t;
+        if (!(lb > 0.0)) {  // omega_1 of a zero mean length: no finite state (check_bounds names the time)
+          s.L = s.V = s.dV = s.d2V = std::numeric_limits<double>::quiet_NaN();
+          break;
+        }
+        const double ph = K * t / (L0 * lb);             // int_0^t K / lb^2
+        const double w = K / (lb * lb);                   // d phi / dt
+        const double w1 = -2.0 * V0 * w / lb;             // d2 phi / dt2
+        const double w2 = 6.0 * V0 * V0 * w / (lb * lb);  // d3 phi / dt3
+        const double sn = std::sin(ph), cs = std::cos(ph), a = L0 * e;
+        s.L = L0 + a * sn + V0 * t;
+        s.V = a * cs * w + V0;
+        s.dV = a * (cs * w1 - sn * w * w);
+        s.d2V = a * (cs * w2 - cs * w * w * w - 3.0 * sn * w * w1);
         break;
       }
       case Kind::Parabolic: {
@@ -187,6 +234,10 @@ class AxialMotion {
     constexpr double two_pi = 6.283185307179586476925286766559;
     if (kind_ == Kind::Repositional) period = p_[2];
     if (kind_ == Kind::Perturbed && p_[2] > 0) period = two_pi / p_[2];
+    if (kind_ == Kind::PerturbedInstantaneous && p_[2] > 0) {  // shortest period: at the smallest mean length
+      const double lb = std::min(p_[0] + p_[3] * t0, p_[0] + p_[3] * t1);
+      if (lb > 0.0) period = two_pi * lb * lb / p_[2];
+    }
     if (kind_ == Kind::Periodic && p_[2] > 0) period = two_pi / p_[2];
     double n = 4096.0;
     if (std::isfinite(period)) n = std::max(n, 64.0 * (t1 - t0) / period);

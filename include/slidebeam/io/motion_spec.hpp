@@ -3,14 +3,19 @@
 // by name and parameters, shared by every sliding-beam model (Galerkin modal, finite element).
 //   kind = "quadratic"    L0, V0 = 0, A0 = 0           (4.1.32)/(6.1.2)
 //          "repositional" L0, c0, t0                   (4.1.33)/(6.1.3)
-//          "perturbed"    L0, eps, omega_hat | omega_hat_over_omega1, V0 = 0   (4.1.34)/(6.1.4)
+//          "perturbed"    L0, eps, omega_hat | omega_hat_over_omega1, V0 = 0,  (4.1.34)/(6.1.4)
+//                         omega = "fixed" (default) | "instantaneous"
 //          "parabolic"    alpha                        (6.1.5), singular at t = 0
 //          "periodic"     L0, a, omega | omega_ratio   (6.5.1)
 //          "constant"     L0                           (V = 0)
 // omega_ratio is the abscissa of section 6.5, sqrt(omega / (2 omega1_bar)), and
 // omega_hat_over_omega1 the factor of "omega_hat = 11 omega_1" (4.1.4.3); both refer to the
 // first cantilever frequency at L0, omega1 = beta1^2 sqrt(EI / (rho A L0^4)) (4.1.31), so
-// they need the beam's EI and rho A.
+// they need the beam's EI and rho A. omega = "instantaneous" (perturbed law only, with
+// omega_hat_over_omega1 = k) reads the text's "omega_hat = 11 omega_1, omega_1 the
+// instantaneous fundamental natural frequency" (4.1.4.3, 4.2.3.1, 6.1.3): omega_hat(t) =
+// k omega_1(L0 + V0 t), its phase integrated (AxialMotion::perturbed_instantaneous); "fixed"
+// keeps omega_hat = k omega_1(L0) for all t.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,7 +60,7 @@ inline const std::vector<MotionKind>& motion_kinds() {
   static const std::vector<MotionKind> kinds = {
       {"quadratic", {"L0", "V0", "A0"}},
       {"repositional", {"L0", "c0", "t0"}},
-      {"perturbed", {"L0", "eps", "omega_hat", "omega_hat_over_omega1", "V0"}},
+      {"perturbed", {"L0", "eps", "omega_hat", "omega_hat_over_omega1", "V0", "omega"}},
       {"parabolic", {"alpha"}},
       {"periodic", {"L0", "a", "omega", "omega_ratio"}},
       {"constant", {"L0"}},
@@ -149,10 +154,26 @@ inline MotionSpec parse_motion(const toml::table& t, const std::string& path = "
     const double L0 = positive("L0");
     const double eps = r.number("eps");
     require_finite(r.field("eps"), eps);
+    // omega (a string here; the periodic law's omega is a number): how omega_hat follows L
+    if (r.has("omega") && !t.get("omega")->is_string())
+      throw InputError(r.field("omega"), "for kind = \"perturbed\" is \"fixed\" or \"instantaneous\" (how omega_hat follows the "
+                                         "length; its value is omega_hat or omega_hat_over_omega1), got " +
+                                             TableReader::describe(*t.get("omega")));
+    const std::string mode = r.choice("omega", {"fixed", "instantaneous"}, std::string("fixed"));
     const char* wk = detail::one_of(r, "omega_hat", "omega_hat_over_omega1");
     double w = non_negative(wk);
-    if (std::string(wk) == "omega_hat_over_omega1") w *= first_cantilever_frequency(L0, detail::need_beam(r, wk, beam));
-    m.motion = AxialMotion::perturbed(L0, eps, w, finite("V0", 0.0));
+    const double V0 = finite("V0", 0.0);
+    if (mode == "instantaneous") {
+      if (std::string(wk) != "omega_hat_over_omega1")
+        throw InputError(r.field("omega_hat"), "omega = \"instantaneous\" makes omega_hat = k omega_1(L0 + V0 t): give the factor k "
+                                               "as omega_hat_over_omega1, not a fixed omega_hat");
+      // omega_1(L) = beta_1^2 sqrt(EI / rho A) / L^2 (4.1.31): omega_hat = K / Lbar^2 with K = k omega_1(L0) L0^2
+      const double K = w * first_cantilever_frequency(L0, detail::need_beam(r, wk, beam)) * L0 * L0;
+      m.motion = AxialMotion::perturbed_instantaneous(L0, eps, K, V0);
+    } else {
+      if (std::string(wk) == "omega_hat_over_omega1") w *= first_cantilever_frequency(L0, detail::need_beam(r, wk, beam));
+      m.motion = AxialMotion::perturbed(L0, eps, w, V0);
+    }
   } else if (kind == "parabolic") {
     m.motion = AxialMotion::parabolic(positive("alpha"));
   } else if (kind == "periodic") {
