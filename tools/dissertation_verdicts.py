@@ -667,6 +667,39 @@ def r_constant_length():
     return {"sliding_vs_frame_diff": max_history_diff(a, b), "peak_tip_u2": maxabs(a, scale=1.0)}
 
 
+@row("6.1.3-perturbed-instantaneous-cli")
+def r_perturbed_inst_cli():
+    """The same reading through the case files, `[motion] omega = "instantaneous"` (needs a CLI
+    built from this branch): perturbed-spaghetti (2 s) and perturbed-reverse-spaghetti (5 s),
+    CC, per fifth [cm], against the Python UserMotion runs of 6.1.3-perturbed-instantaneous
+    (same law, an independent implementation: max history difference); and the Galerkin rows
+    4.1.4.3 (galerkin-perturbed, 8 modes, 0.6 s) and #8 (galerkin-tc08, linear / nonlinear)."""
+    import slidebeam as sb
+    out = {}
+    for ex, L0, V0, eps, t_end in (("perturbed-spaghetti", 0.525, -0.1145, 0.0133, 2.0),
+                                   ("perturbed-reverse-spaghetti", 0.4255, 0.041, 0.0165, 5.0)):
+        k = ex.replace("perturbed-", "")
+        r = run(ex, "motion.omega=instantaneous", "analysis.t_end=%r" % t_end, "output.every=10",
+                "sliding.formulation=cc", "sliding.elements=8", "analysis.dt=2e-4", "damping.kind=yuh-young")
+        if not r.rows:
+            raise RuntimeError("this CLI has no [motion] omega = \"instantaneous\": " + r.message)
+        out.update(fifth_keys("%s_cli" % k, fifths(r)))
+        m = _instantaneous_motion(L0, eps, 11.0, V0, BEAM)
+        beam = sb.SlidingBeam(BEAM["E"], BEAM["A"], BEAM["I"], BEAM["rho"], formulation="cc", elements=8)
+        t = beam.run(m, t_end=t_end, dt=2e-4, damping="yuh-young", initial={"tip_deflection": 0.01}, output_every=10)
+        py = Run(list(t.columns), [list(x) for x in t.data], True, "")
+        out["%s_cli_vs_python" % k] = max_history_diff(r, py)
+    for eps in ("0.0133", "0"):
+        g = galerkin("galerkin-perturbed", "motion.omega=instantaneous", "motion.eps=%s" % eps, modes=8)
+        out.update(fifth_keys("galerkin-perturbed_inst_eps%s" % eps, fifths(g, "tip_deflection")))
+    for model in ("linear", "nonlinear"):
+        g = galerkin("galerkin-tc08", "motion.omega=instantaneous", model=model)
+        out["tc08_inst_%s_max" % model] = maxabs(g, "tip_deflection")
+    g = galerkin("galerkin-tc08", "motion.eps=0", model="nonlinear")
+    out["tc08_eps0_nonlinear_max"] = maxabs(g, "tip_deflection")
+    return out
+
+
 SMALL = [("spaghetti", []), ("spaghetti-accelerated", []), ("reverse-spaghetti-accelerated", []),
          ("repositional-extrusion", []), ("repositional-retraction", []), ("repositional-extrusion-fast", [])]
 
