@@ -9,10 +9,12 @@ the Python module (slidebeam.SlidingBeam with a UserMotion).
                                                             # with the numbers of the doc
     python3 tools/dissertation_verdicts.py --rows 6.5-damped 4.2.3-tc06 --exe build/apps/slidebeam
 
-Each row measures a few numbers (dict name -> value). EXPECTED holds the numbers printed in
-docs/dissertation-verdicts.md; every run (not only --subset ci) compares with them and exits
-with 1 when one is off by more than its tolerance (TOL: relative, with an absolute floor) or a
-run fails that should not. Tolerances: the runs are deterministic (fixed-step Newmark / RK45 at
+Each row measures a few numbers (dict name -> value). tools/dissertation_verdicts_expected.json
+holds the numbers printed in docs/dissertation-verdicts.md (a full run, --write-expected); every
+run (not only --subset ci) compares with them and exits with 1 when one is off by more than
+its tolerance (TOL: relative, with absolute floors ABS for quantities near zero). A run that
+stops early is not an error here: its stop time is one of the numbers (`*_t_last`).
+The row 6.1.3-perturbed-instantaneous-cli needs a CLI with `[motion] omega = "instantaneous"`. Tolerances: the runs are deterministic (fixed-step Newmark / RK45 at
 fixed tolerances), so 1e-3 relative would already be loose for the same binary; 2e-3 absorbs
 changes in the last digit printed in the doc (3–4 significant digits) and compiler / BLAS
 rounding; step counts and run-stop times have their own.
