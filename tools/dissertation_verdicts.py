@@ -634,6 +634,85 @@ def r_parabolic():
     return out
 
 
+SIMILARITY_CASE = """title = "Parabolic extrusion, Galerkin model: one column of the transition matrix in s = ln L"
+[beam]
+E = 200.0e9
+I = 20.0e-9
+rho = 7000.0
+A = 250.0e-6
+[motion]
+kind = "parabolic"
+alpha = {alpha!r}
+[galerkin]
+modes = {N}
+model = "linear"
+damping = "none"
+[initial]
+q0 = {q0}
+qdot0 = {qd0}
+[analysis]
+t_start = {t1!r}
+t_end = {t_end!r}
+rtol = 1e-12
+atol = 1e-15
+output_dt = {odt!r}
+"""
+
+
+def similarity_exponents(alpha, t1, ds, N=4):
+    """Exponents lambda of the similarity solutions q = exp(lambda ln(L/L1)) v of the linear
+    Galerkin model (6.1.4 beam) under L = alpha sqrt(t). The linear equation is invariant under
+    (x, t) -> (c x, c^2 t), which L = alpha sqrt(t) respects, so in s = ln L the Galerkin system is
+    autonomous: its transition matrix over ds (2N runs from unit states, t1 -> t1 e^(2 ds); dq/dt
+    at the end by 5-point differences of a fine output) has eigenvalues exp(lambda ds). A
+    non-oscillating similarity solution needs a real lambda. Returns them sorted by |Im|."""
+    import numpy as np
+    t2 = t1 * math.exp(2.0 * ds)
+    h = 1e-4 * (t2 - t1)
+    sc = 1.0 / (t2 - t1)  # scale of the unit velocity states
+    phi = np.zeros((2 * N, 2 * N))
+    path = os.path.join(WORK, "similarity.toml")
+    for j in range(2 * N):
+        q0, qd0 = [0.0] * N, [0.0] * N
+        if j < N:
+            q0[j] = 1.0
+        else:
+            qd0[j - N] = sc
+        with open(path, "w") as f:
+            f.write(SIMILARITY_CASE.format(alpha=alpha, N=N, q0=q0, qd0=qd0, t1=t1, t_end=t2 + 2 * h, odt=h))
+        r = run(path)
+        t = r.col("t")
+        k = min(range(len(t)), key=lambda i: abs(t[i] - t2))
+        qs = [r.col("q%d" % (i + 1)) for i in range(N)]
+        q = [c[k] for c in qs]
+        qd = [(c[k - 2] - 8 * c[k - 1] + 8 * c[k + 1] - c[k + 2]) / (12 * h) / sc for c in qs]
+        phi[:, j] = q + qd
+    lam = np.log(np.linalg.eigvals(phi).astype(complex)) / ds
+    return sorted(lam, key=lambda z: abs(z.imag))
+
+
+@row("6.1.4-similarity")
+def r_similarity():
+    """6.1.4 by the linear Galerkin model: the slowest similarity exponents (real part, |imaginary
+    part|) for alpha = 0.5 m/sqrt(s) (the example's; started at t1 = 0.1 s and 0.4 s: the same
+    exponents show that the system is autonomous in ln L), N = 4 and 6, and alpha = 20, 100.
+    Im lambda = 0 would be a non-oscillating similarity solution. ds keeps |Im| ds < pi for the
+    slowest pair with N = 4 (no aliasing); expected there: Im = 2 beta_1^2 sqrt(EI/rho A)/alpha^2
+    (omega_1 in the variable ln L), Re = -1/2 (amplitude ~ L^(-1/2))."""
+    out = {}
+    for key, alpha, t1, ds, N in (("a0.5_t0.1_N4", 0.5, 0.1, 5e-4, 4), ("a0.5_t0.4_N4", 0.5, 0.4, 5e-4, 4),
+                                  ("a0.5_t0.1_N6", 0.5, 0.1, 5e-4, 6), ("a20_N4", 20.0, 0.1, 0.01, 4),
+                                  ("a100_N4", 100.0, 0.1, 0.02, 4)):
+        lam = similarity_exponents(alpha, t1, ds, N)
+        if N == 4:  # with 6 modes the higher pairs alias (|Im| ds > pi): only the real parts and
+            # the absence of Im = 0 are meaningful there (a real exponent cannot alias)
+            out[key + "_re"] = lam[0].real
+            out[key + "_im"] = abs(lam[0].imag)
+        out[key + "_min_abs_im"] = min(abs(z.imag) for z in lam)
+        out[key + "_max_re"] = max(z.real for z in lam)
+    return out
+
+
 C62 = """title = "Section 6.2: cantilever-ramp (section 2.2.2.4) by the sliding-beam program with V = 0"
 [beam]
 E = 3.0e7
