@@ -3,6 +3,44 @@ include(Catch)
 
 file(GLOB_RECURSE SLIDEBEAM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
 add_executable(slidebeam_tests main.cpp ${SLIDEBEAM_TEST_SOURCES})
+
+# Test files that include the same heavy headers share a translation unit: a file that
+# includes io/ pays ~35 s of front end and ~50 s of the case runner's code at -O3 however
+# small it is, so 20 such files cost 2300 CPU-s of a CI run (docs/performance.md, "Build
+# time"). Files are grouped by the layer they reach (io, sliding, frame) in groups of at
+# most SLIDEBEAM_TEST_GROUP_SIZE; new files join by what they include. Set
+# -DSLIDEBEAM_TEST_GROUP_SIZE=1 for one TU per file (faster rebuilds while editing one test).
+set(SLIDEBEAM_TEST_GROUP_SIZE 5 CACHE STRING "test files per translation unit (1: no grouping)")
+if(SLIDEBEAM_TEST_GROUP_SIZE GREATER 1)
+  set(_groups_io "")
+  set(_groups_sliding "")
+  set(_groups_frame "")
+  foreach(_src IN LISTS SLIDEBEAM_TEST_SOURCES)
+    file(STRINGS ${_src} _includes REGEX "^#include \"slidebeam/")
+    if(_src MATCHES "no_allocation")
+      # replaces the global allocation functions: its own TU
+      set_source_files_properties(${_src} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    elseif(_includes MATCHES "slidebeam/io/")
+      list(APPEND _groups_io ${_src})
+    elseif(_includes MATCHES "slidebeam/(sliding|modal)/")
+      list(APPEND _groups_sliding ${_src})
+    elseif(_includes MATCHES "slidebeam/(frame|solvers)/")
+      list(APPEND _groups_frame ${_src})
+    endif()
+  endforeach()
+  foreach(_layer io sliding frame)
+    list(LENGTH _groups_${_layer} _count)
+    math(EXPR _ngroups "(${_count} + ${SLIDEBEAM_TEST_GROUP_SIZE} - 1) / ${SLIDEBEAM_TEST_GROUP_SIZE}")
+    set(_k 0)
+    foreach(_src IN LISTS _groups_${_layer})
+      # round robin, so that the slowest files (alphabetically neighbours) spread out
+      math(EXPR _group "${_k} % ${_ngroups}")
+      set_source_files_properties(${_src} PROPERTIES UNITY_GROUP ${_layer}${_group})
+      math(EXPR _k "${_k} + 1")
+    endforeach()
+  endforeach()
+  set_target_properties(slidebeam_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endif()
 target_link_libraries(slidebeam_tests PRIVATE slidebeam::slidebeam)
 if(TARGET slidebeam_io)
   target_link_libraries(slidebeam_tests PRIVATE slidebeam::io)

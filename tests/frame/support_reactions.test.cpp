@@ -8,13 +8,13 @@
 #include "slidebeam/frame/frame_dynamics.hpp"
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-
-std::string example_text(const char* name) { return read_text_file(std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"); }
 
 CaseSpec example_with(const char* name, std::initializer_list<const char*> sets) {
   std::vector<CaseOverride> ov;

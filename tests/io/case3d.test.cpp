@@ -8,12 +8,13 @@
 #include <string>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
 
 double col(const RunOutcome& r, const char* name, std::size_t row) {
   const int i = r.table.column(name);
@@ -21,7 +22,7 @@ double col(const RunOutcome& r, const char* name, std::size_t row) {
   return r.table.rows.at(row)[static_cast<std::size_t>(i)];
 }
 
-std::string error_of(const std::string& text) {
+std::string frame3d_error_of(const std::string& text) {
   try {
     const CaseSpec c = parse_case(text, "t.toml");
     if (c.kind() == CaseModel::Frame3D) (void)frame3d_free_dofs(c.frame3d());
@@ -179,21 +180,21 @@ nodes = [4]
   const RunOutcome r = run_case(c);
   CHECK(r.completed);
 
-  CHECK_THAT(error_of(std::string(kCantilever) + "\n[output]\ntip_nod = 3\n"), Catch::Contains("output.tip_nod") && Catch::Contains("did you mean 'tip_node'"));
+  CHECK_THAT(frame3d_error_of(std::string(kCantilever) + "\n[output]\ntip_nod = 3\n"), Catch::Contains("output.tip_nod") && Catch::Contains("did you mean 'tip_node'"));
   std::string t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("Iz = 1.0"), 8, "Izz = 1.0")), Catch::Contains("section.Izz") && Catch::Contains("did you mean 'Iz'"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("Iz = 1.0"), 8, "Izz = 1.0")), Catch::Contains("section.Izz") && Catch::Contains("did you mean 'Iz'"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("\"clamp\""), 7, "[\"u1\", \"w3\"]")), Catch::Contains("supports[0].fix") && Catch::Contains("'w3'"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("\"clamp\""), 7, "[\"u1\", \"w3\"]")), Catch::Contains("supports[0].fix") && Catch::Contains("'w3'"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("[0, 1, 0]"), 9, "[2, 0, 0]")), Catch::Contains("mesh.orientation"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("[0, 1, 0]"), 9, "[2, 0, 0]")), Catch::Contains("mesh.orientation"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("G = 0.5"), 7, "G = 0.5\nnu = 0.2")), Catch::Contains("exactly one of G"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("G = 0.5"), 7, "G = 0.5\nnu = 0.2")), Catch::Contains("exactly one of G"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("[frame3d]"), 9, "[frame3D]")), Catch::Contains("did you mean 'frame3d'"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("[frame3d]"), 9, "[frame3D]")), Catch::Contains("did you mean 'frame3d'"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("node = \"tip\""), 12, "node = [1, 0, 0.5]")), Catch::Contains("loads[0].node") && Catch::Contains("no node"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("node = \"tip\""), 12, "node = [1, 0, 0.5]")), Catch::Contains("loads[0].node") && Catch::Contains("no node"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("increments = 10"), 15, "type = \"dynamic\"")), Catch::Contains("analysis.type"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("increments = 10"), 15, "type = \"dynamic\"")), Catch::Contains("analysis.type"));
   t = kCantilever;
-  CHECK_THAT(error_of(t.replace(t.find("J = 1.5"), 7, "J = -1.5")), Catch::Contains("section.J"));
+  CHECK_THAT(frame3d_error_of(t.replace(t.find("J = 1.5"), 7, "J = -1.5")), Catch::Contains("section.J"));
 }

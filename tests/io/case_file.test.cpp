@@ -4,9 +4,11 @@
 #include <string>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
 
@@ -33,12 +35,6 @@ increments = 4
 [output]
 nodes = [4]
 )";
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  REQUIRE(pos != std::string::npos);
-  return s.replace(pos, from.size(), to);
-}
 
 std::string error_of(const std::string& text) {
   try {

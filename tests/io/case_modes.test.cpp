@@ -12,12 +12,13 @@
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/case_modes.hpp"
 #include "slidebeam/io/case_overrides.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
 const std::string kColumn = std::string(SLIDEBEAM_SOURCE_DIR) + "/tests/io/cases/column_modes.toml";
-constexpr double kBeta1 = 1.875104068711961, kBeta2 = 4.694091132974175;
 }  // namespace
 
 TEST_CASE("case modes: a static frame case about its loaded and its undeformed state", "[modes][io]") {

@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
 }  // namespace
 
 TEST_CASE("dynamic case: damped cantilever settles on the static solution", "[io][dynamics]") {

@@ -11,15 +11,16 @@
 #include <string>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
 
 // Section of chapters 4 and 6 (tests/REFERENCES.md "Sliding-beam properties").
-constexpr double kE = 68.96e9, kI = 1.059e-11, kRho = 3144.3858, kA = 4.3434e-5;
-constexpr double kBeta1 = 1.875104068711961;  // first root of 1 + cos b cosh b = 0 (4.1.31), tests/REFERENCES.md
 
 const std::string kCase = R"(
 title = "test"
@@ -45,13 +46,7 @@ solver = "rk45"
 output_dt = 0.01
 )";
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  REQUIRE(pos != std::string::npos);
-  return s.replace(pos, from.size(), to);
-}
-
-std::string error_of(const std::string& text) {
+std::string galerkin_error_of(const std::string& text) {
   try {
     (void)parse_case(text, "test.toml");
   } catch (const InputError& e) {
@@ -73,8 +68,6 @@ std::string motion_error(const std::string& body, std::optional<MotionBeam> beam
   }
   return "";
 }
-
-std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
 
 /// Times of the upward zero crossings of column `col` (linear interpolation between rows).
 std::vector<double> up_crossings(const ResultTable& t, int col) {
@@ -207,8 +200,8 @@ TEST_CASE("galerkin case: parsing routes the galerkin table and keeps every sett
   CHECK(p.galerkin().motion.motion.at(0.01).dV == Approx(0.525 * 0.2 * std::pow(2 * w1, 2) * std::cos(2 * w1 * 0.01)).epsilon(1e-12));
   CHECK(load_case_file(example_path("galerkin-reverse-spaghetti")).galerkin().motion.motion.L(10.0) == Approx(0.8355).epsilon(1e-15));
   // A misspelt [galerkin] falls to the frame parser, which still points at it.
-  CHECK(error_of(replace(kCase, "[galerkin]", "[galerkn]")).find("galerkn: unknown key (did you mean 'galerkin'?)") == 0);
-  CHECK(error_of(replace(kCase, "[galerkin]", "[other]")).find("beam: [beam] belongs to a sliding-beam model: add a [galerkin] table") == 0);
+  CHECK(galerkin_error_of(replace(kCase, "[galerkin]", "[galerkn]")).find("galerkn: unknown key (did you mean 'galerkin'?)") == 0);
+  CHECK(galerkin_error_of(replace(kCase, "[galerkin]", "[other]")).find("beam: [beam] belongs to a sliding-beam model: add a [galerkin] table") == 0);
 }
 
 TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][io]") {
@@ -254,7 +247,7 @@ TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][
   for (const Bad& b : cases) {
     std::string text = replace(kCase, b.from, b.to);
     if (std::string(b.to).find("t_end = 2.5") != std::string::npos) text = replace(text, "t_end = 1.0\n", "");
-    const std::string msg = error_of(text);
+    const std::string msg = galerkin_error_of(text);
     INFO("input: " << b.to << "\nerror: " << msg);
     if (*b.expect) {
       CHECK(msg.find(b.expect) != std::string::npos);
@@ -264,11 +257,11 @@ TEST_CASE("galerkin case: bad input names the field and the value", "[galerkin][
   }
   // Beam total length limits an extrusion.
   std::string ext = replace(replace(kCase, "V0 = -0.1145", "V0 = 0.1145"), "A = 4.3434e-5", "A = 4.3434e-5\nlength = 0.6");
-  CHECK(error_of(ext).find("motion: the free length L(t) leaves [0.0005250000000000001, 0.6] at t = 0.65502183") == 0);
-  CHECK(error_of(replace(ext, "length = 0.6", "length = 0.0")).find("beam.length: must be a finite number > 0, got 0") == 0);
+  CHECK(galerkin_error_of(ext).find("motion: the free length L(t) leaves [0.0005250000000000001, 0.6] at t = 0.65502183") == 0);
+  CHECK(galerkin_error_of(replace(ext, "length = 0.6", "length = 0.0")).find("beam.length: must be a finite number > 0, got 0") == 0);
   // Parabolic extrusion from t = 0 is rejected; from t_start > 0 it runs.
   std::string par = replace(kCase, "kind = \"quadratic\"\nL0 = 0.525\nV0 = -0.1145", "kind = \"parabolic\"\nalpha = 0.3");
-  CHECK(error_of(par).find("analysis.t_start: must be > 0 for kind = \"parabolic\"") == 0);
+  CHECK(galerkin_error_of(par).find("analysis.t_start: must be > 0 for kind = \"parabolic\"") == 0);
   const CaseSpec pc = parse_case(replace(par, "t_end = 1.0", "t_start = 0.25\nt_end = 1.0"));
   CHECK(pc.galerkin().min_length == Approx(1e-3 * 0.3 * 0.5));  // default: 1e-3 L(t_start), L(0.25) = 0.15 m
 }

@@ -7,14 +7,13 @@
 
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-std::string example_text(const char* name) {
-  return read_text_file(std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml");
-}
 CaseSpec with(const char* example, const std::string& value) {
   return parse_case_with_overrides(example_text(example), example, {parse_override("analysis.energy_residual=" + value)});
 }

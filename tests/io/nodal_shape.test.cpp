@@ -18,9 +18,11 @@
 
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/io/shape_csv.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
 
@@ -41,7 +43,6 @@ double column(const RunOutcome& o, std::size_t row, const std::string& name) {
   return o.table.rows[row][static_cast<std::size_t>(j)];
 }
 
-const double kE = 68.96e9, kA = 4.3434e-5, kI = 1.059e-11, kRho = 3144.3858;
 const double kPi = 3.14159265358979323846;
 
 double axial_displacement(double P, double EI, double EA, double L, double x) {

@@ -237,7 +237,7 @@ void collect(const toml::table& t, const Location& loc, std::vector<std::pair<Lo
   }
 }
 
-std::pair<std::string, std::string> error_of(const toml::table& root) {
+std::pair<std::string, std::string> tree_error_of(const toml::table& root) {
   try {
     (void)parse_case(root, "case");
   } catch (const InputError& e) {
@@ -252,7 +252,7 @@ std::string doubled(const std::string& s) { return s + s.back(); }  // one inser
 // description) and checks the error names it with the right suggestion.
 void check_every_key(const std::string& text) {
   const toml::table base = toml::parse(text);
-  CHECK(error_of(base).second.empty());  // the unchanged case is valid
+  CHECK(tree_error_of(base).second.empty());  // the unchanged case is valid
   std::vector<std::pair<Location, std::string>> keys;
   collect(base, {}, keys);
   REQUIRE(keys.size() > 5);
@@ -262,7 +262,7 @@ void check_every_key(const std::string& text) {
       toml::table& t = resolve(root, loc);
       t.insert(doubled(key), *t.get(key));  // a copy of the value under the misspelt key
       t.erase(key);
-      const auto [field, what] = error_of(root);
+      const auto [field, what] = tree_error_of(root);
       INFO("key " << dotted(loc, key) << ": " << what);
       CHECK(field == dotted(loc, doubled(key)));
       CHECK(what.find("unknown key (did you mean '" + key + "'?)") != std::string::npos);
@@ -272,7 +272,7 @@ void check_every_key(const std::string& text) {
     if (!s || s->empty() || (loc.empty() && (key == "title" || key == "description"))) continue;
     toml::table root = base;
     resolve(root, loc).insert_or_assign(key, doubled(*s));
-    const auto [field, what] = error_of(root);
+    const auto [field, what] = tree_error_of(root);
     INFO("value " << dotted(loc, key) << " = \"" << doubled(*s) << "\": " << what);
     CHECK(field == dotted(loc, key));
     CHECK(what.find("'" + doubled(*s) + "' is not allowed (did you mean '" + *s + "'?)") != std::string::npos);
@@ -303,7 +303,7 @@ TEST_CASE("sliding case: integrator = \"ida\" keys misspelt get a did-you-mean",
   for (const char* key : {"rtol", "atol", "max_order"}) {
     const std::string text = std::string(kSlidingBeam) + "[motion]\nkind = \"constant\"\nL0 = 0.5\n[sliding]\n[analysis]\nt_end = 0.1\n"
                                                          "dt = 0.01\nintegrator = \"ida\"\n" + doubled(key) + " = 1\n";
-    const auto [field, what] = error_of(toml::parse(text));
+    const auto [field, what] = tree_error_of(toml::parse(text));
     INFO(what);
     CHECK(field == "analysis." + doubled(key));
     CHECK(what.find(std::string("unknown key (did you mean '") + key + "'?)") != std::string::npos);

@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
 
@@ -93,14 +95,8 @@ t_end = 0.02
 dt = 0.005
 )";
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto pos = s.find(from);
-  REQUIRE(pos != std::string::npos);
-  return s.replace(pos, from.size(), to);
-}
-
 /// {field, message} of the InputError parse_case throws; {"", ""} if it accepts the text.
-std::pair<std::string, std::string> error_of(const std::string& text) {
+std::pair<std::string, std::string> sliding_error_of(const std::string& text) {
   try {
     (void)parse_case(text, "sliding.toml");
   } catch (const InputError& e) {
@@ -110,7 +106,7 @@ std::pair<std::string, std::string> error_of(const std::string& text) {
 }
 
 void require_error(const std::string& text, const std::string& field, const std::string& needle) {
-  const auto [f, what] = error_of(text);
+  const auto [f, what] = sliding_error_of(text);
   INFO(what);
   CHECK(f == field);
   CHECK(what.find(needle) != std::string::npos);
@@ -153,7 +149,7 @@ TEST_CASE("sliding case: an unknown key in any table is named, with a did-you-me
   };
   for (const auto& t : typos) {
     const std::string text = replace(kFull, t.after, t.after + "\n" + t.line);
-    const auto [f, what] = error_of(text);
+    const auto [f, what] = sliding_error_of(text);
     INFO(what);
     CHECK(f == t.field);
     CHECK(what.find("unknown key (did you mean " + t.suggestion + "?)") != std::string::npos);
@@ -170,7 +166,7 @@ TEST_CASE("sliding case: non-positive or non-finite section properties", "[slidi
     const auto eol = kMin.find('\n', pos + 1);
     for (const char* bad : {"0.0", "-1.0", "nan", "inf", "-inf"}) {
       const std::string text = kMin.substr(0, pos + 1) + line + bad + kMin.substr(eol);
-      const auto [f, what] = error_of(text);
+      const auto [f, what] = sliding_error_of(text);
       INFO(what);
       CHECK(f == std::string("beam.") + key);
       CHECK(what.find("must be a finite number > 0, got ") != std::string::npos);
@@ -185,8 +181,8 @@ TEST_CASE("sliding case: element count 1..1e5", "[sliding][io]") {
   require_error(replace(kMin, "elements = 4", "elements = 100001"), "sliding.elements", "got 100001");
   require_error(replace(kMin, "elements = 4", "elements = 4000000000"), "sliding.elements", "integer out of range: must be in -1e9..1e9, got 4000000000");
   require_error(replace(kMin, "elements = 4", "elements = 4.0"), "sliding.elements", "must be an integer, got the number 4");
-  CHECK(error_of(replace(kMin, "elements = 4", "elements = 100000")).first.empty());
-  CHECK(error_of(replace(kMin, "elements = 4", "elements = 1")).first.empty());
+  CHECK(sliding_error_of(replace(kMin, "elements = 4", "elements = 100000")).first.empty());
+  CHECK(sliding_error_of(replace(kMin, "elements = 4", "elements = 1")).first.empty());
 }
 
 TEST_CASE("sliding case: strain measure and membrane strain belong to their formulations", "[sliding][io]") {
@@ -197,7 +193,7 @@ TEST_CASE("sliding case: strain measure and membrane strain belong to their form
     require_error(replace(kMin, "elements = 4", std::string("elements = 4\nformulation = \"") + f + "\"\nmembrane = \"pointwise\""),
                   "sliding.membrane", "applies to formulation = \"ul\" or \"stretched\" only");
   for (const char* f : {"ul", "stretched"})
-    CHECK(error_of(replace(kMin, "elements = 4", std::string("elements = 4\nformulation = \"") + f + "\"\nmembrane = \"pointwise\""))
+    CHECK(sliding_error_of(replace(kMin, "elements = 4", std::string("elements = 4\nformulation = \"") + f + "\"\nmembrane = \"pointwise\""))
               .first.empty());
   require_error(replace(kMin, "elements = 4", "elements = 4\nformulation = \"cx\""), "sliding.formulation",
                 "'cx' is not allowed (did you mean 'cc'?)");
@@ -223,7 +219,7 @@ TEST_CASE("sliding case: the initial static deflection", "[sliding][io]") {
   require_error(clamped, "initial.tip_deflection", "needs sliding.far_end = \"free\"");
   const std::string clamped_load = replace(clamped, "tip_deflection = 0.01", "");
   require_error(clamped_load, "loads[0].f2", "acts on a DOF that sliding.far_end = \"clamped\" fixes (only f1 acts there), got 0.01");
-  CHECK(error_of(replace(clamped_load, "f2 = 0.01", "f2 = 0.0")).first.empty());
+  CHECK(sliding_error_of(replace(clamped_load, "f2 = 0.01", "f2 = 0.0")).first.empty());
 }
 
 TEST_CASE("sliding case: a motion leaving 0 < L <= L_B inside the span is rejected, naming the time", "[sliding][io]") {
@@ -231,7 +227,7 @@ TEST_CASE("sliding case: a motion leaving 0 < L <= L_B inside the span is reject
   const std::string retract =
       replace(replace(replace(kMin, "V0 = 0.041", "V0 = -0.1145"), "L0 = 0.4255", "L0 = 0.525"), "t_end = 0.02", "t_end = 6.0");
   {
-    const auto [f, what] = error_of(retract);
+    const auto [f, what] = sliding_error_of(retract);
     INFO(what);
     CHECK(f == "motion");
     CHECK(what.find("the free length L(t) leaves [") != std::string::npos);
@@ -248,7 +244,7 @@ TEST_CASE("sliding case: a motion leaving 0 < L <= L_B inside the span is reject
   // extrusion past the total length L_B = 0.5 m: L0 + V0 t = 0.5 at t = 0.0745 / 0.041
   {
     const std::string text = replace(replace(kMin, "t_end = 0.02", "t_end = 5.0"), "rho = 3144.3858", "rho = 3144.3858\ntotal_length = 0.5");
-    const auto [f, what] = error_of(text);
+    const auto [f, what] = sliding_error_of(text);
     INFO(what);
     CHECK(f == "motion");
     CHECK(time_in(what) == Approx(0.0745 / 0.041).epsilon(0).margin(1e-8));
@@ -259,7 +255,7 @@ TEST_CASE("sliding case: a motion leaving 0 < L <= L_B inside the span is reject
     const std::string per = replace(replace(kMin, "kind = \"quadratic\"\nL0 = 0.4255\nV0 = 0.041", "kind = \"periodic\"\nL0 = 0.4255\na = 0.5\nomega = 10.0"),
                                     "rho = 3144.3858", "rho = 3144.3858\ntotal_length = 0.6");
     const std::string text = replace(per, "t_end = 0.02", "t_end = 1.0");
-    const auto [f, what] = error_of(text);
+    const auto [f, what] = sliding_error_of(text);
     INFO(what);
     CHECK(f == "motion");
     CHECK(time_in(what) == Approx(std::acos((1.0 - 0.6 / 0.4255) / 0.5) / 10.0).epsilon(0).margin(1e-8));
@@ -273,7 +269,7 @@ TEST_CASE("sliding case: the parabolic law needs t_start > 0", "[sliding][io]") 
   require_error(para, "analysis.t_start", "must be > 0 for kind = \"parabolic\"");
   require_error(replace(para, "t_end = 0.02", "t_end = 0.02\nt_start = 0.0"), "analysis.t_start", "got 0");
   require_error(replace(para, "t_end = 0.02", "t_end = 0.02\nt_start = -1.0"), "analysis.t_start", "got -1");
-  CHECK(error_of(replace(para, "t_end = 0.02", "t_end = 0.02\nt_start = 0.01")).first.empty());
+  CHECK(sliding_error_of(replace(para, "t_end = 0.02", "t_end = 0.02\nt_start = 0.01")).first.empty());
   require_error(replace(para, "alpha = 0.5", "alpha = 0.5\nL0 = 1.0"), "motion.L0", "does not apply to kind = \"parabolic\"");
 }
 
@@ -331,7 +327,7 @@ TEST_CASE("sliding case: nan and inf (TOML literals) in any number are rejected,
           std::string repl = v;
           repl.replace(repl.find('@'), 1, bad);
           const std::string text = kFull.substr(0, line_start) + repl + kFull.substr(eol);
-          const auto [f, what] = error_of(text);
+          const auto [f, what] = sliding_error_of(text);
           INFO(repl << " in [" << table_path << "]: " << what);
           REQUIRE_FALSE(f.empty());
           CHECK(f.rfind(table_path, 0) == 0);

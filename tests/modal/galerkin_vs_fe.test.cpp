@@ -11,16 +11,16 @@
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/modal/galerkin_run.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
 
 struct Tip {
   std::vector<double> t, tip;
 };
-
-constexpr double kE = 68.96e9, kI = 1.059e-11, kRho = 3144.3858, kA = 4.3434e-5;  // strip of 4.1.4 / 6.1
 
 Tip galerkin_tip(const AxialMotion& motion, double q1, double t_end, double out, int modes, GalerkinModel model) {
   GalerkinOptions o;

@@ -11,12 +11,12 @@
 #include "slidebeam/sliding/mode_shape_start.hpp"
 #include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
-
-const double kE = 68.96e9, kA = 4.3434e-5, kI = 1.059e-11, kRho = 3144.3858, kL = 0.5;
 
 SlidingBeamSystem<SlidingCorotationalBeam2D> frozen(const Eigen::Vector2d& g, double tip_mass) {
   BeamSection2D s;
@@ -27,7 +27,7 @@ SlidingBeamSystem<SlidingCorotationalBeam2D> frozen(const Eigen::Vector2d& g, do
   SlidingBeamOptions o;
   o.elements = 8;
   o.tip_mass = tip_mass;
-  return SlidingBeamSystem<SlidingCorotationalBeam2D>(SlidingCorotationalBeam2D(s, StrainMeasure::GreenLagrange, g), AxialMotion::constant(kL), o);
+  return SlidingBeamSystem<SlidingCorotationalBeam2D>(SlidingCorotationalBeam2D(s, StrainMeasure::GreenLagrange, g), AxialMotion::constant(kStripL0), o);
 }
 
 }  // namespace
@@ -41,10 +41,10 @@ TEST_CASE("exit reaction: the channel carries the weight, the tip body and the t
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(u.size());
   // the static state under the preload: the run's loads are the system's (none), so add P2 by hand
   const Eigen::Vector3d r = sys.exit_reaction(0.0, u, zero, zero);
-  const double W = (rhoA * kL + m) * g2;
+  const double W = (rhoA * kStripL0 + m) * g2;
   CHECK(r[0] == Approx(0.0).margin(1e-12 * std::abs(W)));
   CHECK(r[1] + P2 == Approx(-W).epsilon(1e-10));
-  CHECK(r[2] + P2 * kL == Approx(-(rhoA * g2 * kL * kL / 2.0 + m * g2 * kL)).epsilon(1e-8));
+  CHECK(r[2] + P2 * kStripL0 == Approx(-(rhoA * g2 * kStripL0 * kStripL0 / 2.0 + m * g2 * kStripL0)).epsilon(1e-8));
 }
 
 TEST_CASE("exit reaction: axial gravity and an axial tip load are carried exactly at a large deflection", "[sliding][reactions]") {
@@ -58,8 +58,8 @@ TEST_CASE("exit reaction: axial gravity and an axial tip load are carried exactl
   REQUIRE(std::abs(sys.full(u)[sys.dofs().index(8, 1)]) > 0.04);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(u.size());
   const Eigen::Vector3d r = sys.exit_reaction(0.0, u, zero, zero);
-  CHECK(r[0] + P1 == Approx(-(rhoA * kL + m) * g1).epsilon(1e-9));
-  CHECK(r[1] + P2 == Approx(-(rhoA * kL + m) * g2).epsilon(1e-9));
+  CHECK(r[0] + P1 == Approx(-(rhoA * kStripL0 + m) * g1).epsilon(1e-9));
+  CHECK(r[1] + P2 == Approx(-(rhoA * kStripL0 + m) * g2).epsilon(1e-9));
 }
 
 TEST_CASE("exit reaction: the columns of a case with [output] reactions = true", "[sliding][reactions][io]") {
@@ -109,7 +109,7 @@ TEST_CASE("exit reaction: in vibration it is the rate of the free part's momentu
   const double rhoA = kRho * kA, g2 = -9.81;
   auto sys = frozen(Eigen::Vector2d(0.0, g2), 0.0);
   const int n = sys.elements();
-  const double T1 = 2.0 * M_PI / (1.875104068711961 * 1.875104068711961 * std::sqrt(kE * kI / (rhoA * std::pow(kL, 4))));
+  const double T1 = 2.0 * M_PI / (1.875104068711961 * 1.875104068711961 * std::sqrt(kE * kI / (rhoA * std::pow(kStripL0, 4))));
   const AxialState frozen_state = sys.motion().at(0.0);
   auto momentum = [&](const DynamicState& st) {
     const Eigen::VectorXd q = sys.full(st.u), qd = sys.full(st.v);
@@ -129,7 +129,7 @@ TEST_CASE("exit reaction: in vibration it is the rate of the free part's momentu
     const Eigen::Vector3d r = sys.exit_reaction(st.t, st.u, st.v, st.a);
     return Eigen::Vector2d(r[0], r[1]);
   };
-  const Eigen::Vector2d W(0.0, rhoA * kL * g2);
+  const Eigen::Vector2d W(0.0, rhoA * kStripL0 * g2);
   const Eigen::VectorXd u0 = mode_shape_state(sys, 0.0, 1, 0.01);
   double defect[2] = {0.0, 0.0}, scale = 0.0;
   for (int pass = 0; pass < 2; ++pass) {

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "slidebeam/io/case_runner.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-
-const double kE = 68.96e9, kA = 4.3434e-5, kI = 1.059e-11, kRho = 3144.3858, kL = 0.5;
 
 std::string num(double x) {
   std::ostringstream os;
@@ -61,7 +61,7 @@ TEST_CASE("initial mode: a frozen beam started in mode k vibrates at that mode's
   for (const Case& k : {Case{1, 1.875104068711961, "free", "tip_deflection"}, Case{2, 4.694091132974175, "free", "tip_deflection"},
                         Case{1, 4.730040744862704, "clamped", "tip_deflection"}}) {
     INFO("mode " << k.mode << ", far end " << k.far_end);
-    const double omega = k.beta * k.beta * std::sqrt(kE * kI / (kRho * kA * std::pow(kL, 4))), T = 2.0 * M_PI / omega;
+    const double omega = k.beta * k.beta * std::sqrt(kE * kI / (kRho * kA * std::pow(kStripL0, 4))), T = 2.0 * M_PI / omega;
     const RunOutcome r = run_case(parse_case(frozen_case(k.mode, 5e-7, T / 2000.0, 4.3 * T, k.far_end)));
     INFO(r.message);
     REQUIRE(r.completed);

@@ -13,17 +13,9 @@
 #include "slidebeam/solvers/time_integration.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
-
-BeamSection2D spaghetti_section() {  // section 6.1.1
-  BeamSection2D s;
-  s.E = 68.96e9;
-  s.A = 4.3434e-5;
-  s.I = 1.059e-11;
-  s.rho = 3144.3858;
-  return s;
-}
 
 }  // namespace
 
@@ -204,6 +196,7 @@ TEST_CASE("sliding system: free DOFs known without building the system", "[slidi
 #include "slidebeam/elements/sliding_stretched_beam2d.hpp"
 #include "slidebeam/elements/sliding_ul_beam2d.hpp"
 #include "slidebeam/sliding/sliding_run.hpp"
+#include "support/reference_strip.hpp"
 
 TEST_CASE("sliding system: a tip moment does the work M dtheta in every formulation", "[sliding][system][moment]") {
   // The UL element's third DOF is the slope u2' (theta = atan u2'), the stretched one's

@@ -23,21 +23,15 @@
 #include "slidebeam/sliding/sliding_run.hpp"
 #include "slidebeam/sliding/sliding_step_system.hpp"
 #include "slidebeam/solvers/energy_conserving.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using CC = SlidingCorotationalBeam2D;
 
-namespace {
+using namespace slidebeam::test;
 
-BeamSection2D spaghetti_section() {  // section 6.1.1
-  BeamSection2D s;
-  s.E = 68.96e9;
-  s.A = 4.3434e-5;
-  s.I = 1.059e-11;
-  s.rho = 3144.3858;
-  return s;
-}
+namespace {
 
 /// A straight beam of n elements at free length L turned rigidly by `angle` about the exit
 /// (channel-frame displacements of the mesh points).

@@ -10,13 +10,14 @@
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
 
 // The aluminium strip of chapters 4 and 6 at a frozen free length.
-const double kE = 68.96e9, kA = 4.3434e-5, kI = 1.059e-11, kRho = 3144.3858, kL = 0.5;
 
 BeamSection2D strip() {
   BeamSection2D s;
@@ -32,7 +33,7 @@ SlidingBeamSystem<SlidingCorotationalBeam2D> frozen_beam(double tip_mass, double
   o.elements = n;
   o.tip_mass = tip_mass;
   return SlidingBeamSystem<SlidingCorotationalBeam2D>(SlidingCorotationalBeam2D(strip(), StrainMeasure::GreenLagrange, Eigen::Vector2d(0.0, g2)),
-                                                       AxialMotion::constant(kL), o);
+                                                       AxialMotion::constant(kStripL0), o);
 }
 
 /// Root of f on [a, b] by bisection (f(a), f(b) of opposite signs).
@@ -64,12 +65,12 @@ TEST_CASE("tip body: the static deflection under gravity and a tip load is linea
   load.f2 = P;
   const Eigen::VectorXd u = static_preload_state(sys, 0.0, load, 1, NewtonSettings{});
   const double w = sys.full(u)[sys.dofs().index(sys.elements(), 1)];
-  const double expected = (P + m * g) * kL * kL * kL / (3.0 * EI) + rhoA * g * std::pow(kL, 4) / (8.0 * EI);
+  const double expected = (P + m * g) * kStripL0 * kStripL0 * kStripL0 / (3.0 * EI) + rhoA * g * std::pow(kStripL0, 4) / (8.0 * EI);
   CHECK(w == Approx(expected).epsilon(1e-8));
   // Without the body the same beam deflects by its own weight and P only.
   auto bare = frozen_beam(0.0, g);
   const Eigen::VectorXd u0 = static_preload_state(bare, 0.0, load, 1, NewtonSettings{});
-  CHECK(bare.full(u0)[bare.dofs().index(bare.elements(), 1)] == Approx(expected - m * g * std::pow(kL, 3) / (3.0 * EI)).epsilon(1e-8));
+  CHECK(bare.full(u0)[bare.dofs().index(bare.elements(), 1)] == Approx(expected - m * g * std::pow(kStripL0, 3) / (3.0 * EI)).epsilon(1e-8));
 }
 
 TEST_CASE("tip body: the period of the first mode is the tip-mass cantilever's", "[sliding][tip][dynamics]") {
@@ -79,19 +80,19 @@ TEST_CASE("tip body: the period of the first mode is the tip-mass cantilever's",
   // tip), at 1e-6 L, so the FE response is mode 1 up to the FE's mode error. Measured period
   // error: 8.1e-7 (16 elements, 2000 steps per period: the trapezoidal rule's (omega h)^2/12 =
   // 8.2e-7 dominates), so 2e-5.
-  const double m = 0.05, EI = kE * kI, rhoA = kRho * kA, mu = m / (rhoA * kL);
+  const double m = 0.05, EI = kE * kI, rhoA = kRho * kA, mu = m / (rhoA * kStripL0);
   const double b = bisect([&](double x) { return 1.0 + std::cos(x) * std::cosh(x) + mu * x * (std::cos(x) * std::sinh(x) - std::sin(x) * std::cosh(x)); },
                           0.5, 1.875104068711961);  // below the bare cantilever's root
-  const double omega = b * b * std::sqrt(EI / (rhoA * std::pow(kL, 4))), T = 2.0 * M_PI / omega;
+  const double omega = b * b * std::sqrt(EI / (rhoA * std::pow(kStripL0, 4))), T = 2.0 * M_PI / omega;
   auto sys = frozen_beam(m, 0.0);
   const int n = sys.elements();
-  const double sigma = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b)), amp = 1e-6 * kL;
+  const double sigma = (std::cosh(b) + std::cos(b)) / (std::sinh(b) + std::sin(b)), amp = 1e-6 * kStripL0;
   Eigen::VectorXd full = Eigen::VectorXd::Zero(3 * (n + 1));
   const double tip_phi = std::cosh(b) - std::cos(b) - sigma * (std::sinh(b) - std::sin(b));
   for (int k = 1; k <= n; ++k) {
     const double x = b * k / n;
     const double phi = std::cosh(x) - std::cos(x) - sigma * (std::sinh(x) - std::sin(x));
-    const double dphi = b / kL * (std::sinh(x) + std::sin(x) - sigma * (std::cosh(x) - std::cos(x)));
+    const double dphi = b / kStripL0 * (std::sinh(x) + std::sin(x) - sigma * (std::cosh(x) - std::cos(x)));
     full[3 * k + 1] = amp * phi / tip_phi;
     full[3 * k + 2] = amp * dphi / tip_phi;
   }
@@ -116,7 +117,7 @@ TEST_CASE("tip body: the period of the first mode is the tip-mass cantilever's",
   INFO("FE period " << period << " s against " << T << " s");
   CHECK(period == Approx(T).epsilon(2e-5));
   // the body slows the beam: the bare cantilever's period is shorter
-  CHECK(T > 2.0 * M_PI / (1.875104068711961 * 1.875104068711961 * std::sqrt(EI / (rhoA * std::pow(kL, 4)))));
+  CHECK(T > 2.0 * M_PI / (1.875104068711961 * 1.875104068711961 * std::sqrt(EI / (rhoA * std::pow(kStripL0, 4)))));
 }
 
 TEST_CASE("tip body: a deploying beam with a tip body keeps its energy balance, the drive paying the body's share", "[sliding][tip][dynamics]") {

@@ -14,8 +14,10 @@
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/solvers/adaptive_time_integration.hpp"
 #include "solvers/scalar_system.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
+using namespace slidebeam::test;
 
 namespace {
 
@@ -53,8 +55,6 @@ OscRun oscillator_run(TimeScheme scheme, double rtol, double rho = 1.0) {
   out.steps = out.res.steps;
   return out;
 }
-
-std::string example_path(const char* name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
 
 io::CaseSpec cantilever(const std::vector<io::CaseOverride>& o) { return io::load_case_file(example_path("damped-cantilever"), o); }
 

@@ -17,13 +17,13 @@
 
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
+#include "support/example_files.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::io;
+using namespace slidebeam::test;
 
 namespace {
-
-std::string example_path(const std::string& name) { return std::string(SLIDEBEAM_SOURCE_DIR) + "/examples/" + name + ".toml"; }
 
 CaseSpec example(const std::string& name, const std::vector<CaseOverride>& sets = {}) {
   return load_case_file(example_path(name), sets);
@@ -36,7 +36,7 @@ RunOutcome run_ok(const CaseSpec& c) {
   return r;
 }
 
-std::vector<double> column(const RunOutcome& r, const char* name) {
+std::vector<double> column_values(const RunOutcome& r, const char* name) {
   const int k = r.table.column(name);
   std::vector<double> v;
   for (const auto& row : r.table.rows) v.push_back(row[k]);
@@ -51,7 +51,7 @@ double peak(const std::vector<double>& v) {
 
 /// max |a - b| over the common rows (same time grid) with t <= t_max, relative to peak(a).
 double rel_diff(const RunOutcome& a, const RunOutcome& b, const char* col, double t_max = 1e300) {
-  const auto ta = column(a, "t"), va = column(a, col), vb = column(b, col);
+  const auto ta = column_values(a, "t"), va = column_values(a, col), vb = column_values(b, col);
   REQUIRE(va.size() == vb.size());
   double d = 0.0;
   for (std::size_t i = 0; i < va.size(); ++i)
@@ -69,8 +69,8 @@ RunOutcome static_of(CaseSpec c, int increments) {
 
 /// Worst |T + U - W_ext + W_damp| relative to the largest |W_ext|.
 double energy_error(const RunOutcome& r) {
-  const auto T = column(r, "kinetic_energy"), U = column(r, "strain_energy"), W = column(r, "external_work"),
-             D = column(r, "damping_work");
+  const auto T = column_values(r, "kinetic_energy"), U = column_values(r, "strain_energy"), W = column_values(r, "external_work"),
+             D = column_values(r, "damping_work");
   double worst = 0.0;
   for (std::size_t i = 0; i < T.size(); ++i) worst = std::max(worst, std::abs(T[i] + U[i] - W[i] + D[i]));
   return worst / peak(W);
@@ -131,7 +131,7 @@ TEST_CASE("clamped pulse: small load, CC and UL mid-span = modal superposition o
   };
   for (const char* form : {"cgsm", "ul"}) {
     const RunOutcome r = run_ok(example("clamped-pulse", {{"loads.0.force", "[0.0, 0.064]"}, {"mesh.formulation", form}}));
-    const auto t = column(r, "t"), w = column(r, "tip_u2");
+    const auto t = column_values(r, "t"), w = column_values(r, "tip_u2");
     double err = 0.0, pk = 0.0;
     for (std::size_t i = 0; i < t.size(); ++i) {
       err = std::max(err, std::abs(w[i] - w_mid(t[i])));
@@ -190,7 +190,7 @@ TEST_CASE("cantilever ramp-constant: mean tip deflection = static solution, ener
   const double v_static = s.table.rows.back()[2];
   // Elastica k = 2 (tests/REFERENCES.md v/L = 0.49345748) to the 4-element CGSM accuracy.
   CHECK(std::abs(v_static / 100.0 - 0.49345748) < 2e-3);
-  const auto t = column(r, "t"), v = column(r, "tip_u2");
+  const auto t = column_values(r, "t"), v = column_values(r, "tip_u2");
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
@@ -224,7 +224,7 @@ TEST_CASE("damped cantilever ramp-ramp: energy balance with the damper work", "[
   CHECK(eu < 5e-3);
   // The dampers took most of the work: after 0.4 s of free decay the beam is at rest.
   const auto& last = r.table.rows.back();
-  CHECK(std::abs(last[2]) < 1e-3 * peak(column(r, "tip_u2")));
+  CHECK(std::abs(last[2]) < 1e-3 * peak(column_values(r, "tip_u2")));
 }
 
 TEST_CASE("CC and UL agree on every history at a converged dt", "[dynamics][ul]") {

@@ -19,14 +19,16 @@
 #include "slidebeam/elements/discrete_gradient2d.hpp"
 #include "slidebeam/solvers/energy_conserving.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
+using namespace slidebeam::test;
+
 namespace {
 
-constexpr double kBeta1 = 1.875104068711961;  // 1 + cos(b) cosh(b) = 0 (tests/REFERENCES.md)
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 BeamSection2D kernel_section() {
