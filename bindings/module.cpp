@@ -373,7 +373,7 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("model"), py::arg("increments") = 10, py::arg("load_factor") = 1.0, py::arg("newton") = "full",
       py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
-      py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 0, py::arg("absolute_energy_tolerance") = 0.0,
+      py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 10, py::arg("absolute_energy_tolerance") = 0.0,
       py::arg("energy_residual") = "current");
 
   m.def(

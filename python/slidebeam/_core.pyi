@@ -125,7 +125,7 @@ class Model:
 
 def solve_static(model: Model, increments: int = 10, load_factor: float = 1.0, newton: str = 'full',
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-06, max_iterations: int = 0,
-                 max_cutbacks: int = 0, absolute_energy_tolerance: float = 0.0,
+                 max_cutbacks: int = 10, absolute_energy_tolerance: float = 0.0,
                  energy_residual: str = 'current') -> _StaticOutput:
     """Load-control Newton-Raphson; the converged states as arrays (use slidebeam.solve_static)."""
 

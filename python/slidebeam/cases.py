@@ -177,7 +177,7 @@ def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0,
 @front_end(lambda message, model, *args, **kwargs: StaticResult.empty(model, message))
 def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-6, max_iterations: int = 0,
-                 max_cutbacks: int = 0, absolute_energy_tolerance: float = 0.0,
+                 max_cutbacks: int = 10, absolute_energy_tolerance: float = 0.0,
                  energy_residual: str = "current") -> StaticResult:
     """Load-control static analysis with full or modified Newton-Raphson.
 
@@ -187,8 +187,8 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
     residual energy below `absolute_energy_tolerance` (0: off). `energy_residual`: the
     energy test multiplies the increment with the residual it was solved from ("current")
     or with the residual after the update ("updated", as OpenSees' EnergyIncr). A failing
-    increment is halved up to `max_cutbacks` times; then AnalysisError is raised with
-    the converged states in `.partial`."""
+    increment is halved up to `max_cutbacks` times (default 10; 0 stops at the first
+    failure); then AnalysisError is raised with the converged states in `.partial`."""
     r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
                            max_cutbacks, absolute_energy_tolerance, energy_residual)
     result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"],

@@ -282,7 +282,7 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
     require_non_negative("analysis.absolute_energy_tolerance", s.newton.absolute_energy_tolerance);
     s.newton.residual_tolerance = a.number("residual_tolerance", s.newton.residual_tolerance);
     s.newton.max_iterations = a.integer("max_iterations", s.newton.method == NewtonMethod::Full ? 30 : 1000);
-    s.max_cutbacks = a.integer("max_cutbacks", 0);
+    s.max_cutbacks = a.integer("max_cutbacks", StaticSettings{}.max_cutbacks);
     validate(s);
   }
   c.tip_node = c.end_node;

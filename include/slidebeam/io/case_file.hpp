@@ -290,7 +290,7 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       c.analysis.newton.residual_tolerance = a.number("residual_tolerance", c.analysis.newton.residual_tolerance);
       const int default_iters = c.analysis.newton.method == NewtonMethod::Full ? 30 : 1000;
       c.analysis.newton.max_iterations = a.integer("max_iterations", default_iters);
-      c.analysis.max_cutbacks = a.integer("max_cutbacks", 0);
+      c.analysis.max_cutbacks = a.integer("max_cutbacks", StaticSettings{}.max_cutbacks);
       if (c.analysis.increments > kMaxIncrements)
         throw InputError("analysis.increments", "must be <= 1e8, got " + std::to_string(c.analysis.increments));
       validate(c.analysis);

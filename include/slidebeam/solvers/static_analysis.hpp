@@ -23,7 +23,10 @@ struct StaticSettings {
   int increments = 10;             ///< equal load increments from 0 to final_load_factor
   double final_load_factor = 1.0;  ///< lambda at the end of the analysis
   NewtonSettings newton{};
-  int max_cutbacks = 0;            ///< halvings of a failing increment before giving up
+  /// Halvings of a failing increment before giving up: on by default, so that a fine mesh
+  /// or a stiff path does not fail where a smaller step converges (a run that converges
+  /// is unchanged; 10: down to 1/1024 of an increment).
+  int max_cutbacks = 10;
   /// Assemble the tangent straight into the band LDL^T storage when the solver takes that
   /// path and the system supports it (ResidualSystem::evaluate_band), as the time
   /// integrator does; false: always the sparse tangent and its copy. The same numbers.
