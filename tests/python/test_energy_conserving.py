@@ -133,3 +133,15 @@ def test_steel_tape_never_completes_with_a_violated_balance():
     L, x, y = t["L"][-1], t["tip_x"][-1], t["tip_y"][-1]
     assert L == pytest.approx(1.2)
     assert math.hypot(x, y) <= L * 1.0001 and y < -0.5 * L
+
+
+def test_reach_check_measures_the_linear_element_along_the_channel():
+    # The linear element (6.1) does not foreshorten: a 17.6 cm release of the 0.4255 m
+    # strip puts its tip sqrt(0.4255^2 + 0.176^2) = 0.460 m from the exit (> 1.05 L), which
+    # the small-deflection model does not mean as a position; its axial reach is L itself.
+    case = sb.case_with("reverse-spaghetti", overrides={"sliding.formulation": "linear", "initial.tip_deflection": 0.176,
+                                                        "analysis.t_end": 0.02})
+    res = sb.run_case(case)
+    assert res.completed and len(res) == 3
+    # a co-rotational element at the same deflection stays within its free length
+    sb.run_case(sb.case_with("reverse-spaghetti", overrides={"initial.tip_deflection": 0.176, "analysis.t_end": 0.02}))

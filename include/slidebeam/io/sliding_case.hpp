@@ -328,6 +328,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
     SlidingEnergyBalance balance;
     BalanceMonitor monitor(c.balance);
     const bool check_energy = c.balance.action != BalanceAction::Off && !c.ida.enabled;
+    const bool linear = c.formulation == SlidingFormulation::Linear;
     const bool ec = rs.time.scheme == TimeScheme::EnergyConserving;
     double E_start = 0.0;
     bool first_row = true;
@@ -361,7 +362,9 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
           // checked after the row is kept: a violation stops with the offending state written;
           // IDA reports its output times only, too coarse a quadrature for the energy test
           if (check_energy) monitor.energy(s.t, balance.energy(), balance.work(), balance.absolute_work() + gravity_scale);
-          monitor.reach(s.t, std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
+          // The linear element (6.1) has no foreshortening: its tip moves across, not on an
+          // arc, so only its axial reach is a geometric position to check.
+          monitor.reach(s.t, linear ? std::abs(o.L + o.tip_u1) : std::hypot(o.L + o.tip_u1, o.tip_u2), o.L);
         },
         integrate, (check_energy || ec) ? &balance : nullptr);
     st.status() = out.result.status();
