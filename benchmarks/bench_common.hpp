@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "machine_info.hpp"
 #include "slidebeam/frame/beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -68,8 +69,19 @@ inline double cpu_seconds() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-/// Peak resident set size of this process so far, in MiB (Linux ru_maxrss is KiB).
+/// Peak resident set size of this process so far, in MiB: VmHWM of /proc/self/status (the
+/// peak of this program's own memory). ru_maxrss is the fallback only: Linux keeps in it the
+/// peak of the process image before exec, so a benchmark launched from Python reported the
+/// Python parent's 14.4 MiB as its floor (4.1 MiB from a shell).
 inline double peak_rss_mib() {
+  if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+    char line[256];
+    double kib = -1.0;
+    while (std::fgets(line, sizeof line, f))
+      if (std::sscanf(line, "VmHWM: %lf kB", &kib) == 1) break;
+    std::fclose(f);
+    if (kib >= 0.0) return kib / 1024.0;
+  }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   return static_cast<double>(ru.ru_maxrss) / 1024.0;

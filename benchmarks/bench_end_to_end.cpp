@@ -25,6 +25,7 @@
 using namespace slidebeam_bench;
 
 int main(int argc, char** argv) {
+  slidebeam_bench::print_machine_context("end_to_end");
   CantileverSpec spec;
   spec.n = static_cast<int>(arg_long(argc, argv, "--n", 100));
   spec.k = arg_double(argc, argv, "--k", 3.0);

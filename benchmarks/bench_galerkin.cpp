@@ -22,6 +22,7 @@ using namespace slidebeam::io;
 using namespace slidebeam_bench;
 
 int main(int argc, char** argv) {
+  slidebeam_bench::print_machine_context("galerkin");
   const std::vector<long> modes = arg_list(argc, argv, "--modes", {4, 6, 8, 10, 12, 16});
   const std::string model = arg_string(argc, argv, "--model", "linear");
   const int reps = static_cast<int>(arg_long(argc, argv, "--reps", 3));

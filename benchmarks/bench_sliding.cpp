@@ -145,6 +145,7 @@ double fit_exponent(const std::vector<double>& ns, const std::vector<double>& ts
 }  // namespace
 
 int main(int argc, char** argv) {
+  slidebeam_bench::print_machine_context("sliding");
   const std::string mode = arg_string(argc, argv, "--mode", "all");
   const std::vector<long> ns = arg_list(argc, argv, "--n", {4, 8, 16, 32, 64, 128});
   const double t_end = arg_double(argc, argv, "--t-end", 10.0);

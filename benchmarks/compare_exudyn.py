@@ -41,6 +41,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import exudyn_spaghetti as es  # noqa: E402
+import machine  # noqa: E402
 
 DEFAULT_SB = "2:1e-3,4:1e-3,8:1e-3,8:2.5e-4,8:2e-4,8:1.6e-4,16:1.25e-4"
 DEFAULT_EXU = "0.04:1e-3,0.02:1e-3,0.02:2.5e-4,0.01:2.5e-4,0.005:2.5e-4,0.0025:2.5e-4,0.00125:2.5e-4"
@@ -119,6 +120,7 @@ def main():
     ap.add_argument("--t-end", type=float, default=10.0)
     ap.add_argument("--save-dir", default="", help="keep the tip histories here")
     args = ap.parse_args()
+    print(json.dumps(machine.context("compare_exudyn")), flush=True)
     try:
         import exudyn as exu
     except Exception as e:  # noqa: BLE001

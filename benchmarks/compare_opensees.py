@@ -45,6 +45,8 @@ import sys
 import tempfile
 import time
 
+import machine  # benchmarks/machine.py
+
 L, EI, EA, RHOA = 1.0, 1.0, 1e4, 1.0
 
 
@@ -189,7 +191,7 @@ def main():
         emit(benchmark="compare_opensees", skipped=True, reason=why)
         return 0
     version = opensees_version()
-    emit(benchmark="compare_opensees", context=True, opensees_version=version, python=sys.version.split()[0], k=args.k,
+    emit(benchmark="compare_opensees", context=True, cpu=machine.cpu_model(), opensees_version=version, python=sys.version.split()[0], k=args.k,
          steps=args.steps, dt=args.dt, opensees_tol=args.tol, slidebeam_abs_energy=2 * args.tol,
          slidebeam_test=args.slidebeam_test, slidebeam_test_flags=slidebeam_test_flags(args.slidebeam_test))
 

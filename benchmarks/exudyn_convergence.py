@@ -15,6 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import exudyn_spaghetti as es  # noqa: E402
+import machine  # noqa: E402
 
 
 def floats(s):
@@ -37,6 +38,7 @@ def main():
     ap.add_argument("--mesh-t-end", type=float, default=None, help="mesh of a longer run (stall tests)")
     ap.add_argument("--save-prefix", default="")
     args = ap.parse_args()
+    print(json.dumps(machine.context("exudyn_convergence")), flush=True)
     try:
         import exudyn as exu
     except Exception as e:  # noqa: BLE001

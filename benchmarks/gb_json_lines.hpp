@@ -5,6 +5,8 @@
 // come out as lines with "aggregate" set.
 #include <benchmark/benchmark.h>
 
+#include "machine_info.hpp"
+
 #include <cstdio>
 #include <string>
 
@@ -13,8 +15,9 @@ namespace slidebeam_bench {
 class JsonLinesReporter : public benchmark::BenchmarkReporter {
  public:
   bool ReportContext(const Context& ctx) override {
-    std::printf("{\"context\":true,\"num_cpus\":%d,\"mhz_per_cpu\":%.0f,\"cpu_scaling_enabled\":%s}\n", ctx.cpu_info.num_cpus,
-                ctx.cpu_info.cycles_per_second / 1e6, ctx.cpu_info.scaling == benchmark::CPUInfo::ENABLED ? "true" : "false");
+    std::printf("{\"context\":true,\"cpu\":\"%s\",\"num_cpus\":%d,\"mhz_per_cpu\":%.0f,\"cpu_scaling_enabled\":%s}\n",
+                json_escaped(cpu_model()).c_str(), ctx.cpu_info.num_cpus, ctx.cpu_info.cycles_per_second / 1e6,
+                ctx.cpu_info.scaling == benchmark::CPUInfo::ENABLED ? "true" : "false");
     return true;
   }
   void ReportRuns(const std::vector<Run>& runs) override {

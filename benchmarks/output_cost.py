@@ -22,6 +22,7 @@ import sys
 import tempfile
 
 from python_vs_cli import run_child as run  # the child's CPU (getrusage) and wall time of one command
+import machine  # benchmarks/machine.py
 
 
 def main():
@@ -31,6 +32,7 @@ def main():
     ap.add_argument("--rows", type=int, default=1000000, help="rows of the run (default 1e6)")
     ap.add_argument("--reps", type=int, default=3, help="repetitions of each variant (default 3)")
     a = ap.parse_args()
+    print(json.dumps(machine.context("output_cost")), flush=True)
     exes = {"slidebeam": a.exe}
     if a.baseline_exe:
         exes["baseline"] = a.baseline_exe

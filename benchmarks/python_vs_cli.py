@@ -26,6 +26,8 @@ import time
 
 import numpy as np
 
+import machine  # benchmarks/machine.py
+
 
 def child_cpu():
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -51,6 +53,7 @@ def main():
     ap.add_argument("--case", default="reverse-spaghetti", help="built-in example name or TOML path")
     ap.add_argument("--reps", type=int, default=7)
     a = ap.parse_args()
+    print(json.dumps(machine.context("python_vs_cli")), flush=True)
     if a.reps < 1:
         raise SystemExit(f"--reps must be >= 1, got {a.reps}")
     if not os.access(a.exe, os.X_OK):
