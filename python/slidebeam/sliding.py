@@ -11,6 +11,7 @@ from typing import Callable, Dict, Optional, Sequence, Union
 import numpy as np
 
 from . import _core
+from ._core import InputError
 from ._toml import dumps
 from .results import AnalysisError, Table, front_end, interrupted, warn_balances
 
@@ -18,12 +19,48 @@ from .results import AnalysisError, Table, front_end, interrupted, warn_balances
 @dataclass
 class UserMotion:
     """A user-defined axial motion: the free length L(t) [m], its rate V(t) = dL/dt [m/s]
-    and dV/dt [m/s^2], as Python callables of t [s]. They must be consistent (they are not
-    differentiated numerically)."""
+    and dV/dt [m/s^2], as Python callables of t [s]. They must be consistent: before a run,
+    `check` compares V and dV with central differences of L and V at a few times of the
+    run and refuses a motion whose derivatives contradict it (InputError naming the time)."""
 
     L: Callable[[float], float]
     V: Callable[[float], float]
     dV: Callable[[float], float]
+
+    #: relative disagreement a derivative may have with the central difference (which is
+    #: accurate to ~1e-8 of the scale for smooth laws at the step used)
+    tolerance = 1e-4
+
+    def check(self, t_start: float, t_end: float, samples: int = 9) -> None:
+        """Raises InputError when L, V or dV is not finite or V, dV are not the derivatives
+        of L, V at `samples` times inside [t_start, t_end]."""
+        span = t_end - t_start
+        if not span > 0:
+            return
+        h = 1e-4 * span
+        ts = t_start + span * (np.arange(samples) + 0.5) / samples
+        def value(name, f, t):
+            r = f(t)
+            try:
+                v = float(r)
+            except (TypeError, ValueError):
+                raise InputError(f"motion: {name}(t) must return a number, got {r!r} at t = {t:.10g} s") from None
+            if not np.isfinite(v):
+                raise InputError(f"motion: {name}(t) must be finite, got {v!r} at t = {t:.10g} s")
+            return v
+
+        funcs = {"L": self.L, "V": self.V, "dV": self.dV}
+        vals = {name: np.array([value(name, f, t) for t in ts]) for name, f in funcs.items()}
+        for name, of, deriv in (("V", "L", "dL/dt"), ("dV", "V", "dV/dt")):
+            diff = np.array([(value(of, funcs[of], t + h) - value(of, funcs[of], t - h)) / (2 * h) for t in ts])
+            given = vals[name]
+            scale = max(np.max(np.abs(given)), np.max(np.abs(diff)), np.max(np.abs(vals["L"])) / span * 1e-6, 1e-300)
+            err = np.abs(given - diff) / scale
+            k = int(np.argmax(err))
+            if err[k] > self.tolerance:
+                raise InputError(f"motion: {name}(t) is not {deriv} at t = {ts[k]:.10g} s: {name} = {given[k]:.10g}, "
+                                 f"central difference of {of} = {diff[k]:.10g} (relative "
+                                 f"disagreement {err[k]:.3g} > {self.tolerance:g}); give the derivatives of the same law")
 
 
 def quadratic(L0: float, V0: float = 0.0, A0: float = 0.0) -> dict:
@@ -145,6 +182,7 @@ class SlidingBeam:
         when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
         text = dumps(self.case(motion, t_end, dt, **kwargs))
         if isinstance(motion, UserMotion):
+            motion.check(kwargs.get("t_start", 0.0), t_end)
             columns, rows, completed, message, stopped, warned, nodal = _core.run_sliding_case_text_with_shape(
                 text, "sliding", motion.L, motion.V, motion.dV)
         else:

@@ -123,3 +123,19 @@ def test_a_run_can_start_in_a_mode_shape():
     assert t["tip_theta"][0] == pytest.approx(math.atan(1e-4 * ratio / 0.5), rel=1e-9)
     with pytest.raises(sb.InputError, match="initial.mode"):
         sb.SlidingBeam(**STRIP, elements=2).run({"kind": "constant", "L0": 0.5}, t_end=1e-3, dt=1e-3, initial={"mode": 3, "amplitude": 1e-4})
+
+
+def test_a_user_motion_whose_derivatives_contradict_it_is_refused():
+    # L = L0 + V0 t + A0 t^2/2: V = V0 + A0 t and dV = A0 are its derivatives (exact);
+    # a V that forgets the A0 t term, or a dV off by 2x, is refused before the run, naming the time
+    L0, V0, A0 = 0.4255, 0.041, 0.2
+    beam = sb.SlidingBeam(**STRIP)
+    good = sb.UserMotion(L=lambda t: L0 + V0 * t + 0.5 * A0 * t * t, V=lambda t: V0 + A0 * t, dV=lambda t: A0)
+    good.check(0.0, 1.0)
+    with pytest.raises(sb.InputError, match=r"^motion: V\(t\) is not dL/dt at t = 0\.9444444444 s: V = 0\.041, "
+                                            r"central difference of L = 0\.2298888889"):
+        beam.run(sb.UserMotion(L=good.L, V=lambda t: V0, dV=good.dV), t_end=1.0, dt=1e-3)
+    with pytest.raises(sb.InputError, match=r"^motion: dV\(t\) is not dV/dt at t = [0-9.]+ s: dV = 0\.4, central difference of V = 0\.2"):
+        beam.run(sb.UserMotion(L=good.L, V=good.V, dV=lambda t: 2 * A0), t_end=1.0, dt=1e-3)
+    with pytest.raises(sb.InputError, match=r"^motion: L\(t\) must be finite, got nan at t = "):
+        beam.run(sb.UserMotion(L=lambda t: float("nan"), V=good.V, dV=good.dV), t_end=1.0, dt=1e-3)
