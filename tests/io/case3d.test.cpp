@@ -64,7 +64,7 @@ std::string planar(double I, double fy) {
 }
 }  // namespace
 
-TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 1 %", "[ul3d][io][bend45]") {
+TEST_CASE("frame3d case: the bend45 example reproduces the peer and the published tip", "[ul3d][io][bend45]") {
   const CaseSpec c = load_case_file(example_path("bend45"));
   REQUIRE(c.kind() == CaseModel::Frame3D);
   CHECK(c.frame3d().nodes.size() == 9);
@@ -78,32 +78,31 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
                                 [&](const std::vector<double>&) { ++streamed; });
   REQUIRE(r.completed);
   CHECK(header_calls == 1);
-  // Unloaded state + 60 increments, some halved (Newton capped at 30 iterations, the
-  // example's cutbacks): measured 78 rows.
+  // Unloaded state + 60 increments, none halved (measured 61 rows, 310 iterations).
   const std::size_t last = r.table.rows.size() - 1;
-  CHECK(last >= 60);
+  CHECK(last == 60);
   CHECK(streamed == r.table.rows.size());
   CHECK(r.table.columns == std::vector<std::string>{"load_factor", "tip_u1", "tip_u2", "tip_u3", "tip_r1", "tip_r2", "tip_r3", "iterations"});
   const double ux = col(r, "tip_u1", last), uy = col(r, "tip_u2", last), uz = col(r, "tip_u3", last);
   WARN("bend45 via the case runner: " << last + 1 << " rows, tip (" << ux << ", " << uy << ", " << uz << ")");
-  // Published (Bathe & Bolourchi 1979, tests/REFERENCES.md) in these axes: (-23.5, -13.4, 53.4) in.
+  // Published (Bathe & Bolourchi 1979, tests/REFERENCES.md) in these axes: (-23.5, -13.4, 53.4)
+  // in; measured (-23.802, -13.654, 53.642): 1.3 %, 1.9 %, 0.45 % (the mesh limit, 1.4 %,
+  // 2.5 %, 0.38 %: ul_static.test.cpp). Peer (OpenSeesPy 3.7.1.2 corotational, same mesh and
+  // increments): (-23.8198, -13.7172, 53.6779), 1.1e-3 relative distance.
   CHECK(col(r, "load_factor", last) == 1.0);
-  CHECK(std::abs(ux + 23.5) / 23.5 < 0.01);
-  CHECK(std::abs(uy + 13.4) / 13.4 < 0.01);
-  CHECK(std::abs(uz - 53.4) / 53.4 < 0.01);
-  // Peer (OpenSeesPy 3.7.1.2 corotational, same mesh and increments; ul_static.test.cpp).
-  CHECK(std::abs(uz - 53.6779) / 53.6779 < 0.005);
+  CHECK(std::abs(ux + 23.5) / 23.5 < 0.015);
+  CHECK(std::abs(uy + 13.4) / 13.4 < 0.025);
+  CHECK(std::abs(uz - 53.4) / 53.4 < 0.006);
+  CHECK(std::hypot(ux + 23.8198, uy + 13.7172, uz - 53.6779) / 60.31 < 2e-3);  // |peer| = 60.31
   // The tip rotation vector is a proper rotation (angle <= pi) and non-trivial.
   const double rz = std::hypot(col(r, "tip_r1", last), col(r, "tip_r2", last), col(r, "tip_r3", last));
   CHECK(rz > 0.1);
   CHECK(rz <= M_PI);
-  // Robust to rounding: nodes from sin/cos instead of the parser's rotation differ by ~1e-14;
-  // with an uncapped Newton (200 iterations) that decided the branch (measured tip uz 32.17
-  // instead of 53.51). With the example's cap and cutbacks both stay on the same branch, but
-  // the path is still round-off sensitive because the UL 3D tangent is indefinite on it
-  // (docs/updated-lagrangian.md): with the band solver's natural-order round-off the two tips
-  // differ by 2.6e-4 relative (53.5075 vs 53.4934); before, by < 1e-6. Bound 1e-3: the same
-  // branch (the other one is 40 % away), both within 1 % of the published value.
+  // Robust to rounding: nodes from sin/cos instead of the parser's rotation differ by ~1e-14.
+  // Before the increment's rigid rotation was removed from the local DOFs, the path passed
+  // states with an indefinite tangent and the two tips differed by 2.6e-4 (and an uncapped
+  // Newton reached another branch, uz 32.17); now both paths are the same to round-off
+  // (measured below), bound 1e-9.
   CaseSpec p = c;
   for (int i = 0; i <= 8; ++i) {
     const double ph = M_PI / 4 * i / 8;
@@ -113,8 +112,7 @@ TEST_CASE("frame3d case: the bend45 example reproduces the published tip within 
   REQUIRE(rp.completed);
   const double uz_p = col(rp, "tip_u3", rp.table.rows.size() - 1);
   WARN("bend45 with sin/cos nodes: tip uz " << uz_p << " (parser's nodes " << uz << ")");
-  CHECK(std::abs(uz_p - uz) < 1e-3 * uz);
-  CHECK(std::abs(uz_p - 53.4) / 53.4 < 0.01);
+  CHECK(std::abs(uz_p - uz) < 1e-9 * uz);
 }
 
 TEST_CASE("frame3d case: a straight cantilever loaded in two planes = the planar UL case in each plane", "[ul3d][io]") {

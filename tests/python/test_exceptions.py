@@ -59,7 +59,7 @@ def _frame_dynamic_case():
 
 def _frame3d_case():
     case = example("bend45")
-    case["analysis"].update(increments=30, max_iterations=10, max_cutbacks=0)
+    case["analysis"].update(increments=4, max_iterations=11, max_cutbacks=0)  # fails at load factor 0.25 -> 0.5
     return case
 
 

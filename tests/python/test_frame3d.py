@@ -12,15 +12,18 @@ import slidebeam as sb
 ROOT = os.path.join(os.path.dirname(__file__), "..", "..")
 
 
-def test_bend45_tip_within_1_percent_of_published():
+def test_bend45_tip_at_the_peer_and_near_the_published():
     t = sb.run_case("bend45")
     assert t.columns == ["load_factor", "tip_u1", "tip_u2", "tip_u3", "tip_r1", "tip_r2", "tip_r3", "iterations"]
     assert t["load_factor"][-1] == 1.0
-    # Published in the example's axes (bend in x-y, clamp tangent +x, load +z): (-23.5, -13.4, 53.4) in.
+    # Published in the example's axes (bend in x-y, clamp tangent +x, load +z): (-23.5, -13.4, 53.4) in;
+    # measured (-23.802, -13.654, 53.642): 1.3 %, 1.9 %, 0.45 % (docs/updated-lagrangian.md).
+    # Peer (OpenSeesPy 3.7.1.2 corotational, 8 el., 60 inc.): (-23.8198, -13.7172, 53.6779).
     ux, uy, uz = t["tip_u1"][-1], t["tip_u2"][-1], t["tip_u3"][-1]
-    assert abs(ux + 23.5) / 23.5 < 0.01
-    assert abs(uy + 13.4) / 13.4 < 0.01
-    assert abs(uz - 53.4) / 53.4 < 0.01
+    assert abs(ux + 23.5) / 23.5 < 0.015
+    assert abs(uy + 13.4) / 13.4 < 0.025
+    assert abs(uz - 53.4) / 53.4 < 0.006
+    assert ((ux + 23.8198) ** 2 + (uy + 13.7172) ** 2 + (uz - 53.6779) ** 2) ** 0.5 / 60.31 < 2e-3
     # The same case from its file (same parser and runner): identical numbers.
     f = sb.run_case(os.path.join(ROOT, "examples", "bend45.toml"))
     assert f["tip_u3"][-1] == uz

@@ -46,10 +46,10 @@ def _frame_dynamic():
 
 
 def _frame3d():
-    # the 45-degree bend in 30 increments of at most 10 iterations, no cutbacks (the
-    # example needs up to 30 and 8 halvings past load factor 0.27)
+    # the 45-degree bend in 4 increments of at most 11 iterations, no cutbacks: the first
+    # converges in 11, the second needs 12 (measured; the example's 60 take 5 or 6 each)
     case = example("bend45")
-    case["analysis"].update(increments=30, max_iterations=10, max_cutbacks=0)
+    case["analysis"].update(increments=4, max_iterations=11, max_cutbacks=0)
     return case
 
 

@@ -4,7 +4,8 @@
 // the UL accuracy limit ML/(2 pi EI) >= 0.5 shown; the 45-degree bend (tests/REFERENCES.md,
 // Bathe & Bolourchi 1979) with the 3D UL system against the published tip displacement and
 // a peer code (OpenSeesPy 3.7.1.2, 3D corotational elasticBeamColumn,
-// benchmarks/compare_opensees_3d.py); a 3D straight cantilever loaded in two planes
+// benchmarks/compare_opensees_3d.py), and at 32 and 64 elements against the mesh limit; a 3D
+// straight cantilever loaded in two planes
 // against the planar UL element in each plane.
 //
 // The planar UL kernel is not yet wired into BeamSystem2D (another engineer does that), so
@@ -111,7 +112,7 @@ Eigen::Vector3d ul_cantilever(int n, int inc, Eigen::Vector3d load, NewtonMethod
 /// clamp at the origin (tangent +x, centre (0, 100, 0)), 1 x 1 in square, E = 1e7 psi,
 /// G = 5e6 psi, J = 0.140577 in^4 (St Venant constant of a square, 0.1406 a^4), tip load
 /// 600 lb along +z. Returns the tip displacement (ux, uy, uz).
-Eigen::Vector3d bend45(int n, int inc, bool* ok, int max_iterations = 30) {
+Eigen::Vector3d bend45(int n, int inc, bool* ok, int max_iterations = 30, int* steps = nullptr) {
   BeamSection3D s;
   s.E = 1e7;
   s.G = 5e6;
@@ -130,12 +131,13 @@ Eigen::Vector3d bend45(int n, int inc, bool* ok, int max_iterations = 30) {
   BeamSystem3D sys(m);
   StaticSettings st;
   st.increments = inc;
-  // As in examples/bend45.toml: a long Newton search (200 iterations) can wander to another
-  // equilibrium branch (docs/updated-lagrangian.md), so a slow increment is halved instead.
+  // As in examples/bend45.toml: 30 iterations, a slow increment halved (none is since the
+  // rigid rotation of the increment is removed from the local DOFs).
   st.newton.max_iterations = max_iterations;
   st.max_cutbacks = 8;
   const StaticResult r = solve_static(sys, st, {}, [&](double l) { return std::abs(l) * 600; });
   *ok = r.completed;
+  if (steps) *steps = r.converged_states;
   if (!r.completed) WARN("bend45 " << n << "/" << inc << ": " << r.message);
   return sys.displacement(ids.back(), r.steps.back().u);
 }
@@ -238,41 +240,61 @@ TEST_CASE("UL modified Newton (tangent of the last equilibrium state) reaches th
   CHECK(i2 > i1);
 }
 
-TEST_CASE("UL 45-degree bend: within 1 % of the published tip displacement and near the peer", "[ul][static][bend45]") {
+TEST_CASE("UL 45-degree bend: 8 elements at the peer, within 2 % of the published tip", "[ul][static][bend45]") {
   // Axes: bend in the x-y plane, load +z. Published (Bathe & Bolourchi 1979, tests/REFERENCES.md)
   // in these axes: (-23.5, -13.4, 53.4) in. Peer (OpenSeesPy 3.7.1.2 corotational, 8 el.,
   // 60 inc., benchmarks/compare_opensees_3d.py): (-23.8198, -13.7172, 53.6779).
-  // Measured UL 8 el./60 inc. (30 iterations, cutbacks): (-23.63, -13.53, 53.52).
+  // Measured UL 8 el./60 inc.: (-23.802, -13.654, 53.642), 60 load steps, no cutback: 1.1e-3
+  // of the peer (relative distance), and 1.3 %, 1.9 %, 0.45 % from the published components
+  // (which the mesh-converged solution, below, is 1.4 %, 2.5 %, 0.38 % from).
   bool ok = false;
-  const Eigen::Vector3d d = bend45(8, 60, &ok);
+  int steps = 0;
+  const Eigen::Vector3d d = bend45(8, 60, &ok, 30, &steps);
   REQUIRE(ok);
   WARN("45-degree bend UL 8/60 tip displacement " << d.transpose());
-  CHECK(std::abs(d.x() + 23.5) / 23.5 < 0.01);
-  CHECK(std::abs(d.y() + 13.4) / 13.4 < 0.01);
-  CHECK(std::abs(d.z() - 53.4) / 53.4 < 0.01);
+  CHECK(steps == 61);  // the unloaded state and 60 increments: no cutback
   const Eigen::Vector3d peer(-23.8198, -13.7172, 53.6779);
-  CHECK(std::abs(d.z() - peer.z()) / peer.z() < 0.005);
-  CHECK((d - peer).norm() / peer.norm() < 0.01);
-  // Convergence (dissertation Fig. 2.1.12): fewer elements or increments give a smaller z
-  // deflection. Measured: 4/60 (-23.24, -13.08, 53.36), 8/30 (-23.17, -13.38, 53.15); with
-  // 200 iterations and no cutbacks 8/30 gave (-22.87, -13.19, 53.07).
+  CHECK((d - peer).norm() / peer.norm() < 2e-3);
+  CHECK(std::abs(d.x() + 23.5) / 23.5 < 0.015);
+  CHECK(std::abs(d.y() + 13.4) / 13.4 < 0.025);
+  CHECK(std::abs(d.z() - 53.4) / 53.4 < 0.006);
+  // Increment size: 30 increments give the 60-increment tip to 3e-5 relative (measured
+  // (-23.801, -13.652, 53.638)); 4 elements converge too (measured (-23.76, -13.42, 53.77);
+  // the peer's 4-element tip has uz 53.91: both meshes approach from above in z).
   bool ok4 = false, ok30 = false;
-  // The 4-element mesh needs the long Newton search: its converged state at load factor 0.4
-  // has a negative tangent eigenvalue (-334 lb/in, dense eigensolver on K at the committed
-  // state), iterations per increment grow 6, 7, 9, 30 towards 0.4167, and from there no
-  // increment down to 1/256 converges in 30 iterations. The 8-element mesh also passes such
-  // states (-204 lb/in at load factor 0.267, where 24 equal increments without cutbacks
-  // stop); halving gets it through. The real bend is stable on this path: a spurious
-  // indefiniteness of the UL 3D tangent under large moments (docs/updated-lagrangian.md),
-  // not yet explained; the 200-iteration search crosses it.
-  const Eigen::Vector3d d4 = bend45(4, 60, &ok4, 200), d30 = bend45(8, 30, &ok30);
+  const Eigen::Vector3d d4 = bend45(4, 60, &ok4), d30 = bend45(8, 30, &ok30);
   REQUIRE(ok4);
   REQUIRE(ok30);
   WARN("4/60 " << d4.transpose() << "   8/30 " << d30.transpose());
-  CHECK(d4.z() < d.z());
-  CHECK(d30.z() < d.z());
-  CHECK(std::abs(d4.z() - 53.4) / 53.4 < 0.01);
-  CHECK(std::abs(d30.z() - 53.4) / 53.4 < 0.01);
+  CHECK((d30 - d).norm() / d.norm() < 2e-4);
+  CHECK(d4.z() > d.z());
+}
+
+TEST_CASE("UL 45-degree bend: 32 and 64 elements converge in 60 increments to the mesh limit", "[ul][static][bend45]") {
+  // Before the increment's rigid rotation was removed from the local DOFs
+  // (incremental_corotation3d.hpp), 32 elements stopped at load factor 0.38 and 64 at 0.23
+  // (docs/updated-lagrangian.md, "Mesh refinement"). Mesh limit: the peer's 128-element tip
+  // (OpenSeesPy 3.7.1.2 corotational, 60 inc., benchmarks/compare_opensees_3d.py)
+  // (-23.8171, -13.7309, 53.6046), given to 5e-5 (1e-6 relative); our 256-element tip
+  // (-23.8171, -13.7310, 53.6043) agrees to 6e-6. Measured relative distances from it:
+  // 32 el. 8.6e-5, 64 el. 1.8e-5 (ratio 4.6: about second order in the element length);
+  // the peer's own 32 and 64-element tips are 7.5e-5 and 1.9e-5 from ours.
+  const Eigen::Vector3d limit(-23.8171, -13.7309, 53.6046);
+  double err[2];
+  int k = 0;
+  for (int n : {32, 64}) {
+    bool ok = false;
+    int steps = 0;
+    const Eigen::Vector3d d = bend45(n, 60, &ok, 30, &steps);
+    REQUIRE(ok);
+    CHECK(steps == 61);
+    err[k++] = (d - limit).norm() / limit.norm();
+    WARN("45-degree bend UL " << n << "/60 tip " << d.transpose() << ", relative distance to the mesh limit " << err[k - 1]);
+  }
+  CHECK(err[0] < 2e-4);
+  CHECK(err[1] < 5e-5);
+  CHECK(err[0] / err[1] > 3.0);
+  CHECK(err[0] / err[1] < 6.0);
 }
 
 TEST_CASE("UL 3D straight cantilever loaded in two planes = planar UL in each plane", "[ul][static][ul3d]") {

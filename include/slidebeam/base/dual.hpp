@@ -4,7 +4,7 @@
 // seed directions. A lean replacement of Eigen::AutoDiffScalar<Matrix<double, N, 1>> for
 // element kernels: plain fixed arrays, every operation inline, no expression templates and
 // no make_coherent resizing, so a 6- or 12-direction Jacobian costs a few times a residual.
-// Only what the kernels need: arithmetic (with double on either side), sqrt, atan2, value().
+// Only what the kernels need: arithmetic (with double on either side), sqrt, atan2, sin, cos, value().
 #include <Eigen/Core>
 #include <cmath>
 
@@ -101,6 +101,8 @@ struct Dual {
     const double ir = 1.0 / (x.v * x.v + y.v * y.v);
     return Dual(fast_atan2(y.v, x.v), y.d * (x.v * ir) - x.d * (y.v * ir));  // the value within 2 ulp of std::atan2
   }
+  friend SLIDEBEAM_DUAL_INLINE Dual sin(const Dual& a) { return Dual(std::sin(a.v), a.d * std::cos(a.v)); }
+  friend SLIDEBEAM_DUAL_INLINE Dual cos(const Dual& a) { return Dual(std::cos(a.v), a.d * (-std::sin(a.v))); }
 };
 
 }  // namespace slidebeam

@@ -6,7 +6,7 @@
 // discrete-gradient step of a sliding beam, elements/sliding_corotational_step.hpp): the
 // inner directions give the gradient, the outer ones its exact Jacobian.
 // Only what lagrangian_parts needs: arithmetic (with double on either side), sqrt, atan2,
-// value() (the double value, for branch decisions such as angle wrapping).
+// sin, cos, value() (the double value, for branch decisions such as angle wrapping).
 #include <type_traits>
 
 #include "slidebeam/base/dual.hpp"
@@ -123,6 +123,24 @@ struct NestedDual {
     NestedDual r;
     r.v = atan2(y.v, x.v);
     for (int i = 0; i < N; ++i) r.d[i] = y.d[i] * cx - x.d[i] * cy;
+    return r;
+  }
+  friend SLIDEBEAM_DUAL_INLINE NestedDual sin(const NestedDual& a) {
+    using std::cos;
+    using std::sin;
+    const T c = cos(a.v);
+    NestedDual r;
+    r.v = sin(a.v);
+    for (int i = 0; i < N; ++i) r.d[i] = a.d[i] * c;
+    return r;
+  }
+  friend SLIDEBEAM_DUAL_INLINE NestedDual cos(const NestedDual& a) {
+    using std::cos;
+    using std::sin;
+    const T s = -sin(a.v);
+    NestedDual r;
+    r.v = cos(a.v);
+    for (int i = 0; i < N; ++i) r.d[i] = a.d[i] * s;
     return r;
   }
 };

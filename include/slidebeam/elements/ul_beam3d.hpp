@@ -12,8 +12,11 @@
 // axes e2 (local y) and e3 = e1 x e2 (local z) from the two nodal section vectors a1, a2
 // (the orientation vector carried by each node's rotation): e2 = normalize of the part of
 // (a1 + a2)/2 normal to e1. Incremental local DOFs (2.1.4), here ordered
-//   u_bar = [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2]  (local axes at t),
-// with the dissertation's slopes dv/dx = tz, dw/dx = -ty.
+//   u_bar = [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2],
+// with the dissertation's slopes dv/dx = tz, dw/dx = -ty, are the increment's
+// DEFORMATIONAL DOFs (incremental_corotation3d.hpp): the rigid rotation of the increment is
+// removed (local axes of the frame that follows the current chord), since the slopes would
+// take it as a bend; f = B^T f_bar, K = B^T K_bar B + sum_i f_bar_i d^2 u_bar_i / dq^2.
 //
 // Kinematics (2.1.2): U1 = u - y v' - z w', U2 = v - z theta, U3 = w + y theta;
 // interpolation (2.1.5)-(2.1.6): u, theta linear, v, w cubic Hermite.
@@ -29,8 +32,7 @@
 // G (Iy + Iz); scaling the shear modulus by J/(Iy + Iz) gives the St Venant stiffness G J.
 // Internal force (2.1.23) f_bar = int (B_l + A B_nl)^T S dV, tangent (2.1.27)-(2.1.34)
 // K_e = int (B_l + A B_nl)^T D (B_l + A B_nl) dV, K_g = int B_nl^T <S> B_nl dV; K_e + K_g is the
-// exact derivative of f_bar (symmetric). Global f = T^T f_bar, K = T^T K_bar T,
-// T = blockdiag(L, L, L, L), L = [e1 e2 e3]^T at t.
+// exact derivative of f_bar (symmetric); B = d u_bar / dq maps them to global axes.
 //
 // Integration: Gauss-Legendre 5 (axis) x 3 x 3 (equivalent rectangle of the section,
 // depth h = sqrt(12 Iz/A) along y and width b = sqrt(12 Iy/A) along z, exact for A, Iy,
@@ -51,9 +53,11 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/element_contract.hpp"
+#include "slidebeam/elements/incremental_corotation3d.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {
@@ -127,11 +131,11 @@ class UpdatedLagrangianBeam3D {
   }
 
   void reset() {
-    uc_.setZero();
-    x1_ = X1_;
-    x2_ = X2_;
-    a1_ = a0_;
-    a2_ = a0_;
+    ref_.q.setZero();
+    ref_.x1 = X1_;
+    ref_.x2 = X2_;
+    ref_.a1 = a0_;
+    ref_.a2 = a0_;
     set_frame();
     tau_.fill(0.0);
     q12_ = q13_ = 0.0;
@@ -140,22 +144,14 @@ class UpdatedLagrangianBeam3D {
   const BeamSection3D& section() const noexcept { return section_; }
   double initial_length() const noexcept { return lo_; }
   bool second_order_rotations() const noexcept { return second_order_; }
-  double reference_length() const noexcept { return l_; }
+  double reference_length() const noexcept { return ref_.length; }
   /// Rows e1, e2, e3 of the local frame at the last committed configuration.
-  const Eigen::Matrix3d& reference_frame() const noexcept { return L_; }
-  const Vec<double>& committed_dofs() const noexcept { return uc_; }
+  const Eigen::Matrix3d& reference_frame() const noexcept { return ref_.L; }
+  const Vec<double>& committed_dofs() const noexcept { return ref_.q; }
 
-  template <class S>
-  Vec<S> local_increment(const Vec<S>& q) const {
-    Vec<S> ub;
-    for (int blk = 0; blk < 4; ++blk)
-      for (int r = 0; r < 3; ++r) {
-        S s(0.0);
-        for (int c = 0; c < 3; ++c) s += L_(r, c) * (q[3 * blk + c] - uc_[3 * blk + c]);
-        ub[3 * blk + r] = s;
-      }
-    return ub;
-  }
+  /// The increment's deformational local DOFs (incremental_corotation3d.hpp): the rigid
+  /// rotation of the increment removed, local axes of the current chord frame.
+  Vec<double> local_increment(const Vec<double>& q) const { return deformational_increment<double>(q, ref_); }
 
   /// Local force (2.1.23) and tangent (2.1.27)-(2.1.34); optional stresses (S11, S12, S13)
   /// per point and stress energy.
@@ -279,27 +275,46 @@ class UpdatedLagrangianBeam3D {
     }
   }
 
+  /// Global force f = B^T f_bar(u_bar(q)) and tangent K = B^T K_bar B + sum_i f_bar_i
+  /// d^2 u_bar_i / dq^2, B = d u_bar / dq, from the deformational increment u_bar(q)
+  /// (incremental_corotation3d.hpp) differentiated by dual numbers: the exact derivative of f.
   template <class S>
   void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
-    const Vec<S> ub = local_increment(q);
-    Vec<S> fb;
+    static_assert(std::is_same<S, double>::value, "UpdatedLagrangianBeam3D::internal_force is evaluated in double");
+    Vec<double> ub, fb;
+    Eigen::Matrix<double, 12, 12> B;
     if (K) {
-      Mat<S> Kb;
-      local_force<S>(ub, fb, &Kb);
-      // K = T^T Kb T, by 3x3 blocks.
-      const Eigen::Matrix<S, 3, 3> Ls = L_.template cast<S>();
-      for (int bj = 0; bj < 4; ++bj)
-        for (int bi = 0; bi < 4; ++bi)
-          K->template block<3, 3>(3 * bi, 3 * bj) = Ls.transpose() * Kb.template block<3, 3>(3 * bi, 3 * bj) * Ls;
-    } else {
-      local_force<S>(ub, fb, nullptr);
-    }
-    for (int blk = 0; blk < 4; ++blk)
-      for (int c = 0; c < 3; ++c) {
-        S s(0.0);
-        for (int r = 0; r < 3; ++r) s += L_(r, c) * fb[3 * blk + r];
-        f[3 * blk + c] = s;
+      using Inner = Dual<12>;
+      using Nested = NestedDual<Inner, 12>;
+      Vec<Nested> qn;
+      for (int j = 0; j < 12; ++j) {
+        qn[j] = Nested(Inner::variable(q[j], j));
+        qn[j].d[j] = Inner(1.0);
       }
+      const Vec<Nested> un = deformational_increment<Nested>(qn, ref_);
+      for (int i = 0; i < 12; ++i) {
+        ub[i] = un[i].v.v;
+        B.row(i) = un[i].v.d.transpose();
+      }
+      Mat<double> Kb;
+      local_force<double>(ub, fb, &Kb);
+      f.noalias() = B.transpose() * fb;
+      K->noalias() = B.transpose() * Kb * B;
+      for (int i : kActiveDofs)
+        for (int j = 0; j < 12; ++j)
+          for (int k = 0; k < 12; ++k) (*K)(j, k) += fb[i] * un[i].d[j].d[k];
+    } else {
+      using D = Dual<12>;
+      Vec<D> qd;
+      for (int j = 0; j < 12; ++j) qd[j] = D::variable(q[j], j);
+      const Vec<D> ud = deformational_increment<D>(qd, ref_);
+      for (int i = 0; i < 12; ++i) {
+        ub[i] = ud[i].v;
+        B.row(i) = ud[i].d.transpose();
+      }
+      local_force<double>(ub, fb, nullptr);
+      f.noalias() = B.transpose() * fb;
+    }
   }
 
   /// Consistent mass (section 2.2.1) in global axes for the frame at t.
@@ -323,7 +338,7 @@ class UpdatedLagrangianBeam3D {
         Ml(iw[a], iw[b]) = sw[a] * sw[b] * Mb(a, b);
       }
     Mat<double> T = Mat<double>::Zero();
-    for (int blk = 0; blk < 4; ++blk) T.block<3, 3>(3 * blk, 3 * blk) = L_;
+    for (int blk = 0; blk < 4; ++blk) T.block<3, 3>(3 * blk, 3 * blk) = ref_.L;
     return T.transpose() * Ml * T;
   }
 
@@ -348,13 +363,13 @@ class UpdatedLagrangianBeam3D {
     if (!q.allFinite()) throw AnalysisError("UpdatedLagrangianBeam3D::commit: non-finite DOFs");
     std::array<double, 3 * npts> st;
     Vec<double> fb;
-    local_force<double>(local_increment<double>(q), fb, nullptr, &st);
+    local_force<double>(local_increment(q), fb, nullptr, &st);
     tau_ = st;
-    a1_ = rotation_from_vector(q.segment<3>(3) - uc_.segment<3>(3)) * a1_;
-    a2_ = rotation_from_vector(q.segment<3>(9) - uc_.segment<3>(9)) * a2_;
-    uc_ = q;
-    x1_ = X1_ + q.segment<3>(0);
-    x2_ = X2_ + q.segment<3>(6);
+    ref_.a1 = rotation_from_vector(q.segment<3>(3) - ref_.q.segment<3>(3)) * ref_.a1;
+    ref_.a2 = rotation_from_vector(q.segment<3>(9) - ref_.q.segment<3>(9)) * ref_.a2;
+    ref_.q = q;
+    ref_.x1 = X1_ + q.segment<3>(0);
+    ref_.x2 = X2_ + q.segment<3>(6);
     set_frame();
     update_equilibrium_shear();
   }
@@ -363,7 +378,7 @@ class UpdatedLagrangianBeam3D {
   double strain_energy(const Vec<double>& q) const {
     Vec<double> fb;
     double U = 0.0;
-    local_force<double>(local_increment<double>(q), fb, nullptr, nullptr, &U);
+    local_force<double>(local_increment(q), fb, nullptr, nullptr, &U);
     return U;
   }
   double kinetic_energy(const Vec<double>& /*q*/, const Vec<double>& v) const {
@@ -387,28 +402,31 @@ class UpdatedLagrangianBeam3D {
     q13_ = f0[8] / section_.A;
   }
   void set_frame() {
-    const Eigen::Vector3d d = x2_ - x1_;
+    const Eigen::Vector3d d = ref_.x2 - ref_.x1;
     l_ = d.norm();
+    ref_.length = l_;
     if (!(l_ > 0.0) || !std::isfinite(l_))
       throw AnalysisError("UpdatedLagrangianBeam3D: committed element length is " + detail::format_value(l_));
     const Eigen::Vector3d e1 = d / l_;
-    const Eigen::Vector3d a = 0.5 * (a1_ + a2_);
+    const Eigen::Vector3d a = 0.5 * (ref_.a1 + ref_.a2);
     Eigen::Vector3d e2 = a - a.dot(e1) * e1;
     if (!(e2.norm() > 1e-10)) throw AnalysisError("UpdatedLagrangianBeam3D: section axis became parallel to the element axis");
     e2.normalize();
     const Eigen::Vector3d e3 = e1.cross(e2);
-    L_.row(0) = e1.transpose();
-    L_.row(1) = e2.transpose();
-    L_.row(2) = e3.transpose();
+    ref_.L.row(0) = e1.transpose();
+    ref_.L.row(1) = e2.transpose();
+    ref_.L.row(2) = e3.transpose();
   }
 
-  Eigen::Vector3d X1_, X2_, x1_, x2_, a0_, a1_, a2_;
+  /// Local DOFs of u_bar that the chord frame leaves free (the rest are zero by construction).
+  static constexpr int kActiveDofs[7] = {3, 4, 5, 6, 9, 10, 11};
+
+  Eigen::Vector3d X1_, X2_, a0_;
+  CorotationReference ref_;  ///< committed configuration: nodes, section vectors, frame, chord, DOFs
   BeamSection3D section_;
   bool second_order_ = true;
   double q12_ = 0.0, q13_ = 0.0;  ///< equilibrium shear stresses Qy/A, Qz/A at t
   double lo_ = 0.0, h_ = 0.0, b_ = 0.0, Gt_ = 0.0, l_ = 0.0;
-  Eigen::Matrix3d L_ = Eigen::Matrix3d::Identity();
-  Vec<double> uc_ = Vec<double>::Zero();
   std::array<double, 3 * npts> tau_{};
 };
 

@@ -8,7 +8,8 @@
 // orientations are tracked separately by the proper rotation update at every commit,
 //   R_node <- exp([r - r_t]x) R_node   (Rodrigues),
 // and are available from orientation(node). Nodal moments are dead moments about fixed
-// global axes, conjugate to the spatial incremental rotations.
+// global axes, conjugate to the increment's additive rotation vectors (the spatial spin at
+// the start of each increment; docs/updated-lagrangian.md).
 //
 // The system is path dependent (it holds the committed UL reference configuration and
 // stresses): use one system per analysis, or call reset() before re-running from u = 0.
