@@ -14,8 +14,9 @@
 // With the rigid part removed, every remaining local rotation is a deformation of the
 // increment (small), and the element force is exact under rigid motion.
 //
-// The generic scalar S carries the derivatives: Dual<12> gives B = d u_bar / d q,
-// NestedDual<Dual<12>, 12> also every d^2 u_bar_i / dq dq, so that the global force B^T f_bar
+// The generic scalar S carries the derivatives with respect to the increment's nine
+// independent quantities (chord, two rotation vectors): Dual<9> gives B = d u_bar / d q,
+// NestedDual<Dual<9>, 9> also every d^2 u_bar_i / dq dq, so that the global force B^T f_bar
 // and its tangent B^T K_bar B + sum_i f_bar_i d^2 u_bar_i / dq^2 are exact.
 #include <Eigen/Core>
 #include <cmath>
@@ -137,17 +138,19 @@ struct CorotationReference {
   Eigen::Matrix<double, 12, 1> q;
 };
 
-/// Deformational local DOFs of the increment q - ref.q (see the header), in the element's
-/// ordering [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2].
+/// Deformational local DOFs (see the header), in the element's ordering
+/// [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2], from the increment's nine
+/// independent quantities z = [chord c = x2 - x1 (3), w1 = r1 - r1t (3), w2 = r2 - r2t (3)]:
+/// translations enter only through the chord, so 9 dual directions suffice.
 template <class S>
-Eigen::Matrix<S, 12, 1> deformational_increment(const Eigen::Matrix<S, 12, 1>& q, const CorotationReference& ref) {
+Eigen::Matrix<S, 12, 1> deformation_from_chord(const Eigen::Matrix<S, 9, 1>& z, const CorotationReference& ref) {
   using namespace corotation_detail;
   using std::sqrt;
   V3<S> c, w1, w2;
   for (int i = 0; i < 3; ++i) {
-    c[i] = (ref.x2[i] - ref.x1[i]) + ((q[6 + i] - ref.q[6 + i]) - (q[i] - ref.q[i]));
-    w1[i] = q[3 + i] - ref.q[3 + i];
-    w2[i] = q[9 + i] - ref.q[9 + i];
+    c[i] = z[i];
+    w1[i] = z[3 + i];
+    w2[i] = z[6 + i];
   }
   const S lc = sqrt(dot(c, c));
   const V3<S> e1 = c / lc;
@@ -183,6 +186,36 @@ Eigen::Matrix<S, 12, 1> deformational_increment(const Eigen::Matrix<S, 12, 1>& q
     for (int i = 0; i < 3; ++i) ub[6 * n + 3 + i] = th[i];
   }
   return ub;
+}
+
+/// The increment's nine quantities z (see deformation_from_chord) for the global DOFs q.
+inline Eigen::Matrix<double, 9, 1> increment_chord_and_rotations(const Eigen::Matrix<double, 12, 1>& q, const CorotationReference& ref) {
+  Eigen::Matrix<double, 9, 1> z;
+  for (int i = 0; i < 3; ++i) {
+    z[i] = (ref.x2[i] - ref.x1[i]) + ((q[6 + i] - ref.q[6 + i]) - (q[i] - ref.q[i]));
+    z[3 + i] = q[3 + i] - ref.q[3 + i];
+    z[6 + i] = q[9 + i] - ref.q[9 + i];
+  }
+  return z;
+}
+
+/// Rows of dz/dq: z = [c, w1, w2] (dc/dd1 = -I, dc/dd2 = I, dw_i/dr_i = I), as the global
+/// DOF each z component moves with and the sign (the chord also moves with d1, negatively).
+/// The 12-DOF derivative of any function of z: d/dq_j = sum_k dz_k/dq_j d/dz_k.
+inline Eigen::Matrix<double, 9, 12> chord_jacobian() {
+  Eigen::Matrix<double, 9, 12> Z = Eigen::Matrix<double, 9, 12>::Zero();
+  for (int i = 0; i < 3; ++i) {
+    Z(i, i) = -1.0;
+    Z(i, 6 + i) = 1.0;
+    Z(3 + i, 3 + i) = 1.0;
+    Z(6 + i, 9 + i) = 1.0;
+  }
+  return Z;
+}
+
+/// Deformational local DOFs of the increment q - ref.q (see the header).
+inline Eigen::Matrix<double, 12, 1> deformational_increment(const Eigen::Matrix<double, 12, 1>& q, const CorotationReference& ref) {
+  return deformation_from_chord<double>(increment_chord_and_rotations(q, ref), ref);
 }
 
 }  // namespace slidebeam

@@ -151,58 +151,84 @@ class UpdatedLagrangianBeam3D {
 
   /// The increment's deformational local DOFs (incremental_corotation3d.hpp): the rigid
   /// rotation of the increment removed, local axes of the current chord frame.
-  Vec<double> local_increment(const Vec<double>& q) const { return deformational_increment<double>(q, ref_); }
+  Vec<double> local_increment(const Vec<double>& q) const { return deformational_increment(q, ref_); }
 
   /// Local force (2.1.23) and tangent (2.1.27)-(2.1.34); optional stresses (S11, S12, S13)
   /// per point and stress energy.
+  ///
+  /// Every strain row (B_l + A B_nl) and every K_g term is a combination of seven shape
+  /// vectors of the axial station, n = [u', v', v'', w', w'', theta, theta'] (at most four
+  /// non-zeros each), with coefficients polynomial in the section point (y, z). The 45 points
+  /// therefore only accumulate 7-coefficient rows and a 7 x 7 coefficient matrix per station
+  /// (C = sum W (E a a^T + G (b b^T + c c^T)) + the K_g coefficients); the 12 x 12 tangent is
+  /// formed once per station as sum C_ab n_a n_b^T on the non-zeros.
   template <class S>
   void local_force(const Vec<S>& ub, Vec<S>& f, Mat<S>* K, std::array<S, 3 * npts>* stress = nullptr,
                    S* energy = nullptr) const {
-    using V = Eigen::Matrix<double, 12, 1>;
+    using C7 = Eigen::Matrix<S, 7, 1>;
+    using D7 = Eigen::Matrix<double, 7, 1>;
+    enum { U1 = 0, V1 = 1, V2 = 2, W1 = 3, W2 = 4, TH = 5, TH1 = 6 };
     const double E = section_.E, G = Gt_, l = l_;
     f.setZero();
     if (K) K->setZero();
     if (energy) *energy = S(0.0);
+    // Section rotation phi = (theta, -w', v') and its x-derivative: p1, p1', p2, p2', p3, p3',
+    // as (shape vector, sign).
+    const int pidx[6] = {TH, TH1, W1, W2, V1, V2};
+    const double psgn[6] = {1.0, 1.0, -1.0, -1.0, 1.0, 1.0};
     for (int i = 0; i < nx; ++i) {
       const ul_detail::Hermite H(ul_detail::gauss5_x[i], l);
       const double xi = ul_detail::gauss5_x[i];
-      V Nu1 = V::Zero(), Nv1 = V::Zero(), Nv2 = V::Zero(), Nw1 = V::Zero(), Nw2 = V::Zero(), Nt = V::Zero(),
-        Nt1 = V::Zero();
-      Nu1[0] = -1.0 / l;
-      Nu1[6] = 1.0 / l;
-      // v: (v1, tz1, v2, tz2) = dofs (1, 5, 7, 11); w: (w1, -ty1, w2, -ty2) = dofs (2, 4, 8, 10).
-      const int iv[4] = {1, 5, 7, 11}, iw[4] = {2, 4, 8, 10};
-      const double sw[4] = {1.0, -1.0, 1.0, -1.0};
-      for (int k = 0; k < 4; ++k) {
-        Nv1[iv[k]] = H.d1[k];
-        Nv2[iv[k]] = H.d2[k];
-        Nw1[iw[k]] = sw[k] * H.d1[k];
-        Nw2[iw[k]] = sw[k] * H.d2[k];
+      // The seven shape vectors on their non-zeros (v: dofs 1, 5, 7, 11; w: 2, 4, 8, 10 with
+      // the slopes -ty).
+      int nnz[7], idx[7][4];
+      double val[7][4];
+      auto set2 = [&](int a, int i0, double v0, int i1, double v1) {
+        nnz[a] = 2;
+        idx[a][0] = i0;
+        val[a][0] = v0;
+        idx[a][1] = i1;
+        val[a][1] = v1;
+      };
+      set2(U1, 0, -1.0 / l, 6, 1.0 / l);
+      set2(TH, 3, 1.0 - xi, 9, xi);
+      set2(TH1, 3, -1.0 / l, 9, 1.0 / l);
+      {
+        const int iv[4] = {1, 5, 7, 11}, iw[4] = {2, 4, 8, 10};
+        const double sw[4] = {1.0, -1.0, 1.0, -1.0};
+        nnz[V1] = nnz[V2] = nnz[W1] = nnz[W2] = 4;
+        for (int k = 0; k < 4; ++k) {
+          idx[V1][k] = idx[V2][k] = iv[k];
+          idx[W1][k] = idx[W2][k] = iw[k];
+          val[V1][k] = H.d1[k];
+          val[V2][k] = H.d2[k];
+          val[W1][k] = sw[k] * H.d1[k];
+          val[W2][k] = sw[k] * H.d2[k];
+        }
       }
-      Nt[3] = 1.0 - xi;
-      Nt[9] = xi;
-      Nt1[3] = -1.0 / l;
-      Nt1[9] = 1.0 / l;
-      const S au1 = Nu1.template cast<S>().dot(ub), av1 = Nv1.template cast<S>().dot(ub),
-              av2 = Nv2.template cast<S>().dot(ub), aw1 = Nw1.template cast<S>().dot(ub),
-              aw2 = Nw2.template cast<S>().dot(ub), at = Nt.template cast<S>().dot(ub),
-              at1 = Nt1.template cast<S>().dot(ub);
-      // Section rotation phi = (theta, -w', v') and its x-derivative: p1, p1', p2, p2', p3, p3'.
-      const V mNw1 = -Nw1, mNw2 = -Nw2;
-      const V* P[6] = {&Nt, &Nt1, &mNw1, &mNw2, &Nv1, &Nv2};
+      S a[7];  // n_a . u_bar
+      for (int s = 0; s < 7; ++s) {
+        a[s] = S(0.0);
+        for (int k = 0; k < nnz[s]; ++k) a[s] += val[s][k] * ub[idx[s][k]];
+      }
+      const S au1 = a[U1], av1 = a[V1], av2 = a[V2], aw1 = a[W1], aw2 = a[W2], at = a[TH], at1 = a[TH1];
       const S pv[6] = {at, at1, -aw1, -aw2, av1, av2};
+      C7 fc = C7::Zero();                                   // force coefficients of the station
+      Eigen::Matrix<S, 7, 7> Cm = Eigen::Matrix<S, 7, 7>::Zero();  // tangent coefficients
       for (int j = 0; j < ns; ++j)
         for (int k = 0; k < ns; ++k) {
           const double y = 0.5 * h_ * ul_detail::gauss3_x[j], z = 0.5 * b_ * ul_detail::gauss3_x[k];
           const double W = ul_detail::gauss5_w[i] * l * 0.25 * section_.A * ul_detail::gauss3_w[j] * ul_detail::gauss3_w[k];
-          // Rows of Theta (2.1.13).
-          const V g1 = Nu1 - y * Nv2 - z * Nw2;
-          const V g2 = Nv1 - z * Nt1;
-          const V g3 = Nw1 + y * Nt1;
-          const V g4 = -Nv1;
-          const V& g5 = Nt;
-          const V g6 = -Nw1;
-          const V g7 = -Nt;
+          // Rows of Theta (2.1.13) as coefficients of n.
+          D7 g1 = D7::Zero(), g2 = D7::Zero(), g3 = D7::Zero();
+          g1[U1] = 1.0;
+          g1[V2] = -y;
+          g1[W2] = -z;
+          g2[V1] = 1.0;
+          g2[TH1] = -z;
+          g3[W1] = 1.0;
+          g3[TH1] = y;
+          // g4 = -n_v1, g5 = n_theta, g6 = -n_w1, g7 = -n_theta.
           const S T1 = au1 - y * av2 - z * aw2, T2 = av1 - z * at1, T3 = aw1 + y * at1;
           const S T4 = -av1, T5 = at, T6 = -aw1, T7 = -at;
           S e11 = T1 + 0.5 * (T1 * T1 + T2 * T2 + T3 * T3);
@@ -235,43 +261,70 @@ class UpdatedLagrangianBeam3D {
             (*stress)[3 * p + 2] = S13;
           }
           if (energy) *energy += W * 0.5 * (S11 * S11 / E + (S12 * S12 + S13 * S13) / G);
-          // (B_l + A B_nl) rows (2.1.16).
-          Vec<S> de, d2, d3;
-          for (int m = 0; m < 12; ++m) {
+          // (B_l + A B_nl) rows (2.1.16) as coefficients of n.
+          C7 de, d2, d3;
+          for (int m = 0; m < 7; ++m) {
             de[m] = g1[m] * (1.0 + T1) + g2[m] * T2 + g3[m] * T3;
-            d2[m] = -z * Nt1[m] + g1[m] * T4 + g4[m] * T1 + g3[m] * T5 + g5[m] * T3;
-            d3[m] = y * Nt1[m] + g1[m] * T6 + g6[m] * T1 + g2[m] * T7 + g7[m] * T2;
+            d2[m] = g1[m] * T4;  // the rest below
+            d3[m] = g1[m] * T6;
           }
+          d2[TH1] += -z;
+          d2[V1] -= T1;   // g4 T1
+          for (int m = 0; m < 7; ++m) d2[m] += g3[m] * T5;
+          d2[TH] += T3;   // g5 T3
+          d3[TH1] += y;
+          d3[W1] -= T1;   // g6 T1
+          for (int m = 0; m < 7; ++m) d3[m] += g2[m] * T7;
+          d3[TH] -= T2;   // g7 T2
           for (int t = 0; t < nterms; ++t) {
-            Vec<S>& d = terms[t].comp == 0 ? de : (terms[t].comp == 1 ? d2 : d3);
-            const V& A = *P[terms[t].a];
-            const V& B = *P[terms[t].b];
-            const S ca = terms[t].c * pv[terms[t].b], cb = terms[t].c * pv[terms[t].a];
-            for (int m = 0; m < 12; ++m) d[m] += ca * A[m] + cb * B[m];
+            C7& d = terms[t].comp == 0 ? de : (terms[t].comp == 1 ? d2 : d3);
+            const int ia = terms[t].a, ib = terms[t].b;
+            d[pidx[ia]] += terms[t].c * pv[ib] * psgn[ia];
+            d[pidx[ib]] += terms[t].c * pv[ia] * psgn[ib];
           }
-          f += (W * S11) * de + (W * S12) * d2 + (W * S13) * d3;
+          fc += (W * S11) * de + (W * S12) * d2 + (W * S13) * d3;
           // Equilibrium shear stresses Q/A (see commit): no linear virtual work (the linear
           // shear strains are torsional, int z dA = int y dA = 0), only their nonlinear part.
-          f += (W * q12_) * (d2 - (-z * Nt1).template cast<S>()) + (W * q13_) * (d3 - (y * Nt1).template cast<S>());
+          fc += (W * q12_) * d2 + (W * q13_) * d3;
+          fc[TH1] += W * (q12_ * z - q13_ * y);
           if (K) {
             const S wE = W * E, wG = W * G;
-            for (int b = 0; b < 12; ++b)
-              for (int a = 0; a < 12; ++a) (*K)(a, b) += wE * de[a] * de[b] + wG * (d2[a] * d2[b] + d3[a] * d3[b]);
+            Cm.noalias() += (wE * de) * de.transpose();
+            Cm.noalias() += (wG * d2) * d2.transpose();
+            Cm.noalias() += (wG * d3) * d3.transpose();
             // K_g (2.1.33)-(2.1.34)
             const S s11 = W * S11, s12 = W * (S12 + q12_), s13 = W * (S13 + q13_);
-            ul_detail::add_outer(*K, g1, s11);
-            ul_detail::add_outer(*K, g2, s11);
-            ul_detail::add_outer(*K, g3, s11);
-            ul_detail::add_sym_outer(*K, g1, g4, s12);
-            ul_detail::add_sym_outer(*K, g3, g5, s12);
-            ul_detail::add_sym_outer(*K, g1, g6, s13);
-            ul_detail::add_sym_outer(*K, g2, g7, s13);
+            for (int c = 0; c < 7; ++c)
+              for (int r = 0; r < 7; ++r) Cm(r, c) += s11 * (g1[r] * g1[c] + g2[r] * g2[c] + g3[r] * g3[c]);
+            // sym(g1, g4) s12 + sym(g3, g5) s12 + sym(g1, g6) s13 + sym(g2, g7) s13
+            for (int r = 0; r < 7; ++r) {
+              const S gv = -s12 * g1[r], g5v = s12 * g3[r], g6v = -s13 * g1[r], g7v = -s13 * g2[r];
+              Cm(r, V1) += gv;
+              Cm(V1, r) += gv;
+              Cm(r, TH) += g5v + g7v;
+              Cm(TH, r) += g5v + g7v;
+              Cm(r, W1) += g6v;
+              Cm(W1, r) += g6v;
+            }
             for (int t = 0; t < nterms; ++t) {
               const S sk = terms[t].comp == 0 ? s11 : (terms[t].comp == 1 ? s12 : s13);
-              ul_detail::add_sym_outer(*K, *P[terms[t].a], *P[terms[t].b], terms[t].c * sk);
+              const int ia = terms[t].a, ib = terms[t].b;
+              const S v = terms[t].c * sk * (psgn[ia] * psgn[ib]);
+              Cm(pidx[ia], pidx[ib]) += v;
+              Cm(pidx[ib], pidx[ia]) += v;
             }
           }
         }
+      // f += sum_a fc_a n_a; K += sum_ab C_ab n_a n_b^T, on the non-zeros.
+      for (int s = 0; s < 7; ++s)
+        for (int k = 0; k < nnz[s]; ++k) f[idx[s][k]] += fc[s] * val[s][k];
+      if (K)
+        for (int sb = 0; sb < 7; ++sb)
+          for (int kb = 0; kb < nnz[sb]; ++kb)
+            for (int sa = 0; sa < 7; ++sa) {
+              const S c = Cm(sa, sb) * val[sb][kb];
+              for (int ka = 0; ka < nnz[sa]; ++ka) (*K)(idx[sa][ka], idx[sb][kb]) += c * val[sa][ka];
+            }
     }
   }
 
@@ -281,40 +334,42 @@ class UpdatedLagrangianBeam3D {
   template <class S>
   void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
     static_assert(std::is_same<S, double>::value, "UpdatedLagrangianBeam3D::internal_force is evaluated in double");
+    const Eigen::Matrix<double, 9, 1> z = increment_chord_and_rotations(q, ref_);
+    static const Eigen::Matrix<double, 9, 12> Z = chord_jacobian();
     Vec<double> ub, fb;
-    Eigen::Matrix<double, 12, 12> B;
+    Eigen::Matrix<double, 12, 9> Bz;  // d u_bar / dz
     if (K) {
-      using Inner = Dual<12>;
-      using Nested = NestedDual<Inner, 12>;
-      Vec<Nested> qn;
-      for (int j = 0; j < 12; ++j) {
-        qn[j] = Nested(Inner::variable(q[j], j));
-        qn[j].d[j] = Inner(1.0);
+      using Inner = Dual<9>;
+      using Nested = NestedDual<Inner, 9>;
+      Eigen::Matrix<Nested, 9, 1> zn;
+      for (int j = 0; j < 9; ++j) {
+        zn[j] = Nested(Inner::variable(z[j], j));
+        zn[j].d[j] = Inner(1.0);
       }
-      const Vec<Nested> un = deformational_increment<Nested>(qn, ref_);
+      const Vec<Nested> un = deformation_from_chord<Nested>(zn, ref_);
       for (int i = 0; i < 12; ++i) {
         ub[i] = un[i].v.v;
-        B.row(i) = un[i].v.d.transpose();
+        Bz.row(i) = un[i].v.d.transpose();
       }
       Mat<double> Kb;
       local_force<double>(ub, fb, &Kb);
-      f.noalias() = B.transpose() * fb;
-      K->noalias() = B.transpose() * Kb * B;
+      Eigen::Matrix<double, 9, 9> Kz = Bz.transpose() * Kb * Bz;
       for (int i : kActiveDofs)
-        for (int j = 0; j < 12; ++j)
-          for (int k = 0; k < 12; ++k) (*K)(j, k) += fb[i] * un[i].d[j].d[k];
+        for (int j = 0; j < 9; ++j)
+          for (int k = 0; k < 9; ++k) Kz(j, k) += fb[i] * un[i].d[j].d[k];
+      K->noalias() = Z.transpose() * Kz * Z;
     } else {
-      using D = Dual<12>;
-      Vec<D> qd;
-      for (int j = 0; j < 12; ++j) qd[j] = D::variable(q[j], j);
-      const Vec<D> ud = deformational_increment<D>(qd, ref_);
+      using D = Dual<9>;
+      Eigen::Matrix<D, 9, 1> zd;
+      for (int j = 0; j < 9; ++j) zd[j] = D::variable(z[j], j);
+      const Vec<D> ud = deformation_from_chord<D>(zd, ref_);
       for (int i = 0; i < 12; ++i) {
         ub[i] = ud[i].v;
-        B.row(i) = ud[i].d.transpose();
+        Bz.row(i) = ud[i].d.transpose();
       }
       local_force<double>(ub, fb, nullptr);
-      f.noalias() = B.transpose() * fb;
     }
+    f.noalias() = Z.transpose() * (Bz.transpose() * fb);
   }
 
   /// Consistent mass (section 2.2.1) in global axes for the frame at t.
