@@ -13,6 +13,12 @@
 //                omega_hat = k omega_1(Lbar), (4.1.31)); phi = K t / (L0 Lbar) in closed form
 //   parabolic    (6.1.5):          L = alpha sqrt(t)  (V infinite at t = 0: rejected there)
 //   periodic     (6.5.1):          L = L0 (1 - a cos(omega t))
+//   point-to-point (not in the text): L0 -> L1 over [t0, t0 + T] along the septic smooth step
+//                L = L0 + (L1 - L0) f(s), s = (t - t0) / T, f = 35 s^4 - 84 s^5 + 70 s^6 - 20 s^7,
+//                f' = 140 s^3 (1 - s)^3: V, dV/dt and the jerk d2V/dt2 continuous (zero at both
+//                ends), |V| <= 2.1875 |dL| / T, |dV/dt| <= 7.5132 |dL| / T^2, |d2V/dt2| <= 52.5 |dL| / T^3
+//   table        (not in the text): L(t) tabulated, a not-a-knot cubic spline (base/cubic_spline.hpp):
+//                V, dV/dt continuous and the derivatives of the same interpolant
 //   user-defined: L, V, dV/dt as std::function (d2V/dt2 by central differences of dV/dt
 //                 unless given).
 // The perturbed law's omega_hat is a constant; the dissertation's "11 omega_1" is either the
@@ -24,8 +30,11 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "slidebeam/base/cubic_spline.hpp"
 #include "slidebeam/base/error.hpp"
 
 namespace slidebeam {
@@ -40,7 +49,7 @@ struct AxialState {
 
 class AxialMotion {
  public:
-  enum class Kind { Quadratic, Repositional, Perturbed, PerturbedInstantaneous, Parabolic, Periodic, User };
+  enum class Kind { Quadratic, Repositional, Perturbed, PerturbedInstantaneous, Parabolic, Periodic, PointToPoint, Table, User };
   using Function = std::function<double(double)>;
 
   /// (4.1.32)/(6.1.2): L = L0 + V0 t + a0 t^2 / 2.
@@ -110,6 +119,30 @@ class AxialMotion {
     AxialMotion m(Kind::Periodic);
     m.p_[0] = L0, m.p_[1] = a, m.p_[2] = omega;
     return m;
+  }
+  /// From L0 to L1 over [t0, t0 + T] along the septic smooth step (header comment); L0 before,
+  /// L1 after.
+  static AxialMotion point_to_point(double L0, double L1, double T, double t0 = 0.0) {
+    require_positive("axial_motion.L0", L0);
+    require_positive("axial_motion.L1", L1);
+    require_positive("axial_motion.duration", T);
+    require_finite("axial_motion.t0", t0);
+    AxialMotion m(Kind::PointToPoint);
+    m.p_[0] = L0, m.p_[1] = L1, m.p_[2] = T, m.p_[3] = t0;
+    return m;
+  }
+  /// L(t) through the points (times[i], lengths[i]) (times strictly increasing), the
+  /// not-a-knot cubic spline; outside the table the end cubics continue (validate the
+  /// analysis span against table_span()).
+  static AxialMotion table(std::vector<double> times, std::vector<double> lengths) {
+    AxialMotion m(Kind::Table);
+    m.spline_ = std::make_shared<const CubicSpline>(std::move(times), std::move(lengths), "axial_motion.times");
+    return m;
+  }
+  /// The first and last tabulated time of a table law ({-inf, inf} for the others).
+  std::pair<double, double> table_span() const {
+    if (kind_ == Kind::Table) return {spline_->front(), spline_->back()};
+    return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   }
   /// A user law with its derivatives; d2V (optional) defaults to central differences of dV.
   static AxialMotion user(Function L, Function V, Function dV, Function d2V = {}) {
@@ -190,6 +223,27 @@ class AxialMotion {
         s.d2V = -L0 * a * w * w * w * std::sin(w * t);
         break;
       }
+      case Kind::PointToPoint: {
+        const double L0 = p_[0], dL = p_[1] - p_[0], T = p_[2];
+        const double x = (t - p_[3]) / T;
+        if (!(x > 0.0)) {
+          s.L = L0;
+        } else if (!(x < 1.0)) {
+          s.L = p_[1];
+        } else {
+          const double u = 1.0 - x, x2 = x * x;
+          s.L = L0 + dL * x2 * x2 * (35.0 + x * (-84.0 + x * (70.0 - 20.0 * x)));
+          s.V = dL * 140.0 * x2 * x * u * u * u / T;
+          s.dV = dL * 420.0 * x2 * u * u * (1.0 - 2.0 * x) / (T * T);
+          s.d2V = dL * 840.0 * x * u * (5.0 * x2 - 5.0 * x + 1.0) / (T * T * T);
+        }
+        break;
+      }
+      case Kind::Table: {
+        const auto d = spline_->at(t);
+        s.L = d[0], s.V = d[1], s.dV = d[2], s.d2V = d[3];
+        break;
+      }
       case Kind::User: {
         s.L = L_(t);
         s.V = V_(t);
@@ -239,8 +293,10 @@ class AxialMotion {
       if (lb > 0.0) period = two_pi * lb * lb / p_[2];
     }
     if (kind_ == Kind::Periodic && p_[2] > 0) period = two_pi / p_[2];
+    if (kind_ == Kind::PointToPoint) period = p_[2];
     double n = 4096.0;
     if (std::isfinite(period)) n = std::max(n, 64.0 * (t1 - t0) / period);
+    if (kind_ == Kind::Table) n = std::max(n, 64.0 * static_cast<double>(spline_->size()));
     n = std::min(n, 1e7);
     const long ns = static_cast<long>(std::ceil(n));
     double prev = t0;
@@ -269,6 +325,7 @@ class AxialMotion {
   Kind kind_;
   double p_[4] = {0, 0, 0, 0};
   Function L_, V_, dV_, d2V_;
+  std::shared_ptr<const CubicSpline> spline_;  ///< the table law (shared: motions are copied by value)
 };
 
 }  // namespace slidebeam

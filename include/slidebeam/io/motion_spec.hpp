@@ -8,6 +8,8 @@
 //          "parabolic"    alpha                        (6.1.5), singular at t = 0
 //          "periodic"     L0, a, omega | omega_ratio   (6.5.1)
 //          "constant"     L0                           (V = 0)
+//          "point-to-point" L0, L1, duration, t0 = 0   L0 -> L1 along the septic smooth step, bounded jerk
+//          "table"        times, lengths (arrays)     the not-a-knot cubic spline through the points
 // omega_ratio is the abscissa of section 6.5, sqrt(omega / (2 omega1_bar)), and
 // omega_hat_over_omega1 the factor of "omega_hat = 11 omega_1" (4.1.4.3); both refer to the
 // first cantilever frequency at L0, omega1 = beta1^2 sqrt(EI / (rho A L0^4)) (4.1.31), so
@@ -64,6 +66,8 @@ inline const std::vector<MotionKind>& motion_kinds() {
       {"parabolic", {"alpha"}},
       {"periodic", {"L0", "a", "omega", "omega_ratio"}},
       {"constant", {"L0"}},
+      {"point-to-point", {"L0", "L1", "duration", "t0"}},
+      {"table", {"times", "lengths"}},
   };
   return kinds;
 }
@@ -186,6 +190,34 @@ inline MotionSpec parse_motion(const toml::table& t, const std::string& path = "
     // omega_ratio = sqrt(omega / (2 omega1_bar)) (section 6.5)  =>  omega = 2 omega1_bar ratio^2
     if (std::string(wk) == "omega_ratio") w = 2.0 * first_cantilever_frequency(L0, detail::need_beam(r, wk, beam)) * w * w;
     m.motion = AxialMotion::periodic(L0, a, w);
+  } else if (kind == "point-to-point") {
+    const double L0 = positive("L0");
+    m.motion = AxialMotion::point_to_point(L0, positive("L1"), positive("duration"), finite("t0", 0.0));
+  } else if (kind == "table") {
+    std::vector<double> columns[2];
+    const char* keys[2] = {"times", "lengths"};
+    for (int c = 0; c < 2; ++c) {
+      const toml::node* n = r.node(keys[c]);
+      const toml::array* a = n ? n->as_array() : nullptr;
+      if (!a) throw InputError(r.field(keys[c]), "is required for kind = \"table\" (an array of numbers)");
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const auto v = a->get(i)->value<double>();
+        if (!v) throw InputError(r.field(keys[c]) + "[" + std::to_string(i) + "]", "must be a number, got " + TableReader::describe(*a->get(i)));
+        columns[c].push_back(*v);
+      }
+    }
+    for (std::size_t i = 0; i < columns[1].size(); ++i)
+      if (!(columns[1][i] > 0.0))
+        throw InputError(r.field("lengths") + "[" + std::to_string(i) + "]", "must be > 0 (a free length), got " +
+                                                                          slidebeam::detail::format_value(columns[1][i]));
+    try {
+      m.motion = AxialMotion::table(std::move(columns[0]), std::move(columns[1]));
+    } catch (const InputError& e) {  // the spline's own message, under the case's field
+      std::string msg = e.what();
+      const std::string prefix = e.field() + ": ";
+      if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+      throw InputError(r.field("times"), msg);
+    }
   } else {  // constant
     m.motion = AxialMotion::constant(positive("L0"));
   }
@@ -209,6 +241,10 @@ inline void validate_motion(const MotionSpec& m, double t_start, double t_end, d
   if (m.motion.kind() == AxialMotion::Kind::Parabolic && !(t_start > 0.0))
     throw InputError("analysis.t_start", "must be > 0 for kind = \"parabolic\": L = alpha sqrt(t) (6.1.5) has an infinite velocity at t = 0 "
                                          "(start at some t_start > 0, where L = alpha sqrt(t_start)), got " + slidebeam::detail::format_value(t_start));
+  if (const auto [first, last] = m.motion.table_span(); t_start < first || t_end > last)
+    throw InputError(path + ".times", "must cover the analysis span [" + slidebeam::detail::format_value(t_start) + ", " +
+                                          slidebeam::detail::format_value(t_end) + "] s (a table is not extrapolated), the table runs from " +
+                                          slidebeam::detail::format_value(first) + " to " + slidebeam::detail::format_value(last) + " s");
   try {
     m.motion.check_bounds(t_start, t_end, L_min, L_max ? *L_max : std::numeric_limits<double>::infinity());
   } catch (const InputError& e) {
