@@ -21,13 +21,13 @@ using slidebeam::InputError;
 
 namespace {
 
-double central(const AxialMotion& m, double t, double h, int what) {
+double central_difference(const AxialMotion& m, double t, double h, int what) {
   const auto a = m.at(t + h), b = m.at(t - h);
   const double fa = what == 0 ? a.L : what == 1 ? a.V : a.dV, fb = what == 0 ? b.L : what == 1 ? b.V : b.dV;
   return (fa - fb) / (2 * h);
 }
 
-std::string motion_error(const std::string& body) {
+std::string motion_law_error(const std::string& body) {
   try {
     const toml::table t = toml::parse(body);
     const auto m = slidebeam::io::parse_motion(t);
@@ -56,9 +56,9 @@ TEST_CASE("point-to-point: the septic step from L0 to L1 with bounded jerk", "[m
   for (int k = 1; k < 300; ++k) {
     const double t = t0 + T * k / 300.0;
     const auto s = m.at(t);
-    CHECK(s.V == Approx(central(m, t, 1e-5, 0)).margin(1e-9));
-    CHECK(s.dV == Approx(central(m, t, 1e-5, 1)).margin(1e-8));
-    CHECK(s.d2V == Approx(central(m, t, 1e-5, 2)).margin(1e-7));
+    CHECK(s.V == Approx(central_difference(m, t, 1e-5, 0)).margin(1e-9));
+    CHECK(s.dV == Approx(central_difference(m, t, 1e-5, 1)).margin(1e-8));
+    CHECK(s.d2V == Approx(central_difference(m, t, 1e-5, 2)).margin(1e-7));
     vmax = std::max(vmax, std::abs(s.V)), amax = std::max(amax, std::abs(s.dV)), jmax = std::max(jmax, std::abs(s.d2V));
   }
   CHECK(vmax <= 2.1875 * dL / T * (1 + 1e-12));
@@ -113,8 +113,8 @@ TEST_CASE("motion table: a tabulated L(t) with consistent V and dV/dt", "[motion
   // any table: V and dV are the derivatives of the same interpolant (central differences)
   const auto w = AxialMotion::table({0.0, 0.5, 1.0, 1.5, 2.0}, {0.2, 0.25, 0.4, 0.42, 0.6});
   for (double t = 0.05; t < 2.0; t += 0.1) {
-    CHECK(w.at(t).V == Approx(central(w, t, 1e-6, 0)).margin(1e-8));
-    CHECK(w.at(t).dV == Approx(central(w, t, 1e-6, 1)).margin(1e-7));
+    CHECK(w.at(t).V == Approx(central_difference(w, t, 1e-6, 0)).margin(1e-8));
+    CHECK(w.at(t).dV == Approx(central_difference(w, t, 1e-6, 1)).margin(1e-7));
   }
   CHECK(w.table_span().first == 0.0);
   CHECK(w.table_span().second == 2.0);
@@ -134,17 +134,17 @@ TEST_CASE("motion table and point-to-point from a case file; bad input named", "
     CHECK(m.motion.at(1.0).L == Approx(0.2).epsilon(1e-14));  // interpolating
     CHECK(m.motion.at(3.0).L == Approx(0.7).epsilon(1e-14));
   }
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 1.0, 2.0]\nlengths = [0.1, 0.2, 0.4]\n").empty());
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 1.0]\nlengths = [0.1, 0.2]\n") ==
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 1.0, 2.0]\nlengths = [0.1, 0.2, 0.4]\n").empty());
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 1.0]\nlengths = [0.1, 0.2]\n") ==
         "motion.times: must cover the analysis span [0, 2] s (a table is not extrapolated), the table runs from 0 to 1 s");
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 2.0, 1.0]\nlengths = [0.1, 0.2, 0.4]\n") ==
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 2.0, 1.0]\nlengths = [0.1, 0.2, 0.4]\n") ==
         "motion.times: abscissae must increase strictly: point 2 at 1 follows 2");
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 2.0]\nlengths = [0.1, -0.2]\n") == "motion.lengths[1]: must be > 0 (a free length), got -0.2");
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 2.0]\nlengths = [0.1, \"x\"]\n") == "motion.lengths[1]: must be a number, got the string \"x\"");
-  CHECK(motion_error("kind = \"table\"\ntimes = [0.0, 2.0, 3.0]\nlengths = [0.1, 0.2]\n") ==
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 2.0]\nlengths = [0.1, -0.2]\n") == "motion.lengths[1]: must be > 0 (a free length), got -0.2");
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 2.0]\nlengths = [0.1, \"x\"]\n") == "motion.lengths[1]: must be a number, got the string \"x\"");
+  CHECK(motion_law_error("kind = \"table\"\ntimes = [0.0, 2.0, 3.0]\nlengths = [0.1, 0.2]\n") ==
         "motion.times: needs as many values as abscissae, got 2 and 3");
-  CHECK(motion_error("kind = \"table\"\nlengths = [0.1, 0.2]\n") == "motion.times: is required for kind = \"table\" (an array of numbers)");
-  CHECK(motion_error("kind = \"point-to-point\"\nL0 = 0.1\nL1 = 1.2\nduration = 0.0\n").rfind("motion.duration: must be", 0) == 0);
-  CHECK(motion_error("kind = \"point-to-point\"\nL0 = 0.1\nL1 = 1.2\nduration = 1.0\nV0 = 1.0\n") ==
+  CHECK(motion_law_error("kind = \"table\"\nlengths = [0.1, 0.2]\n") == "motion.times: is required for kind = \"table\" (an array of numbers)");
+  CHECK(motion_law_error("kind = \"point-to-point\"\nL0 = 0.1\nL1 = 1.2\nduration = 0.0\n").rfind("motion.duration: must be", 0) == 0);
+  CHECK(motion_law_error("kind = \"point-to-point\"\nL0 = 0.1\nL1 = 1.2\nduration = 1.0\nV0 = 1.0\n") ==
         "motion.V0: does not apply to kind = \"point-to-point\"; allowed here: kind, L0, L1, duration, t0");
 }
