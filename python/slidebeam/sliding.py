@@ -88,6 +88,19 @@ def perturbed(L0: float, eps: float, V0: float = 0.0, omega_hat: Optional[float]
     return d
 
 
+def point_to_point(L0: float, L1: float, duration: float, t0: float = 0.0) -> dict:
+    """From L0 to L1 over [t0, t0 + duration] along the septic smooth step (V, dV/dt and the
+    jerk continuous, zero at both ends; docs/galerkin.md "Point-to-point")."""
+    return {"kind": "point-to-point", "L0": L0, "L1": L1, "duration": duration, "t0": t0}
+
+
+def table(times, lengths) -> dict:
+    """L(t) through the points (times[i], lengths[i]): the not-a-knot cubic spline, its V and
+    dV/dt its derivatives; the table must cover the run's [t_start, t_end]."""
+    return {"kind": "table", "times": [float(t) for t in np.asarray(times, dtype=float).ravel()],
+            "lengths": [float(L) for L in np.asarray(lengths, dtype=float).ravel()]}
+
+
 def parabolic(alpha: float) -> dict:
     """L = alpha sqrt(t) (6.1.5); singular at t = 0, so runs need t_start > 0."""
     return {"kind": "parabolic", "alpha": alpha}

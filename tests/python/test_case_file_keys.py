@@ -126,7 +126,7 @@ def test_frame_initial_arrays_are_documented():
     assert "[[initial.displacement]]" in text and "[[initial.velocity]]" in text
 
 
-MOTION_KINDS = ["quadratic", "repositional", "perturbed", "parabolic", "periodic", "constant"]
+MOTION_KINDS = ["quadratic", "repositional", "perturbed", "parabolic", "periodic", "constant", "point-to-point", "table"]
 
 
 @pytest.mark.parametrize("kind", MOTION_KINDS)

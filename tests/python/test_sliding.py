@@ -139,3 +139,40 @@ def test_a_user_motion_whose_derivatives_contradict_it_is_refused():
         beam.run(sb.UserMotion(L=good.L, V=good.V, dV=lambda t: 2 * A0), t_end=1.0, dt=1e-3)
     with pytest.raises(sb.InputError, match=r"^motion: L\(t\) must be finite, got nan at t = "):
         beam.run(sb.UserMotion(L=lambda t: float("nan"), V=good.V, dV=good.dV), t_end=1.0, dt=1e-3)
+
+
+def test_a_tabulated_motion_runs_as_the_law_it_samples():
+    # L = L0 + V0 t + A0 t^2/2 sampled at 9 uneven times: the not-a-knot spline reproduces a
+    # quadratic exactly, so the run equals the quadratic law's run (an independent route to L, V, dV)
+    L0, V0, A0 = 0.4255, 0.041, 0.2
+    ts = np.array([0.0, 0.04, 0.1, 0.15, 0.22, 0.3, 0.37, 0.45, 0.5])
+    beam = sb.SlidingBeam(**STRIP)
+    kw = dict(t_end=0.5, dt=1e-3, damping="yuh-young", initial={"tip_deflection": 0.01})
+    a = beam.run(sb.sliding.quadratic(L0, V0, A0), **kw)
+    b = beam.run(sb.sliding.table(ts, L0 + V0 * ts + 0.5 * A0 * ts ** 2), **kw)
+    for col in ("L", "V", "tip_u2", "drive_force"):
+        assert np.max(np.abs(b[col] - a[col])) <= 1e-9 * np.max(np.abs(a[col])), col
+    with pytest.raises(sb.InputError, match=r"^motion.times: must cover the analysis span \[0, 0.6\] s"):
+        beam.run(sb.sliding.table(ts, L0 + V0 * ts), t_end=0.6, dt=1e-3)
+
+
+def test_a_table_motion_agrees_with_scipy_cubic_spline():
+    interpolate = pytest.importorskip("scipy.interpolate")
+    ts = np.array([0.0, 0.1, 0.25, 0.3, 0.5, 0.6])
+    Ls = np.array([0.40, 0.41, 0.45, 0.44, 0.48, 0.52])
+    res = sb.SlidingBeam(**STRIP).run(sb.sliding.table(ts, Ls), t_end=0.6, dt=1e-3, damping="yuh-young")
+    spline = interpolate.CubicSpline(ts, Ls)  # not-a-knot, scipy's default
+    assert np.max(np.abs(res["L"] - spline(res["t"]))) < 1e-14
+    assert np.max(np.abs(res["V"] - spline(res["t"], 1))) < 1e-12
+
+
+def test_a_point_to_point_deployment_starts_and_ends_at_rest():
+    # the steel tape of issue #17 deployed 0.1 -> 1.2 m in 3 s under gravity: V = 0 and
+    # dV/dt = 0 at both ends, L(1.5 s) = 0.65 m (the midpoint of the step), peak V = 2.1875 dL/T
+    tape = sb.SlidingBeam(E=200e9, A=4.0e-6, I=1.3333333333333333e-14, rho=7850.0, elements=8, gravity=(0.0, -9.81))
+    res = tape.run(sb.sliding.point_to_point(0.1, 1.2, 3.0), t_end=3.0, dt=2e-3, integrator="generalized-alpha",
+                   rho_inf=0.8, damping={"kind": "rayleigh", "alpha": 1.0})
+    t, L, V = res["t"], res["L"], res["V"]
+    assert L[0] == 0.1 and V[0] == 0.0 and abs(L[-1] - 1.2) < 1e-15 and abs(V[-1]) < 1e-15
+    assert abs(np.interp(1.5, t, L) - 0.65) < 1e-12
+    assert abs(np.max(V) - 2.1875 * 1.1 / 3.0) < 1e-12
