@@ -58,6 +58,7 @@ class Channel:
 
 
 def is_sliding(table) -> bool:
+    """Whether `table` is a sliding-beam history (it has the columns of a [sliding] run)."""
     return isinstance(table, Table) and all(c in table.columns for c in SLIDING_COLUMNS)
 
 
@@ -80,6 +81,7 @@ def channel_of(table: Table, exit: Optional[Sequence[float]] = None, angle_deg: 
 
 
 def hermite_basis(S: np.ndarray):
+    """The four cubic Hermite shape functions at S in [0, 1] (value and slope at each end)."""
     S = np.asarray(S, dtype=float)
     S2, S3 = S * S, S * S * S
     return 2 * S3 - 3 * S2 + 1, S3 - 2 * S2 + S, -2 * S3 + 3 * S2, S3 - S2
