@@ -2,6 +2,7 @@
 // the GIL. C++ InputError -> slidebeam.InputError (a ValueError); C++ AnalysisError ->
 // slidebeam.AnalysisError (the package's class; the front-end functions give it .partial).
 #include <chrono>
+#include <exception>
 #include <memory>
 #include <optional>
 
@@ -139,6 +140,37 @@ struct InterruptPoller {
   }
 };
 
+// A Python progress callable of a run: called with the latest row as a dict {column: value}
+// at most every 0.1 s of wall time (and at the first row). Returning False stops the run
+// cleanly (the rows so far kept); an exception it raises stops the run and is re-raised.
+struct ProgressCallback {
+  py::object fn;  // None: no callback
+  std::vector<std::string> columns;
+  std::chrono::steady_clock::time_point last{};
+  bool called = false, stopped = false;
+  std::exception_ptr error;
+  void operator()(const std::vector<double>& row) {
+    if (fn.is_none() || stopped || error) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (called && now - last < std::chrono::milliseconds(100)) return;
+    last = now;
+    called = true;
+    py::gil_scoped_acquire gil;
+    try {
+      py::dict d;
+      for (std::size_t k = 0; k < row.size() && k < columns.size(); ++k) d[py::str(columns[k])] = row[k];
+      const py::object r = fn(d);
+      if (r.ptr() == Py_False) {
+        stopped = true;
+        request_cancel();
+      }
+    } catch (...) {
+      error = std::current_exception();
+      request_cancel();
+    }
+  }
+};
+
 // The energy test's keyword arguments, checked as the case file's [analysis] keys are.
 void set_energy_test(NewtonSettings& n, double absolute_energy_tolerance, const std::string& energy_residual) {
   require_non_negative("absolute_energy_tolerance", absolute_energy_tolerance);
@@ -188,17 +220,29 @@ struct ShapeRecord {
 // returns (columns, rows, completed, message, interrupted, warnings) (Python raises
 // KeyboardInterrupt with the rows as .partial when interrupted), and with `with_shape` a
 // seventh entry: None, or with [output] shape = true the dict of ShapeRecord.
-py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false) {
+py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false, const py::object& progress = py::none(),
+                           bool observed = false) {
   io::RunOutcome r;
   InterruptPoller poller;
+  ProgressCallback on_progress{progress};
   ShapeRecord shape;
   clear_cancel();
   {
     py::gil_scoped_release release;
-    r = io::run_case(c, {}, [&](const std::vector<double>&) { poller.poll(); }, true, [&](const NodalShape2D& s) { shape.add(s); });
+    r = io::run_case(
+        c, [&](const std::vector<std::string>& cols) { on_progress.columns = cols; },
+        [&](const std::vector<double>& row) {
+          poller.poll();
+          on_progress(row);
+        },
+        true, [&](const NodalShape2D& s) { shape.add(s); });
   }
   const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
   clear_cancel();
+  if (on_progress.error) std::rethrow_exception(on_progress.error);
+  if (observed)  // (columns, rows, completed, message, interrupted, warnings, shape, stopped by the callback)
+    return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message,
+                          interrupted && !on_progress.stopped, r.warnings, shape.to_python(), on_progress.stopped);
   if (!with_shape)
     return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
                           r.warnings);
@@ -209,7 +253,8 @@ py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false) {
 // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)
 // (pybind11 re-acquires the GIL for each call); the [motion] table of the case is replaced.
 py::tuple run_sliding_user_motion(const std::string& text, const std::string& source, const py::function& L, const py::function& V,
-                                  const py::function& dV, bool with_shape) {
+                                  const py::function& dV, bool with_shape, const py::object& progress = py::none(),
+                                  bool observed = false) {
   io::CaseSpec c = io::parse_case(text, source);
   if (c.kind() != io::CaseModel::Sliding) throw InputError("sliding", "a user-defined motion needs a [sliding] case");
   io::SlidingCase& sc = c.sliding();
@@ -222,7 +267,7 @@ py::tuple run_sliding_user_motion(const std::string& text, const std::string& so
   std::optional<double> LB;
   if (sc.options.total_length > 0.0) LB = sc.options.total_length;
   io::validate_motion(sc.motion, sc.run.time.t_start, sc.run.time.t_end, 1e-3 * L0, LB);
-  return run_case_polling(c, with_shape);
+  return run_case_polling(c, with_shape, progress, observed);
 }
 
 }  // namespace
@@ -498,6 +543,17 @@ PYBIND11_MODULE(_core, m) {
       "run_case_text_with_shape",
       [](const std::string& text, const std::string& source) { return run_case_polling(io::parse_case(text, source), true); },
       py::arg("text"), py::arg("source") = "case");
+  m.def(
+      "run_case_text_observed",
+      [](const std::string& text, const std::string& source, const py::object& progress) {
+        return run_case_polling(io::parse_case(text, source), true, progress, true);
+      },
+      py::arg("text"), py::arg("source"), py::arg("progress"));
+  m.def(
+      "run_sliding_case_text_observed",
+      [](const std::string& text, const std::string& source, const py::function& L, const py::function& V, const py::function& dV,
+         const py::object& progress) { return run_sliding_user_motion(text, source, L, V, dV, true, progress, true); },
+      py::arg("text"), py::arg("source"), py::arg("L"), py::arg("V"), py::arg("dV"), py::arg("progress"));
   m.def(
       "run_sliding_case_text",
       [](const std::string& text, const std::string& source, const py::function& L, const py::function& V, const py::function& dV) {

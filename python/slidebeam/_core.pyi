@@ -61,6 +61,7 @@ class _ChartOutput(TypedDict):
 # (columns, rows (n, columns), completed, message): the table the CLI writes to CSV.
 _RunOutput = tuple[list[str], _Array, bool, str, bool, list[str]]
 _RunOutputWithShape = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]]]
+_RunOutputObserved = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]], bool]
 
 class InputError(ValueError):
     """Invalid input; the message starts with the field, e.g. 'material.E: must be ... got -1'."""
@@ -141,6 +142,13 @@ def run_case_text(text: str, source: str = 'case') -> _RunOutput:
 
 def run_case_text_with_shape(text: str, source: str = 'case') -> _RunOutputWithShape:
     """As run_case_text, plus the nodal shape: None, or with [output] shape = true {"x", "y", "theta", "u1", "u2"[, "x1", "x2"]: (rows, nodes) arrays}."""
+
+def run_case_text_observed(text: str, source: str, progress: Callable[[dict[str, float]], Any]) -> _RunOutputObserved:
+    """As run_case_text_with_shape, calling progress(row dict) at most every 0.1 s (False stops the run); the last entry: stopped by it."""
+
+def run_sliding_case_text_observed(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
+                                   dV: Callable[[float], float], progress: Callable[[dict[str, float]], Any]) -> _RunOutputObserved:
+    """As run_sliding_case_text_with_shape, with the progress callable of run_case_text_observed."""
 
 def run_sliding_case_text(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
                           dV: Callable[[float], float]) -> _RunOutput:

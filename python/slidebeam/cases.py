@@ -10,6 +10,7 @@ from typing import List, Mapping, Optional, Tuple, Union
 import numpy as np
 
 from . import _core
+from .progress import Progress, observer, span_of, stopped_message
 from ._toml import dumps, loads
 from .results import AnalysisError, DynamicResult, StaticResult, Table, front_end, interrupted, warn_balances
 
@@ -38,20 +39,36 @@ def _no_rows(message: str, *args, **kwargs) -> Table:
 
 
 @front_end(_no_rows)
-def run_case(case: Union[str, os.PathLike, dict]) -> Table:
+def run_case(case: Union[str, os.PathLike, dict], progress: Progress = None) -> Table:
     """Runs a case file path, a built-in example name, TOML text (a string with a newline)
     or a case dict (the same keys as a TOML case file) and returns the table the CLI
     writes to CSV. With [output] shape = true (planar frames and sliding beams) the table
     also holds every node's shape at each row: `table.nodal.x`, `.y`, `.theta`, ...
     ((rows, nodes) arrays, slidebeam.results.NodalHistory).
 
+    progress=True shows a progress bar (tqdm if installed); a callable is called with the
+    latest row as a dict {column: value} at most every 0.1 s, and returning False stops the
+    run: the table then has the rows so far, `completed` False and a message saying where
+    (slidebeam.progress).
+
     Raises InputError for invalid input and AnalysisError (with `.partial`, the rows
     computed so far) when the analysis stops early; Ctrl-C raises KeyboardInterrupt with
     `.partial`."""
     text, source = _case_text(case)
-    columns, rows, completed, message, stopped, warned, shape = _core.run_case_text_with_shape(text, source)
+    call, done = observer(progress, text)
+    try:
+        if call is None:
+            columns, rows, completed, message, stopped, warned, shape = _core.run_case_text_with_shape(text, source)
+            by_callback = False
+        else:
+            columns, rows, completed, message, stopped, warned, shape, by_callback = _core.run_case_text_observed(text, source, call)
+    finally:
+        done()
     table = Table(columns, rows, completed, message, case_text=text, source=source, nodal=shape)
     warn_balances(table, warned)
+    if by_callback:
+        table.completed, table.message = False, stopped_message(table, span_of(text)[0])
+        return table
     if stopped:
         raise interrupted(message, table)
     if not completed:

@@ -13,6 +13,7 @@ import numpy as np
 from . import _core
 from ._core import InputError
 from ._toml import dumps
+from .progress import Progress, observer, stopped_message
 from .results import AnalysisError, Table, front_end, interrupted, warn_balances
 
 
@@ -186,22 +187,34 @@ class SlidingBeam:
         return case
 
     @front_end(lambda message, *args, **kwargs: Table([], np.zeros((0, 0)), False, message))
-    def run(self, motion: Union[dict, UserMotion], t_end: float, dt: float, **kwargs) -> Table:
+    def run(self, motion: Union[dict, UserMotion], t_end: float, dt: float, progress: Progress = None, **kwargs) -> Table:
         """Runs the sliding beam and returns the history table (columns as the CLI's CSV:
         t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,
         strain_energy, gravity_energy, drive_force, drive_power, load_power, damping_power,
         iterations); with shape=True also every node at each row (`table.nodal`: x, y global,
-        x1, x2 in the channel frame, theta, u1, u2; (rows, nodes) arrays). Raises InputError for bad input and AnalysisError (with `.partial`)
+        x1, x2 in the channel frame, theta, u1, u2; (rows, nodes) arrays). progress: True for a
+        progress bar, or a callable of the latest row (dict) that stops the run by returning
+        False (as slidebeam.run_case). Raises InputError for bad input and AnalysisError (with `.partial`)
         when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
         text = dumps(self.case(motion, t_end, dt, **kwargs))
         if isinstance(motion, UserMotion):
             motion.check(kwargs.get("t_start", 0.0), t_end)
-            columns, rows, completed, message, stopped, warned, nodal = _core.run_sliding_case_text_with_shape(
-                text, "sliding", motion.L, motion.V, motion.dV)
-        else:
-            columns, rows, completed, message, stopped, warned, nodal = _core.run_case_text_with_shape(text, "sliding")
+        call, done = observer(progress, text)
+        try:
+            if isinstance(motion, UserMotion):
+                columns, rows, completed, message, stopped, warned, nodal, by_callback = _core.run_sliding_case_text_observed(
+                    text, "sliding", motion.L, motion.V, motion.dV, call)
+            else:
+                columns, rows, completed, message, stopped, warned, nodal, by_callback = _core.run_case_text_observed(
+                    text, "sliding", call)
+        finally:
+            done()
         table = Table(columns, rows, completed, message, nodal=nodal)
         warn_balances(table, warned)
+        if by_callback:
+            table.completed, table.message = False, stopped_message(table, "t")
+            table.case_text, table.source = text, "sliding"
+            return table
         table.case_text, table.source = text, "sliding"  # the case that produced the run (Table.save keeps it)
         if isinstance(motion, UserMotion):
             table.source = "sliding (user-defined motion: Python callables replace [motion], which is a placeholder)"

@@ -102,7 +102,7 @@ def test_parameter_names_and_defaults_match_the_docstring_signatures():
         for k in defaults:
             assert _same_default(defaults[k], s_defaults[k]), f"{where}({k}): {defaults[k]} vs {s_defaults[k]}"
         checked += 1
-    assert checked == 13 + 12  # module functions + Model methods (the rest are properties and __init__)
+    assert checked == 15 + 12  # module functions + Model methods (the rest are properties and __init__)
 
 
 def test_mypy_stubtest_accepts_the_stubs(tmp_path):
