@@ -373,7 +373,9 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
       std::ostringstream os;
       os.precision(3);
       os << "energy-conserving step audit: largest per-step defect |E1 - E0 - W_step| / E = " << balance.max_step_defect()
-         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start << " J)";
+         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start
+         << " J); with W by the step-midpoint rule (the account of the other schemes) " << balance.energy() - E_start - balance.midpoint_work()
+         << " J, by the trapezoid of the states " << balance.energy() - E_start - balance.trapezoid_work() << " J";
       st.notes.push_back(os.str());
     }
     st.steps = out.result.steps;

@@ -115,7 +115,8 @@ DynamicResult run_sliding_energy_conserving(SlidingBeamSystem<E>& sys, const Ene
 /// Runs the sliding beam from its initial condition; `on_state` sees every recorded state.
 /// With `balance`, every step (not only the recorded ones) is added to that energy account
 /// before the recorded states are handed on, so that its work integral has the accuracy of
-/// the step (fixed-step integrators; `integrate` must be empty).
+/// the step (fixed-step integrators; `integrate` must be empty), each step's work at its
+/// mid-step state (SlidingEnergyBalance::add).
 /// rs.time.scheme = EnergyConserving runs EnergyConservingIntegrator on the system's
 /// discrete-step seam; `balance` then takes the step audits (SlidingEnergyBalance::add_step),
 /// and each state is handed on one step late with the acceleration (v_{k+1} - v_{k-1}) /
@@ -168,16 +169,27 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
     DynamicState prev;
     Eigen::VectorXd v_before;
     double t_before = 0.0;
+    SlidingOutputs mid;  // the mid-step outputs of the step that ended at `prev` (a cross-check of the audit)
+    bool have_mid = false;
     auto emit = [&](DynamicState s, const Eigen::VectorXd& a, bool last) {
       s.a = a;
       const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
-      if (balance) balance->add(s.t, o);
+      if (balance) balance->add(s.t, o, have_mid ? &mid : nullptr);
       if (on_state && (last || s.step % every == 0 || s.t >= ts.t_end - 1e-12 * ts.dt)) on_state(s, o);
     };
     auto each_step = [&](const DynamicState& s) {
       if (have_prev) {
+        const bool step = balance && s.t > prev.t;
+        SlidingOutputs next_mid;
+        if (step) {
+          const double h = s.t - prev.t;
+          next_mid = sys.outputs(prev.t + 0.5 * h, Eigen::VectorXd(0.5 * (prev.u + s.u)), Eigen::VectorXd(0.5 * (prev.v + s.v)),
+                                 Eigen::VectorXd((s.v - prev.v) / h));
+        }
         const Eigen::VectorXd a = have_before ? Eigen::VectorXd((s.v - v_before) / (s.t - t_before)) : Eigen::VectorXd((s.v - prev.v) / (s.t - prev.t));
         emit(prev, a, false);
+        mid = next_mid;
+        have_mid = step;
         v_before = prev.v;
         t_before = prev.t;
         have_before = true;
@@ -199,9 +211,25 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
     DynamicState last;
     SlidingOutputs last_outputs;
     bool last_handed_on = true;
+    bool have_prev = false;
+    double t_prev = 0.0;
+    Eigen::VectorXd u_prev, v_prev;
     auto each_step = [&](const DynamicState& s) {
+      // The step's work at its mid-step state (SlidingEnergyBalance: the trapezoid of the end
+      // states' drive power rectifies an unresolved axial oscillation into false work).
+      SlidingOutputs mid;
+      const bool step = have_prev && s.t > t_prev;
+      if (step) {
+        const double h = s.t - t_prev;
+        mid = sys.outputs(t_prev + 0.5 * h, Eigen::VectorXd(0.5 * (u_prev + s.u)), Eigen::VectorXd(0.5 * (v_prev + s.v)),
+                          Eigen::VectorXd((s.v - v_prev) / h));
+      }
       const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
-      balance->add(s.t, o);
+      balance->add(s.t, o, step ? &mid : nullptr);
+      have_prev = true;
+      t_prev = s.t;
+      u_prev = s.u;
+      v_prev = s.v;
       // the thinning of TimeIntegrator's record_every: every k-th grid step and t_end
       last_handed_on = s.step % every == 0 || s.t >= ts.t_end - 1e-12 * ts.dt;
       if (last_handed_on) {
