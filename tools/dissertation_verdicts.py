@@ -898,9 +898,11 @@ def r_large():
 
 @row("6.3.2-large-ec")
 def r_large_ec():
-    """The undamped 6.3.2 extrusions with CC and the energy-conserving scheme (trapezoidal and
-    generalized-alpha runs of CC and UL create energy and are stopped by the balance check:
-    accelerated at 3.9 s / 4.6 s, low-frequency at 0.42 s / 0.49 s). Per fifth [cm]; 50 s CPU."""
+    """The undamped 6.3.2 extrusions with CC and the energy-conserving scheme (the generalized-
+    alpha runs of 6.3.2-large give the same per-fifth maxima to 4 digits; they were stopped by
+    the balance check's trapezoidal work account, accelerated at 3.9 s / 4.6 s, low-frequency at
+    0.42 s / 0.49 s, until it took each step's mid-step power: docs/integrators.md). Per fifth
+    [cm]; 50 s CPU."""
     out = {}
     for k in ("accelerated", "low-frequency"):
         ex, s = LARGE_CASES[k]
