@@ -49,6 +49,19 @@ class SlidingEnergyBalance {
     t_prev_ = t;
     started_ = true;
   }
+  /// A step that ended at t whose state is not reported: only its work, at the mid-step
+  /// outputs (the end state's energy is not needed: the balance is checked at reported states).
+  void add_step_work(double t, const SlidingOutputs& mid) {
+    if (started_ && !audited_) {
+      W_ += power(mid) * (t - t_prev_);
+      W_abs_ += absolute_power(mid) * (t - t_prev_);
+    }
+    if (started_) W_midpoint_ += power(mid) * (t - t_prev_);
+    every_state_ = false;
+    t_prev_ = t;
+  }
+  /// The energy of a state whose step's work is already in (add_step_work).
+  void set_energy(const SlidingOutputs& o) { E_ = o.kinetic + o.strain + o.gravity; }
   /// The energy-conserving integrator's audit of one step (fem/discrete_step.hpp): its drive,
   /// load and damping work, by which E - E0 = W closes to the Newton tolerance. Once used,
   /// the account takes its work from the audits only (as FrameEnergyBalance::add_step);
@@ -68,14 +81,14 @@ class SlidingEnergyBalance {
   /// The work by the step-midpoint rule (the steps that came with their mid-step outputs)
   /// and by the trapezoid of the states, whatever the account uses.
   double midpoint_work() const noexcept { return W_midpoint_; }
-  double trapezoid_work() const noexcept { return W_trapezoid_; }
+  double trapezoid_work() const noexcept { return every_state_ ? W_trapezoid_ : std::nan(""); }  // needs every state
 
  private:
   static double power(const SlidingOutputs& o) noexcept { return o.drive_power + o.load_power - o.damping_power; }
   static double absolute_power(const SlidingOutputs& o) noexcept {
     return std::abs(o.drive_power) + std::abs(o.load_power) + std::abs(o.damping_power);
   }
-  bool started_ = false, audited_ = false;
+  bool started_ = false, audited_ = false, every_state_ = true;
   double max_step_defect_ = 0.0;
   double E_ = 0.0, W_ = 0.0, W_abs_ = 0.0, W_midpoint_ = 0.0, W_trapezoid_ = 0.0, P_prev_ = 0.0, P_abs_prev_ = 0.0, t_prev_ = 0.0;
 };

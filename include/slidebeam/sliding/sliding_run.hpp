@@ -209,14 +209,14 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
     const int every = ts.record_every;
     ts.record_every = 1;
     DynamicState last;
-    SlidingOutputs last_outputs;
     bool last_handed_on = true;
     bool have_prev = false;
     double t_prev = 0.0;
     Eigen::VectorXd u_prev, v_prev;
     auto each_step = [&](const DynamicState& s) {
       // The step's work at its mid-step state (SlidingEnergyBalance: the trapezoid of the end
-      // states' drive power rectifies an unresolved axial oscillation into false work).
+      // states' drive power rectifies an unresolved axial oscillation into false work); the end
+      // state's outputs only where it is handed on (the balance is checked there).
       SlidingOutputs mid;
       const bool step = have_prev && s.t > t_prev;
       if (step) {
@@ -224,23 +224,27 @@ SlidingRunOutcome run_sliding(SlidingBeamSystem<E>& sys, const SlidingRunSetting
         mid = sys.outputs(t_prev + 0.5 * h, Eigen::VectorXd(0.5 * (u_prev + s.u)), Eigen::VectorXd(0.5 * (v_prev + s.v)),
                           Eigen::VectorXd((s.v - v_prev) / h));
       }
-      const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
-      balance->add(s.t, o, step ? &mid : nullptr);
       have_prev = true;
       t_prev = s.t;
       u_prev = s.u;
       v_prev = s.v;
       // the thinning of TimeIntegrator's record_every: every k-th grid step and t_end
       last_handed_on = s.step % every == 0 || s.t >= ts.t_end - 1e-12 * ts.dt;
-      if (last_handed_on) {
-        if (on_state) on_state(s, o);
+      if (last_handed_on || !step) {
+        const SlidingOutputs o = sys.outputs(s.t, s.u, s.v, s.a);
+        balance->add(s.t, o, step ? &mid : nullptr);
+        if (last_handed_on && on_state) on_state(s, o);
       } else {
-        last = s;
-        last_outputs = o;
+        balance->add_step_work(s.t, mid);
       }
+      if (!last_handed_on) last = s;
     };
     out.result = TimeIntegrator(sys, ts).run(u0, v0, each_step);
-    if (!out.result.completed && !last_handed_on && on_state) on_state(last, last_outputs);  // the last converged state
+    if (!out.result.completed && !last_handed_on) {  // the last converged state
+      const SlidingOutputs o = sys.outputs(last.t, last.u, last.v, last.a);
+      balance->set_energy(o);
+      if (on_state) on_state(last, o);
+    }
     return out;
   }
   auto observer = [&](const DynamicState& s) {
