@@ -70,6 +70,7 @@ t1 = 0.2
 t_end = 0.5
 dt = 1.0e-3
 max_cutbacks = 1
+balance_check = "off"  # what is tested is Newton's failure; the energy check (mid-step work) stops this run at 0.01 s first
 [output]
 every = 10
 )";

@@ -8,6 +8,7 @@ import os
 import re
 import runpy  # noqa: F401  (the blocks may use it)
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -26,14 +27,17 @@ def blocks(page):
 def test_every_python_block_of_the_page_runs(page, tmp_path, monkeypatch):
     pytest.importorskip("matplotlib")
     monkeypatch.setenv("MPLBACKEND", "Agg")
-    for d in ("examples", "tests", "tools", "docs", "benchmarks"):
-        (tmp_path / d).symlink_to(REPO / d)
+    for d in ("examples", "tests", "tools", "docs", "benchmarks", "build"):
+        if (REPO / d).exists():  # build/: the native CLI some pages run (build/apps/slidebeam)
+            (tmp_path / d).symlink_to(REPO / d)
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "path", list(sys.path))  # a block's sys.path.insert stays in this test
     namespace = {"__name__": "__doc_snippet__"}
     for line, code in blocks(page):
         try:
-            exec(compile(code, f"{page}:{line}", "exec"), namespace)
+            with warnings.catch_warnings():  # a documented run may warn (a balance it violates): its output
+                warnings.simplefilter("default")
+                exec(compile(code, f"{page}:{line}", "exec"), namespace)
         except Exception as e:  # noqa: BLE001 - name the block that failed
             raise AssertionError(f"{page}, the python block at line {line} fails: {type(e).__name__}: {e}") from e
     import matplotlib.pyplot as plt

@@ -16,8 +16,10 @@ def test_a_progress_callable_sees_increasing_times_and_can_stop_the_run():
         seen.append(row["t"])
         return row["t"] < 0.3  # False once t >= 0.3 s: stop
 
-    full = sb.run_case(sb.case_with("reverse-spaghetti", overrides={"analysis.t_end": 1.0}))
-    part = sb.run_case(sb.case_with("reverse-spaghetti", overrides={"analysis.t_end": 1.0}), progress=watch)
+    # 10 s of reverse spaghetti take about 1 s: the callable is called at the first row and then
+    # every 0.1 s of wall time, so it sees t >= 0.3 s long before the end
+    full = sb.run_case("reverse-spaghetti")
+    part = sb.run_case("reverse-spaghetti", progress=watch)
     assert not part.completed
     assert part.message.startswith("stopped by the progress callback at t = ")
     assert seen and seen == sorted(seen) and seen[-1] >= 0.3
