@@ -8,6 +8,7 @@ import sys
 import time
 from typing import Callable, Optional, Tuple, Union
 
+from ._core import InputError
 from ._toml import loads
 
 Progress = Union[None, bool, Callable[[dict], Optional[bool]]]
@@ -71,7 +72,6 @@ def observer(progress: Progress, case_text: str):
         bar = _Bar(*span_of(case_text))
         return bar, bar.close
     if not callable(progress):
-        from ._core import InputError
         raise InputError(f"progress: must be None, True/False or a callable f(row), got {progress!r}")
     return progress, lambda: None
 

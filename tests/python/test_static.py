@@ -120,13 +120,14 @@ def test_bad_api_input():
 
 def test_failed_analysis_keeps_converged_states(tmp_path, cli):
     # Post-buckling (P = 5 EI/L^2 = 2 P_cr) in 8 increments allowing only 4 Newton
-    # iterations each: beyond the buckling load an increment needs more, so the run must
+    # iterations each and no cutbacks (max_cutbacks = 0; the default halves a failing
+    # increment): beyond the buckling load an increment needs more, so the run must
     # stop with an error naming that increment and its load factors, and keep every state
     # converged before it.
     m, nodes = cantilever(8, sb.Section(E=1.0, A=1e4, I=1.0))
     m.add_load(nodes[-1], fx=-5.0, fy=-0.005)
     with pytest.raises(sb.AnalysisError) as info:
-        sb.solve_static(m, increments=8, max_iterations=4)
+        sb.solve_static(m, increments=8, max_iterations=4, max_cutbacks=0)
     msg = str(info.value)
     found = re.search(r"stopped at increment (\d+) of 8: Newton failed going from load factor (\S+) to (\S+) \(", msg)
     assert found, msg
@@ -140,7 +141,7 @@ def test_failed_analysis_keeps_converged_states(tmp_path, cli):
     import tomllib
 
     case = tomllib.loads(sb.example_text("post-buckling"))
-    case["analysis"] = {"increments": 8, "max_iterations": 4}
+    case["analysis"] = {"increments": 8, "max_iterations": 4, "max_cutbacks": 0}
     from slidebeam._toml import dumps
 
     path = tmp_path / "pb.toml"
