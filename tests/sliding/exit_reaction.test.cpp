@@ -19,11 +19,7 @@ using namespace slidebeam::test;
 namespace {
 
 SlidingBeamSystem<SlidingCorotationalBeam2D> frozen(const Eigen::Vector2d& g, double tip_mass) {
-  BeamSection2D s;
-  s.E = kE;
-  s.A = kA;
-  s.I = kI;
-  s.rho = kRho;
+  const BeamSection2D s = spaghetti_section();
   SlidingBeamOptions o;
   o.elements = 8;
   o.tip_mass = tip_mass;

@@ -19,14 +19,7 @@ namespace {
 
 // The aluminium strip of chapters 4 and 6 at a frozen free length.
 
-BeamSection2D strip() {
-  BeamSection2D s;
-  s.E = kE;
-  s.A = kA;
-  s.I = kI;
-  s.rho = kRho;
-  return s;
-}
+BeamSection2D strip() { return spaghetti_section(); }
 
 SlidingBeamSystem<SlidingCorotationalBeam2D> frozen_beam(double tip_mass, double g2, int n = 16) {
   SlidingBeamOptions o;
