@@ -192,21 +192,29 @@ def r_end_moment():
 @row("2.1.3-post-buckling", ci=True)
 def r_post_buckling():
     """Post-buckling, P = 2.03 P_cr with a +0.1 % transverse perturbation: the perturbed
-    elastica has the tip at y/L = +0.7953. With the text's 4 increments the path lands on
-    the mirrored branch; with a 0.4 % perturbation (the text's protocol, see below) it does not."""
+    elastica has the tip at y/L = +0.7953. With the text's 4 increments and plain load control
+    (the branch check off) the path lands on the mirrored branch; with a 0.4 % perturbation (the
+    text's protocol, see below) it does not; with the branch check (the default) the jumping
+    increment is cut back and the path stays on the perturbation's side."""
     out = {}
     for n in (4, 16):
         for inc in (4, 40):
-            r = run("post-buckling", "mesh.elements=%d" % n, "analysis.increments=%d" % inc)
+            r = run("post-buckling", "mesh.elements=%d" % n, "analysis.increments=%d" % inc, "analysis.branch_check=false")
             out["n%d_inc%d_y_over_L" % (n, inc)] = r.col("tip_u2")[-1] / 100.0
             out["n%d_inc%d_iter_per_inc" % (n, inc)] = sum(r.col("iterations")) / inc
             out["n%d_inc%d_theta" % (n, inc)] = r.col("tip_theta")[-1]
         # the text applies the whole perturbation "on the first load increment": relative to the
         # axial load of increment 1 of 4 that is 4 x 0.1 %; our loads are proportional. Proxy: a
         # 0.4 % perturbation, proportional (its final tip differs from the 0.1 % one by 4e-4 L)
-        r = run("post-buckling", "mesh.elements=%d" % n, "analysis.increments=4",
+        r = run("post-buckling", "mesh.elements=%d" % n, "analysis.increments=4", "analysis.branch_check=false",
                 "loads.0.force=[-416.66666666666667, 1.6666666666666667]")
         out["n%d_inc4_pert0.4pct_y_over_L" % n] = r.col("tip_u2")[-1] / 100.0
+        r = run("post-buckling", "mesh.elements=%d" % n, "analysis.increments=4")
+        out["n%d_inc4_checked_y_over_L" % n] = r.col("tip_u2")[-1] / 100.0
+        out["n%d_inc4_checked_states" % n] = len(r.col("tip_u2"))
+        r = run("post-buckling", "mesh.elements=%d" % n, "analysis.control=arc-length")
+        out["n%d_arc_y_over_L" % n] = r.col("tip_u2")[-1] / 100.0
+        out["n%d_arc_states" % n] = len(r.col("tip_u2"))
     return out
 
 

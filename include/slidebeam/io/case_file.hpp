@@ -266,7 +266,7 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
                                                            "absolute_energy_tolerance", "residual_tolerance", "max_iterations",
                                                            "max_cutbacks", "energy_residual", "integrator", "dt", "t_end", "beta", "gamma", "rho_inf",
                                                            "rtol", "atol", "max_order", "max_steps", "balance_check", "balance_tolerance", "line_search",
-                                                           "adaptive", "dt_min", "dt_max"})
+                                                           "adaptive", "dt_min", "dt_max", "control", "arc_length", "branch_check"})
                                  .choice("type", {"static", "dynamic"}, std::string("static"));
     c.dynamic = type == "dynamic";
     if (c.dynamic) {
@@ -278,8 +278,20 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
       read_balance_check(a, c.dyn.balance, false);
     } else {
       const TableReader a(*at, "analysis", {"type", "increments", "load_factor", "newton", "energy_tolerance", "absolute_energy_tolerance",
-                                            "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "line_search"});
+                                            "residual_tolerance", "max_iterations", "max_cutbacks", "energy_residual", "line_search",
+                                            "control", "arc_length", "max_steps", "branch_check"});
       c.analysis.increments = a.integer("increments", 10);
+      c.analysis.control = a.choice("control", {"load", "arc-length"}, std::string("load")) == "arc-length" ? StaticControl::ArcLength
+                                                                                                         : StaticControl::Load;
+      c.analysis.arc_length = a.number("arc_length", 0.0);
+      if (a.has("arc_length")) require_positive("analysis.arc_length", c.analysis.arc_length);
+      c.analysis.max_steps = a.integer("max_steps", 0);
+      if (a.has("max_steps") && c.analysis.max_steps < 1)
+        throw InputError("analysis.max_steps", "must be >= 1, got " + std::to_string(c.analysis.max_steps));
+      if (c.analysis.control != StaticControl::ArcLength)
+        for (const char* k : {"arc_length", "max_steps"})
+          if (a.has(k)) throw InputError(std::string("analysis.") + k, "only applies with analysis.control = \"arc-length\"");
+      c.analysis.branch_check = a.boolean("branch_check", true);
       c.analysis.final_load_factor = a.number("load_factor", 1.0);
       c.analysis.newton.method = read_newton_method(a);
       c.analysis.newton.energy_tolerance = a.number("energy_tolerance", c.analysis.newton.energy_tolerance);

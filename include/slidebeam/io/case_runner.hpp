@@ -10,6 +10,7 @@
 #include "slidebeam/frame/frame_dynamics.hpp"
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/result_table.hpp"
+#include "slidebeam/solvers/arc_length.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 #include "slidebeam/io/ida_backend.hpp"
 #include "slidebeam/fem/nodal_shape.hpp"
@@ -252,7 +253,9 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
     };
     StaticSettings settings = c.analysis;
     settings.store_states = false;  // the rows are the record
-    const StaticResult res = solve_static(system, settings, record, [&](double l) { return std::abs(l) * load_norm; });
+    const StaticResult res = settings.control == StaticControl::ArcLength
+                                 ? solve_arc_length(system, settings, record)
+                                 : solve_static(system, settings, record, [&](double l) { return std::abs(l) * load_norm; });
     out.status() = res.status();
   } catch (const AnalysisError& e) {
     detail::stopped_by(out, e);

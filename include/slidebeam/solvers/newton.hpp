@@ -97,6 +97,9 @@ struct NewtonWorkspace {
   /// Set by the caller when J already holds the Jacobian at the start state (then the
   /// first evaluation forms R only); newton_solve clears it.
   bool start_jacobian_current = false;
+  /// When set, receives the first Newton step (the tangent predictor of the increment,
+  /// before any line search): statics compares it with the converged increment.
+  Eigen::VectorXd* first_step = nullptr;
 };
 
 namespace detail {
@@ -198,6 +201,7 @@ NewtonReport newton_solve(Evaluate&& evaluate, Eigen::VectorXd& x, ResidualSyste
       }
     }
     solver.solve(-ws.R, ws.dx);
+    if (k == 1 && ws.first_step) *ws.first_step = ws.dx;
     double E = std::abs(ws.dx.dot(ws.R));
     const double previous_norm = rep.residual_norm;
     const double s0 = settings.line_search ? ws.dx.dot(ws.R) : 0.0;  // slope at a = 0 (< 0: descent)

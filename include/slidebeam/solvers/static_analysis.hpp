@@ -4,7 +4,11 @@
 // equilibrium by full or modified Newton-Raphson. A failed increment is cut back
 // (halved) up to `max_cutbacks` times; if it still fails the analysis stops with a
 // message naming the increment and the load factor, and every converged state is kept.
+// A converged increment that points against its own tangent predictor has jumped to
+// another equilibrium branch (branch_check); solvers/arc_length.hpp follows a path through
+// limit points instead (control = ArcLength).
 #include <Eigen/Core>
+#include <cmath>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -19,7 +23,13 @@
 
 namespace slidebeam {
 
+/// How the load factor advances: equal increments (load control, 2.1.1.6), or by the arc
+/// length of the path in (u, lambda) (Crisfield's cylindrical arc-length method,
+/// solvers/arc_length.hpp), which passes limit points and snap-backs.
+enum class StaticControl { Load, ArcLength };
+
 struct StaticSettings {
+  StaticControl control = StaticControl::Load;
   int increments = 10;             ///< equal load increments from 0 to final_load_factor
   double final_load_factor = 1.0;  ///< lambda at the end of the analysis
   NewtonSettings newton{};
@@ -40,6 +50,19 @@ struct StaticSettings {
   /// docs/reliability.md) is rescued. (Modified Newton fails by slow contraction, not
   /// divergence; searched, it stops 1e-5 away: static_cantilever.test.cpp.)
   bool line_search_retry = true;
+  /// Load control: a converged increment u1 - u0 with (u1 - u0) . du_pred < 0, du_pred the
+  /// first Newton step (the tangent's prediction of the increment), has jumped branches
+  /// (e.g. to the mirror image of a bifurcation, against the imperfection): it is cut back
+  /// like a failed increment; with no cutback left the state is kept with a warning.
+  bool branch_check = true;
+  /// Arc-length control: the arc length of the first step in the free DOFs' units (0: the
+  /// length of the tangent predictor of the first load increment, final_load_factor /
+  /// increments); later steps adapt to Newton's iteration count (x1/2 to x2 per step, never
+  /// below 2^-max_cutbacks times the first).
+  double arc_length = 0.0;
+  /// Arc-length control: steps allowed before the final load factor must be reached
+  /// (0: 100 x increments).
+  int max_steps = 0;
 };
 
 /// One converged equilibrium state.
@@ -67,6 +90,11 @@ inline void validate(const StaticSettings& s) {
   require_positive("analysis.residual_tolerance", s.newton.residual_tolerance);
   if (s.max_cutbacks < 0 || s.max_cutbacks > 30)
     throw InputError("analysis.max_cutbacks", "must be in 0..30, got " + std::to_string(s.max_cutbacks));
+  if (!(s.arc_length >= 0.0) || !std::isfinite(s.arc_length))
+    throw InputError("analysis.arc_length", "must be a finite number > 0 (or 0: from the first increment), got " + detail::format_value(s.arc_length));
+  if (s.max_steps < 0) throw InputError("analysis.max_steps", "must be >= 1 (or 0: 100 x increments), got " + std::to_string(s.max_steps));
+  if (s.control == StaticControl::ArcLength && s.final_load_factor == 0.0)
+    throw InputError("analysis.load_factor", "must not be 0 with control = \"arc-length\" (the path's target)");
 }
 
 /// Runs the load-control analysis. `external(lambda, F)` gives the external load vector
@@ -83,6 +111,8 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
   ResidualSystem::Matrix J = system.make_jacobian();
   LinearSolver solver(system.symmetric() ? LinearSolverKind::SymmetricLDLT : LinearSolverKind::GeneralLU);
   NewtonWorkspace ws;
+  Eigen::VectorXd predictor(n), increment(n);
+  if (settings.branch_check) ws.first_step = &predictor;
   // The band LDL^T storage the tangent is assembled into, if any.
   double* band = settings.band_assembly ? enable_band_assembly(solver, system, J) : nullptr;
   result.band_assembly = band != nullptr;
@@ -125,7 +155,27 @@ inline StaticResult solve_static(ResidualSystem& system, const StaticSettings& s
       };
       double scale = load_scale ? load_scale(trial) : 0.0;
       if (!(scale > 0.0)) scale = 1.0;
+      predictor.setZero();
       const NewtonReport rep = newton_solve(evaluate, u_trial, J, solver, newton, scale, ws);
+      if (rep.converged && settings.branch_check) {
+        increment = u_trial - u;
+        const double along = predictor.dot(increment), norms = predictor.norm() * increment.norm();
+        if (along < 0.0 && norms > 0.0) {
+          if (cutbacks < settings.max_cutbacks) {
+            ++cutbacks;
+            step *= 0.5;
+            continue;
+          }
+          std::ostringstream os;
+          os.precision(6);
+          os << "static analysis: the increment to load factor " << trial << " (increment " << inc << " of " << settings.increments
+             << ") converged on another equilibrium branch: its displacement points against the tangent's prediction (cosine "
+             << along / norms << "; e.g. the mirror image of a bifurcation, against the imperfection)";
+          if (settings.max_cutbacks > 0) os << ", also after " << cutbacks << " cutbacks";
+          os << "; the state is kept. Use more increments or analysis.control = \"arc-length\"";
+          result.warnings.push_back(os.str());
+        }
+      }
       if (rep.converged) {
         newton.line_search = settings.newton.line_search;  // the next sub-step as configured
         u = u_trial;
