@@ -22,6 +22,7 @@
 #if defined(SLIDEBEAM_HAVE_IDA)  // set by the CMake target slidebeam::ida
 #include "slidebeam/io/case_ida.hpp"
 #endif
+#include "slidebeam/solvers/arc_length.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 
@@ -359,8 +360,14 @@ PYBIND11_MODULE(_core, m) {
       "solve_static",
       [](const Model2D& model, int increments, double load_factor, const std::string& newton, double energy_tolerance,
          double residual_tolerance, int max_iterations, int max_cutbacks, double absolute_energy_tolerance,
-         const std::string& energy_residual) {
+         const std::string& energy_residual, const std::string& control, double arc_length, int max_steps, bool branch_check) {
         StaticSettings s;
+        if (control != "load" && control != "arc-length")
+          throw InputError("control", "'" + control + "' is not allowed; choose 'load' or 'arc-length'");
+        s.control = control == "arc-length" ? StaticControl::ArcLength : StaticControl::Load;
+        s.arc_length = arc_length;
+        s.max_steps = max_steps;
+        s.branch_check = branch_check;
         s.increments = increments;
         s.final_load_factor = load_factor;
         if (newton != "full" && newton != "modified")
@@ -382,13 +389,12 @@ PYBIND11_MODULE(_core, m) {
         clear_cancel();
         try {
           py::gil_scoped_release release;
-          r = solve_static(
-              system, s,
-              [&](const StaticStep& st) {
-                steps.push_back(st);
-                poller.poll();
-              },
-              [&](double l) { return std::abs(l) * load_norm; });
+          const auto keep = [&](const StaticStep& st) {
+            steps.push_back(st);
+            poller.poll();
+          };
+          r = s.control == StaticControl::ArcLength ? solve_arc_length(system, s, keep)
+                                                    : solve_static(system, s, keep, [&](double l) { return std::abs(l) * load_norm; });
         } catch (const AnalysisError& e) {  // a load history that turns NaN, an element inverting on commit
           stop_on_error(r, e, kept_states(steps.size(), false, steps.empty() ? 0.0 : steps.back().load_factor));
         }
@@ -414,12 +420,14 @@ PYBIND11_MODULE(_core, m) {
         out["completed"] = r.completed;
         out["interrupted"] = interrupted;
         out["message"] = r.message;
+        out["warnings"] = r.warnings;
         return out;
       },
       py::arg("model"), py::arg("increments") = 10, py::arg("load_factor") = 1.0, py::arg("newton") = "full",
       py::arg("energy_tolerance") = NewtonSettings{}.energy_tolerance, py::arg("residual_tolerance") = NewtonSettings{}.residual_tolerance,
       py::arg("max_iterations") = 0, py::arg("max_cutbacks") = 10, py::arg("absolute_energy_tolerance") = 0.0,
-      py::arg("energy_residual") = "current");
+      py::arg("energy_residual") = "current", py::arg("control") = "load", py::arg("arc_length") = 0.0, py::arg("max_steps") = 0,
+      py::arg("branch_check") = true);
 
   m.def(
       "solve_dynamic",

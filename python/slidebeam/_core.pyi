@@ -7,7 +7,7 @@ docstrings). tests/python/test_stubs.py runs mypy.stubtest on this file."""
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any, Optional, TypedDict, Union
+from typing import Any, List, Optional, TypedDict, Union
 
 import numpy
 import numpy.typing
@@ -25,6 +25,7 @@ class _StaticOutput(TypedDict):
     completed: bool
     interrupted: bool
     message: str
+    warnings: List[str]
 
 class _DynamicOutput(TypedDict):
     t: _Array  # (n,)
@@ -127,8 +128,9 @@ class Model:
 def solve_static(model: Model, increments: int = 10, load_factor: float = 1.0, newton: str = 'full',
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-06, max_iterations: int = 0,
                  max_cutbacks: int = 10, absolute_energy_tolerance: float = 0.0,
-                 energy_residual: str = 'current') -> _StaticOutput:
-    """Load-control Newton-Raphson; the converged states as arrays (use slidebeam.solve_static)."""
+                 energy_residual: str = 'current', control: str = 'load', arc_length: float = 0.0, max_steps: int = 0,
+                 branch_check: bool = True) -> _StaticOutput:
+    """Load-control or arc-length Newton-Raphson; the converged states as arrays (use slidebeam.solve_static)."""
 
 def solve_dynamic(model: Model, dt: float, t_end: float, integrator: str = 'newmark', rho_inf: float = 1.0,
                   beta: float = 0.25, gamma: float = 0.5, newton: str = 'full', energy_tolerance: float = 1e-14,

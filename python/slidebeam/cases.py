@@ -195,11 +195,19 @@ def history_value(history: str, t: np.ndarray, t1: float = 0.0, t2: float = 0.0,
 def solve_static(model: "_core.Model", increments: int = 10, load_factor: float = 1.0, newton: str = "full",
                  energy_tolerance: float = 1e-14, residual_tolerance: float = 1e-6, max_iterations: int = 0,
                  max_cutbacks: int = 10, absolute_energy_tolerance: float = 0.0,
-                 energy_residual: str = "current") -> StaticResult:
-    """Load-control static analysis with full or modified Newton-Raphson.
+                 energy_residual: str = "current", control: str = "load", arc_length: float = 0.0,
+                 max_steps: int = 0, branch_check: bool = True) -> StaticResult:
+    """Static analysis with full or modified Newton-Raphson, by load or arc-length control.
 
     The loads of `model` are multiplied by the load factor, raised in `increments` equal
-    steps to `load_factor`. Convergence: relative residual energy `energy_tolerance`
+    steps to `load_factor` (control="load"), or along the equilibrium path by Crisfield's
+    arc-length method (control="arc-length": through limit points and snap-backs, the load
+    factor may fall and rise again; `arc_length` the first step's displacement norm, 0: the
+    tangent's for the first increment; at most `max_steps` steps, 0: 100 x increments;
+    docs/statics.md). `branch_check`: a load increment whose converged displacement points
+    against the tangent's prediction (a jump to another equilibrium branch) is cut back;
+    with no cutback left it is kept and a BalanceWarning says where (`.warnings`).
+    Convergence: relative residual energy `energy_tolerance`
     plus a residual-norm guard `residual_tolerance` (relative to the load), or an absolute
     residual energy below `absolute_energy_tolerance` (0: off). `energy_residual`: the
     energy test multiplies the increment with the residual it was solved from ("current")
@@ -207,9 +215,11 @@ def solve_static(model: "_core.Model", increments: int = 10, load_factor: float 
     increment is halved up to `max_cutbacks` times (default 10; 0 stops at the first
     failure); then AnalysisError is raised with the converged states in `.partial`."""
     r = _core.solve_static(model, increments, load_factor, newton, energy_tolerance, residual_tolerance, max_iterations,
-                           max_cutbacks, absolute_energy_tolerance, energy_residual)
+                           max_cutbacks, absolute_energy_tolerance, energy_residual, control, arc_length, max_steps,
+                           branch_check)
     result = StaticResult(r["load_factor"], r["displacements"], r["iterations"], r["completed"], r["message"],
                           nodes=np.asarray(model.nodes))
+    warn_balances(result, r["warnings"])
     if r["interrupted"]:
         raise interrupted(result.message, result)
     if not result.completed:

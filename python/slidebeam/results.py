@@ -359,6 +359,7 @@ class StaticResult(Result):
     message: str = ""
     extra: dict = field(default_factory=dict)
     nodes: Optional[np.ndarray] = None  # (nodes, 2) reference coordinates (solve_static sets them)
+    warnings: List[str] = field(default_factory=list)  # checks the run reported and went on (BalanceWarning)
 
     def tip(self, node: int = -1) -> np.ndarray:
         """(n, 3) history of node `node` (default: the last node): u1, u2, theta."""
@@ -510,12 +511,14 @@ def optional_module(name: str, feature: str):
 
 
 class BalanceWarning(RuntimeWarning):
-    """A run told to go on past a violated balance (analysis.balance_check = "warn"): the
-    energy balance or the reach of a sliding beam; the table's `.warnings` lists them."""
+    """A run that went on past a check it was told to report only: a violated energy
+    balance or reach of a sliding beam (analysis.balance_check = "warn"), or a static
+    increment kept on another equilibrium branch (branch_check with no cutback left); the
+    result's `.warnings` lists them."""
 
 
-def warn_balances(table: "Table", messages) -> None:
-    """Attaches the run's balance warnings to `table` and issues each as a BalanceWarning."""
+def warn_balances(table, messages) -> None:
+    """Attaches the run's warnings to `table` (a Table or StaticResult) and issues each as a BalanceWarning."""
     table.warnings = [str(m) for m in messages]
     for m in table.warnings:
         warnings.warn(m, BalanceWarning, stacklevel=3)
