@@ -107,7 +107,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
   // modes (docs/modes.md): the lowest eigenfrequencies and, with -o, the mode shapes
   int mode_count = 6;
   double mode_time = 0.0;
-  bool unloaded = false;
+  bool unloaded = false, loaded = false;
   CLI::App* modes = app.add_subcommand("modes", "Eigenfrequencies and mode shapes of a case: frames about their static equilibrium, "
                                                 "sliding beams frozen at a length");
   modes->add_option("case", case_path, "Case file (TOML)");
@@ -116,6 +116,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
   modes->add_option("-o,--output", csv_path, "Write the mode shapes to this CSV (one row per mode and node)");
   CLI::Option* time_opt = modes->add_option("--time,-t", mode_time, "Sliding cases: freeze the free length L(t) at this time (default analysis.t_start)");
   modes->add_flag("--unloaded", unloaded, "Static frame cases: about the undeformed state instead of the loaded equilibrium");
+  modes->add_flag("--loaded", loaded, "Sliding cases: about the static equilibrium at the frozen length under gravity and the [initial] tip preload");
   modes->add_option("--set", set_args, set_help)->type_name("KEY=VALUE")->allow_extra_args(false);
 
   try {
@@ -170,6 +171,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       mo.modal.count = mode_count;
       if (time_opt->count() > 0) mo.time = mode_time;
       mo.unloaded = unloaded;
+      mo.loaded = loaded;
       if (!csv_path.empty()) io::require_writable(csv_path, case_path);
       io::CaseModes m;
       try {

@@ -590,7 +590,8 @@ PYBIND11_MODULE(_core, m) {
       py::arg("text"), py::arg("source") = "case");
   m.def(
       "modes_case_text",
-      [](const std::string& text, const std::string& source, int count, std::optional<double> time, bool unloaded, const std::string& method) {
+      [](const std::string& text, const std::string& source, int count, std::optional<double> time, bool unloaded, const std::string& method,
+         bool loaded) {
         // issue #18, io/case_modes.hpp: the lowest modes of a case, shapes as (mode, node, dof)
         const io::CaseSpec c = io::parse_case(text, source);
         io::ModesOptions o;
@@ -605,6 +606,7 @@ PYBIND11_MODULE(_core, m) {
           throw InputError("method", "'" + method + "' is not allowed; choose 'auto', 'dense' or 'sparse'");
         o.time = time;
         o.unloaded = unloaded;
+        o.loaded = loaded;
         io::CaseModes r;
         {
           py::gil_scoped_release release;
@@ -642,7 +644,7 @@ PYBIND11_MODULE(_core, m) {
         return out;
       },
       py::arg("text"), py::arg("source") = "case", py::arg("count") = 6, py::arg("time") = py::none(), py::arg("unloaded") = false,
-      py::arg("method") = "auto");
+      py::arg("method") = "auto", py::arg("loaded") = false);
   m.def("examples", []() {
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& [name, text] : app::builtin_examples()) out.emplace_back(name, text);

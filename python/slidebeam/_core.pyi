@@ -164,7 +164,7 @@ def validate_case_text(text: str, source: str = 'case') -> int:
     """Validates a TOML case without running it; returns the number of free DOFs (modes for Galerkin)."""
 
 def modes_case_text(text: str, source: str = 'case', count: int = 6, time: Optional[float] = None, unloaded: bool = False,
-                    method: str = 'auto') -> dict[str, Any]:
+                    method: str = 'auto', loaded: bool = False) -> dict[str, Any]:
     """The lowest modes of a TOML case (io/case_modes.hpp): omega2, omega, frequency, period (k,), stability (k str),
     shapes (k, nodes, 3), nodes (nodes, 2), displacement (nodes, 3), state, method, model, free_dofs, error_bound (k,)."""
 

@@ -84,17 +84,20 @@ class Modes:
 
 
 def modes(case: Union[str, os.PathLike, dict], count: int = 6, time: Optional[float] = None, unloaded: bool = False,
-          method: str = "auto") -> Modes:
+          method: str = "auto", loaded: bool = False) -> Modes:
     """The `count` lowest modes of a case (a path, a built-in example name, TOML text or a
     case dict, as run_case): a static frame case about its loaded equilibrium
     (`unloaded=True`: the undeformed state), a dynamic frame case about its initial state,
-    a sliding case frozen at L(`time`) (default: analysis.t_start). `method`: "auto" (dense
-    up to 2000 free DOFs, sparse shift-invert above), "dense" or "sparse".
+    a sliding case frozen at L(`time`) (default: analysis.t_start), straight, or with
+    `loaded=True` in static equilibrium under its gravity and [initial] tip preload.
+    `method`: "auto" (dense up to 2000 free DOFs, sparse shift-invert above), "dense" or
+    "sparse".
 
     Raises InputError for bad input (a free DOF without mass names it) and AnalysisError
     when the static analysis before it fails."""
     text, source = _case_text(case)
-    r = _core.modes_case_text(text, source, int(count), None if time is None else float(time), bool(unloaded), method)
+    r = _core.modes_case_text(text, source, int(count), None if time is None else float(time), bool(unloaded), method,
+                               bool(loaded))
     return Modes(omega2=np.asarray(r["omega2"]), omega=np.asarray(r["omega"]), frequency=np.asarray(r["frequency"]),
                  period=np.asarray(r["period"]), stability=list(r["stability"]), shapes=np.asarray(r["shapes"]),
                  nodes=np.asarray(r["nodes"]), displacement=np.asarray(r["displacement"]), state=r["state"],

@@ -111,3 +111,106 @@ TEST_CASE("case modes: the shape CSV has a row per mode and node", "[modes][io]"
   CHECK(lines == 2 * 17);
   std::remove(path.c_str());
 }
+
+namespace case_modes_loaded_test {
+// The strip (tests/support/reference_strip.hpp), 0.5 m, 16 CGSM elements, clamped at x = 0:
+// as a sliding beam frozen at L = 0.5 m (V = 0) and as a fixed-length frame cantilever. The
+// two are different code paths (SlidingBeamSystem with the sliding CC kernel, BeamSystem2D
+// with the co-rotational beam) for the same structure.
+std::string sliding_strip(const std::string& extra_sliding, const std::string& initial) {
+  return R"(title = "frozen strip"
+[beam]
+E = 68.96e9
+A = 4.3434e-5
+I = 1.059e-11
+rho = 3144.3858
+[motion]
+kind = "quadratic"
+L0 = 0.5
+V0 = 0.0
+[sliding]
+formulation = "cc"
+elements = 16
+)" + extra_sliding + "\n" + initial + R"(
+[analysis]
+t_end = 1.0
+dt = 0.01
+)";
+}
+std::string frame_strip(const std::string& loads_and_gravity) {
+  return R"(title = "strip cantilever"
+[material]
+E = 68.96e9
+rho = 3144.3858
+[section]
+A = 4.3434e-5
+I = 1.059e-11
+[mesh]
+start = [0.0, 0.0]
+end = [0.5, 0.0]
+elements = 16
+formulation = "cgsm"
+[[supports]]
+node = "start"
+fix = ["u1", "u2", "theta"]
+)" + loads_and_gravity + R"(
+[analysis]
+type = "static"
+increments = 10
+)";
+}
+}  // namespace case_modes_loaded_test
+
+TEST_CASE("case modes: a sliding case about its preloaded or sagging state is the loaded cantilever", "[modes][io]") {
+  using namespace case_modes_loaded_test;
+  io::ModesOptions o;
+  o.modal.count = 3;
+  // A tip preload of 2 N: about 20 % of L tip deflection (PL^3 / 3EI = 0.114 m linear).
+  const io::CaseSpec sliding = io::parse_case_with_overrides(sliding_strip("", "[initial]\ntip_load = [0.0, 2.0, 0.0]"), "s", {});
+  const io::CaseSpec frame = io::parse_case_with_overrides(frame_strip("[[loads]]\nnode = \"end\"\nforce = [0.0, 2.0]"), "f", {});
+  const io::CaseModes straight = io::case_modes(sliding, o);
+  CHECK_THAT(straight.state, Catch::Matchers::Contains("undeformed"));
+  o.loaded = true;
+  const io::CaseModes preloaded = io::case_modes(sliding, o);
+  CHECK_THAT(preloaded.state, Catch::Matchers::Contains("tip preload (0 N, 2 N, 0 N m)"));
+  o.loaded = false;
+  const io::CaseModes loaded_frame = io::case_modes(frame, o);
+  // the same static state (tip deflection) and the same frequencies to the Newton tolerance
+  CHECK(preloaded.displacement(16, 1) == Approx(loaded_frame.displacement(16, 1)).epsilon(1e-9));
+  CHECK(preloaded.displacement(16, 1) > 0.08);
+  for (int i = 0; i < 3; ++i) {
+    INFO("mode " << i + 1);
+    CHECK(preloaded.modes.omega(i) == Approx(loaded_frame.modes.omega(i)).epsilon(1e-8));
+  }
+  // the load moves the frequencies (geometric stiffness and the bent shape): not the straight beam's
+  CHECK(std::abs(preloaded.modes.omega(0) / straight.modes.omega(0) - 1.0) > 1e-3);
+
+  // Gravity across the strip. Small (g = 9.81e-3 m/s^2, sag 2.9e-5 L): the state is the
+  // linear cantilever's under a uniform load, tip q L^4 / (8 EI) (Hermite elements with
+  // consistent loads are nodally exact; the nonlinear terms are ~(w/L)^2 = 1e-9 of it).
+  const double q = kRho * kA * 9.81e-3, exact_tip = q * std::pow(0.5, 4) / (8.0 * kE * kI);
+  const io::CaseSpec light = io::parse_case_with_overrides(sliding_strip("gravity = [0.0, -9.81e-3]", ""), "g", {});
+  o.loaded = true;
+  const io::CaseModes light_sag = io::case_modes(light, o);
+  CHECK(light_sag.displacement(16, 1) == Approx(-exact_tip).epsilon(1e-7));
+  CHECK_THAT(light_sag.state, Catch::Matchers::Contains("gravity"));
+  // Full gravity (sag 2.9 % of L) against the frame cantilever under [gravity]: two
+  // discretisations of the weight (the sliding element's potential of the rotated element,
+  // the frame's consistent nodal loads of the reference configuration) that agree to
+  // O(h^2): measured differences at 16 elements 1.3e-3 (sag) and 2e-6 (omega).
+  const io::CaseSpec sagging = io::parse_case_with_overrides(sliding_strip("gravity = [0.0, -9.81]", ""), "g", {});
+  const io::CaseSpec frame_g = io::parse_case_with_overrides(frame_strip("[gravity]\nacceleration = [0.0, -9.81]"), "fg", {});
+  const io::CaseModes sag = io::case_modes(sagging, o);
+  o.loaded = false;
+  const io::CaseModes sag_frame = io::case_modes(frame_g, o);
+  CHECK_THAT(sag_frame.state, Catch::Matchers::Contains("static equilibrium"));
+  CHECK(sag.displacement(16, 1) == Approx(sag_frame.displacement(16, 1)).epsilon(2e-3));
+  CHECK(sag.displacement(16, 1) < 0.0);
+  for (int i = 0; i < 3; ++i) CHECK(sag.modes.omega(i) == Approx(sag_frame.modes.omega(i)).epsilon(1e-5));
+
+  // nothing to deflect it, or a frame case: said
+  o.loaded = true;
+  const io::CaseSpec bare = io::parse_case_with_overrides(sliding_strip("", ""), "b", {});
+  CHECK_THROWS_WITH(io::case_modes(bare, o), Catch::Matchers::StartsWith("modes.loaded") && Catch::Matchers::Contains("no sustained load"));
+  CHECK_THROWS_WITH(io::case_modes(frame, o), Catch::Matchers::StartsWith("modes.loaded"));
+}

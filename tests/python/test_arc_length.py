@@ -46,6 +46,11 @@ tip_node = 1
 """
 
 
+def rows_of(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
 def far_root():
     w = -2.5
     for _ in range(60):
@@ -59,7 +64,7 @@ def test_cli_arc_length_follows_the_snap_through_curve(cli, tmp_path):
     out = tmp_path / "truss.csv"
     r = cli("run", str(case), "-o", str(out))
     assert r.returncode == 0, r.stderr
-    rows = list(csv.DictReader(open(out)))
+    rows = rows_of(out)
     lam = np.array([float(x["load_factor"]) for x in rows])
     w = np.array([float(x["tip_u2"]) for x in rows])
     assert np.allclose(0.5 * w * (w + 1) * (w + 2), -0.3 * lam, atol=1e-12)
@@ -69,7 +74,7 @@ def test_cli_arc_length_follows_the_snap_through_curve(cli, tmp_path):
     # load control snaps past the limit point instead (no state between the limit points)
     r = cli("run", str(case), "--set", "analysis.control=load", "-o", str(out))
     assert r.returncode == 0, r.stderr
-    w = np.array([float(x["tip_u2"]) for x in csv.DictReader(open(out))])
+    w = np.array([float(x["tip_u2"]) for x in rows_of(out)])
     assert not np.any((w < -1 + 1 / math.sqrt(3)) & (w > -1 - 1 / math.sqrt(3)))
 
 
@@ -78,7 +83,7 @@ def test_cli_branch_check_warns_when_it_cannot_cut_back(cli, tmp_path):
     r = cli("run", "-e", "post-buckling", "--set", "analysis.increments=4", "-o", str(out))
     assert r.returncode == 0, r.stderr
     assert "another equilibrium branch" not in r.stderr
-    y = [float(x["tip_u2"]) for x in csv.DictReader(open(out))]
+    y = [float(x["tip_u2"]) for x in rows_of(out)]
     assert y[-1] > 79.0  # the perturbation's side
     r = cli("run", "-e", "post-buckling", "--set", "analysis.increments=4", "--set", "analysis.max_cutbacks=0",
             "-o", str(out))

@@ -89,3 +89,61 @@ def test_cli_modes_table(cli, tmp_path):
     assert "omega [rad/s]" in r.stdout and "52.497" in r.stdout
     lines = out.read_text().splitlines()
     assert lines[0] == "mode,omega2,omega,frequency,node,x,y,u1,u2,theta" and len(lines) == 1 + 2 * 17
+
+
+def test_sliding_case_about_its_preload_from_python_and_the_cli(cli):
+    """--loaded / loaded=True: the frozen sliding beam in static equilibrium under its
+    [initial] tip preload has the loaded frame cantilever's frequencies (the same structure
+    by BeamSystem2D; tests/io/case_modes.test.cpp checks them to 1e-8 in C++)."""
+    sliding = """
+[beam]
+E = 68.96e9
+A = 4.3434e-5
+I = 1.059e-11
+rho = 3144.3858
+[motion]
+kind = "quadratic"
+L0 = 0.5
+V0 = 0.0
+[sliding]
+formulation = "cc"
+elements = 16
+[initial]
+tip_load = [0.0, 0.05, 0.0]
+[analysis]
+t_end = 1.0
+dt = 0.01
+"""
+    frame = """
+[material]
+E = 68.96e9
+rho = 3144.3858
+[section]
+A = 4.3434e-5
+I = 1.059e-11
+[mesh]
+start = [0.0, 0.0]
+end = [0.5, 0.0]
+elements = 16
+formulation = "cgsm"
+[[supports]]
+node = "start"
+fix = ["u1", "u2", "theta"]
+[[loads]]
+node = "end"
+force = [0.0, 0.05]
+[analysis]
+type = "static"
+"""
+    bent = sb.modes(sliding, count=2, loaded=True)
+    straight = sb.modes(sliding, count=2)
+    reference = sb.modes(frame, count=2)
+    np.testing.assert_allclose(bent.omega, reference.omega, rtol=1e-8)
+    assert bent.displacement[-1, 1] == pytest.approx(reference.displacement[-1, 1], rel=1e-9)
+    assert "tip preload" in bent.state and "undeformed" in straight.state
+    assert abs(bent.omega[0] / straight.omega[0] - 1) > 1e-3
+    r = cli("modes", "-e", "reverse-spaghetti", "-k", "2", "--loaded")
+    assert r.returncode == 0, r.stderr
+    assert "tip preload" in r.stdout
+    r = cli("modes", "-e", "tip-load", "--loaded", "--set", "material.rho=1.0")
+    assert r.returncode == 2 and "modes.loaded" in r.stderr

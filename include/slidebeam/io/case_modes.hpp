@@ -5,11 +5,15 @@
 //    omega_1 falls to zero at its buckling load); `unloaded`: about the undeformed state;
 //  * a dynamic [frame] case: about its initial state (initial.displacement at t_start);
 //  * a [sliding] case: the beam frozen at the free length L(t) of the case's motion
-//    (t = t_start unless given), V = dV/dt = 0, about the straight undeformed state.
+//    (t = t_start unless given), V = dV/dt = 0, about the straight undeformed state;
+//    `loaded`: about its static equilibrium there under gravity and the [initial] tip
+//    preload (sliding/preload.hpp; the [[loads]] histories are not included).
 // The mass is the case's (material.rho, mass.model, point masses); a static frame case has
 // the default co-rotational consistent mass and needs material.rho > 0 (--set material.rho=...).
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,7 @@
 #include "slidebeam/io/case_file.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/io/csv_writer.hpp"
+#include "slidebeam/sliding/preload.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/solvers/modal_analysis.hpp"
 #include "slidebeam/solvers/static_analysis.hpp"
@@ -32,6 +37,9 @@ struct ModesOptions {
   ModalSettings modal{};
   std::optional<double> time;  ///< sliding: the instant whose L(t) is frozen (default analysis.t_start)
   bool unloaded = false;       ///< static frame: about the undeformed state instead of the loaded one
+  /// sliding: about the static equilibrium at the frozen length under gravity and the
+  /// [initial] tip preload (tip_load, or the load of tip_deflection) instead of the straight beam
+  bool loaded = false;
 };
 
 /// The modes of a case with its nodes: shapes[i] is nodes x 3 (u1, u2, theta; prescribed
@@ -96,7 +104,7 @@ inline CaseModes frame_modes(const FrameCase& c, const ModesOptions& o) {
     u = initial_vector(system, c.dyn.initial_displacement, "displacement");
     t = c.dyn.settings.t_start;
     out.state = "the initial state (t = " + slidebeam::detail::format_value(t) + " s)";
-  } else if (o.unloaded || c.loads.empty()) {
+  } else if (o.unloaded || (c.loads.empty() && c.dyn.gravity.squaredNorm() == 0.0)) {
     out.state = "the undeformed state";
   } else {
     double load_norm = 0.0;
@@ -131,15 +139,36 @@ CaseModes sliding_modes_with(const SlidingCase& c, const E& element, const Modes
     throw InputError("modes.time", "the motion gives L = " + slidebeam::detail::format_value(L) + " at t = " + slidebeam::detail::format_value(t) +
                                        ": the free length must be > 0");
   // frozen: L fixed, V = dV/dt = 0 (the instantaneous structure, no transport terms)
-  SlidingBeamSystem<E> system(element, AxialMotion::quadratic(L, 0.0, 0.0), c.options, {});
-  const Eigen::VectorXd u = Eigen::VectorXd::Zero(system.size());
+  const AxialMotion frozen = AxialMotion::quadratic(L, 0.0, 0.0);
+  SlidingBeamSystem<E> system(element, frozen, c.options, {});
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(system.size());
+  std::string about = "undeformed";
+  if (o.loaded) {
+    const bool gravity = c.gravity.squaredNorm() > 0.0;
+    if (!gravity && !c.run.initial.static_preload)
+      throw InputError("modes.loaded", "this [sliding] case has no sustained load to deflect the beam: no gravity (sliding.gravity) and no "
+                                       "[initial] tip_load or tip_deflection");
+    SlidingTipLoad load = c.run.initial.static_preload ? c.run.initial.preload : SlidingTipLoad{};
+    const int increments = c.run.initial.preload_increments;
+    if (c.initial_tip_deflection) {
+      const std::function<SlidingBeamSystem<E>()> make = [&] { return SlidingBeamSystem<E>(element, frozen, c.options, {}); };
+      load.f2 = find_tip_preload<E>(make, 0.0, *c.initial_tip_deflection, increments, c.run.time.newton).f2;
+    }
+    u = static_preload_state(system, 0.0, load, increments, c.run.time.newton);
+    std::ostringstream os;
+    os.precision(10);
+    os << "in static equilibrium under";
+    if (gravity) os << " gravity (" << c.gravity.x() << ", " << c.gravity.y() << ") m/s^2 along the channel axes" << (c.run.initial.static_preload ? " and" : "");
+    if (c.run.initial.static_preload) os << " the tip preload (" << load.f1 << " N, " << load.f2 << " N, " << load.moment << " N m)";
+    about = os.str();
+  }
   out.state = "the sliding beam frozen at L = " + slidebeam::detail::format_value(L) + " m (t = " + slidebeam::detail::format_value(t) +
-              " s; V = 0), undeformed";
+              " s; V = 0), " + about;
   out.modes = with_mass_hint([&] { return modal_analysis(system, 0.0, u, o.modal, equation_namer(system)); }, "beam.rho", c.section.rho);
   const int nn = system.elements() + 1;
   out.nodes = Eigen::MatrixXd::Zero(nn, 2);
   for (int k = 0; k < nn; ++k) out.nodes(k, 0) = L * k / system.elements();
-  out.displacement = Eigen::MatrixXd::Zero(nn, 3);
+  out.displacement = nodal(system.full(u), nn);
   fill_shapes(out, system, [&](const Eigen::VectorXd& x) { return system.full(x); }, nn);
   return out;
 }
@@ -152,6 +181,9 @@ inline CaseModes case_modes(const CaseSpec& c, const ModesOptions& o = {}) {
   switch (c.kind()) {
     case CaseModel::Frame:
       if (o.time) throw InputError("modes.time", "applies to [sliding] cases (the instant whose free length is frozen)");
+      if (o.loaded)
+        throw InputError("modes.loaded", "applies to [sliding] cases: a static frame case's modes are about its loaded equilibrium "
+                                         "already (modes.unloaded for the undeformed state), a dynamic one's about its initial state");
       return detail::frame_modes(c.frame(), o);
     case CaseModel::Sliding: {
       if (o.unloaded) throw InputError("modes.unloaded", "applies to static frame cases (a sliding beam's modes are about its undeformed state)");
