@@ -23,6 +23,7 @@
 #include "slidebeam/io/case_overrides.hpp"
 #include "slidebeam/io/case_runner.hpp"
 #include "slidebeam/io/csv_writer.hpp"
+#include "slidebeam/io/forces_csv.hpp"
 #include "slidebeam/io/shape_csv.hpp"
 #include "modes_command.hpp"
 #include "progress.hpp"
@@ -212,6 +213,12 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       io::require_writable(shape_path, case_path);
       shape.emplace(shape_path, io::result_columns(c).front());
     }
+    std::optional<io::ForcesCsv> forces;  // [output] forces = true: <stem>-forces.csv beside the CSV
+    if (io::case_wants_forces(c)) {
+      const std::string forces_path = io::forces_csv_path(csv_path);
+      io::require_writable(forces_path, case_path);
+      forces.emplace(forces_path, io::result_columns(c).front());
+    }
     std::optional<io::CsvWriter> csv;
     RunSummary summary;
     if (!quiet && !c.title.empty()) out << c.title << "\n";
@@ -232,9 +239,11 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
             summary.add(row);
             meter.row(row);
           },
-          /*keep_rows=*/false, [&](const NodalShape2D& s) { shape->write(s); });
+          /*keep_rows=*/false, [&](const NodalShape2D& s) { shape->write(s); },
+          [&](const ElementForces2D& f) { forces->write(f); });
       if (csv) csv->close();  // every stop path: the buffered rows reach the file, or the failure is reported
       if (shape) shape->close();
+      if (forces) forces->close();
     } catch (const io::OutputError& e) {
       err << "slidebeam: " << e.what() << "; the run was stopped\n";
       return kOutputFailed;
@@ -249,6 +258,7 @@ inline int run_cli(int argc, const char* const* argv, std::ostream& out = std::c
       else
         out << "no state computed: " << csv_path << " not written\n";
       if (shape && shape->written()) out << shape->rows() << " nodal shapes written to " << shape->path() << "\n";
+      if (forces && forces->written()) out << forces->rows() << " element force sets written to " << forces->path() << "\n";
     }
     for (const auto& w : r.warnings) err << "slidebeam: warning: " << w << "\n";
     for (const auto& m : r.notes) err << "slidebeam: note: " << m << "\n";

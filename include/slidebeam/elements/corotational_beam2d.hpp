@@ -21,6 +21,7 @@
 // of (2.1.53) is exactly theta_i here in its range |theta_i| < pi/2, which makes all its
 // 1/cos and tan terms (k_t5 of (2.1.105)) cancel out of the exact derivative.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <type_traits>
 
@@ -287,6 +288,20 @@ class CorotationalBeam2D {
         -xx, -xy, x1, xx, xy, x2,     //
         -xy, -yy, y1, xy, yy, y2,     //
         -x2, -y2, t12, x2, y2, t22;
+  }
+
+  /// The end sections (N1, V1, M1, N2, V2, M2) in the co-rotated axes (e1 the current
+  /// chord; convention of fem/element_forces.hpp) straight from the local internal force
+  /// f~ = [P M1 M2] of (2.1.73)-(2.1.74) ((2.1.49), (2.1.75); CGSM: the conjugates of
+  /// (u_bar, theta1, theta2) of (2.1.113)-(2.1.114)): N = P at both ends, the end moments
+  /// -M1 and M2 (M1, M2 act on the element's sections), and the shear that balances them
+  /// over the chord, V = -(M1 + M2)/lc. Elastic force only: no inertia, no damping.
+  std::array<double, 6> end_sections(const Vec<double>& q) const {
+    const CorotationalLocalState<double> st = local_state(q);
+    double g0, g1, g2, D00, D01, D02, D11, D12, D22;
+    local_gradient(st, g0, g1, g2, D00, D01, D02, D11, D12, D22);
+    const double V = -(g1 + g2) / st.lc;
+    return {g0, V, -g1, g0, V, g2};
   }
 
   /// Residual and the combined Jacobian Je = cK K + cC C + cM M in one call, for the

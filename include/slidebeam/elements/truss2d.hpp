@@ -7,6 +7,7 @@
 // and stress). DOFs [u1, v1, u2, v2]; consistent mass rho A L/6 [2 1; 1 2] per direction
 // (exact: translations only) or lumped.
 #include <Eigen/Core>
+#include <array>
 
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/element_contract.hpp"
@@ -62,6 +63,12 @@ class Truss2D {
   const Eigen::Vector2d& initial_chord() const noexcept { return x21_; }
   double axial_stiffness() const noexcept { return EA_; }
   double kinetic_energy(const Eigen::Vector4d& /*u*/, const Eigen::Vector4d& v) const { return 0.5 * v.dot(mass_matrix() * v); }
+  /// The end sections (N1, V1, M1, N2, V2, M2) of fem/element_forces.hpp: N = axial_force
+  /// at both ends (the bar's force along its current chord), no shear, no moment.
+  std::array<double, 6> end_sections(const Eigen::Vector4d& u) const {
+    const double N = axial_force(u);
+    return {N, 0.0, 0.0, N, 0.0, 0.0};
+  }
   double axial_force(const Eigen::Vector4d& u) const {  // current (Cauchy-like) force S A l / L
     const Eigen::Vector2d d(x21_.x() + u[2] - u[0], x21_.y() + u[3] - u[1]);
     const double eps = (d.squaredNorm() - L_ * L_) / (2.0 * L_ * L_);

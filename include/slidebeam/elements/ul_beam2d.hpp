@@ -50,6 +50,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/elements/beam_section.hpp"
 #include "slidebeam/fem/element_contract.hpp"
+#include "slidebeam/fem/element_forces.hpp"
 
 namespace slidebeam {
 
@@ -135,6 +136,7 @@ class UpdatedLagrangianBeam2D {
     tau11_.fill(0.0);
     tau12_.fill(0.0);
     q12_ = 0.0;
+    committed_force_.setZero();
   }
 
   const BeamSection2D& section() const noexcept { return section_; }
@@ -258,6 +260,24 @@ class UpdatedLagrangianBeam2D {
     }
   }
 
+  /// The end sections (N1, V1, M1, N2, V2, M2) in the co-rotated axes of the current chord
+  /// (convention of fem/element_forces.hpp) from the updated internal force (2.1.23),
+  /// f = T^T f_bar: the forces the element's neighbours exert on it at its ends. At the
+  /// committed state it is the force of the converged increment, kept by commit: the
+  /// committed stresses re-read in the new reference (f_bar at u_bar = 0) are not in
+  /// equilibrium to the Newton tolerance, the increment's force is. Elastic force only (no
+  /// inertia).
+  std::array<double, 6> end_sections(const Vec<double>& q) const {
+    Vec<double> f;
+    if (q == uc_)
+      f = committed_force_;
+    else
+      internal_force<double>(q, f, nullptr);
+    const Eigen::Vector2d d = (X2_ + q.segment<2>(3)) - (X1_ + q.segment<2>(0));
+    const double l = d.norm();
+    return end_sections_from_end_forces(f.head<3>(), f.tail<3>(), d.x() / l, d.y() / l);
+  }
+
   /// Consistent mass in global axes (section 2.2.1), for the committed frame.
   Mat<double> mass_matrix() const {
     const double m = section_.rho * section_.A * lo_ / 420.0, L = lo_;
@@ -310,6 +330,11 @@ class UpdatedLagrangianBeam2D {
       tau11_[p] = st[2 * p];
       tau12_[p] = st[2 * p + 1];
     }
+    for (int n = 0; n < 2; ++n) {  // f = T^T f_bar in the frame of the increment (end_sections)
+      committed_force_[3 * n] = c_ * fb[3 * n] - s_ * fb[3 * n + 1];
+      committed_force_[3 * n + 1] = s_ * fb[3 * n] + c_ * fb[3 * n + 1];
+      committed_force_[3 * n + 2] = fb[3 * n + 2];
+    }
     uc_ = q;
     x1_ = X1_ + q.segment<2>(0);
     x2_ = X2_ + q.segment<2>(3);
@@ -361,6 +386,7 @@ class UpdatedLagrangianBeam2D {
   double l_ = 0.0, c_ = 1.0, s_ = 0.0;
   double q12_ = 0.0;  ///< equilibrium shear stress Q/A at t
   Vec<double> uc_ = Vec<double>::Zero();
+  Vec<double> committed_force_ = Vec<double>::Zero();  ///< internal force of the converged increment (global axes)
   std::array<double, npts> tau11_{}, tau12_{};
 };
 

@@ -12,6 +12,7 @@
 
 #include "slidebeam/fem/discrete_step.hpp"
 #include "slidebeam/fem/dof_map.hpp"
+#include "slidebeam/fem/element_forces.hpp"
 #include "slidebeam/fem/element_group.hpp"
 #include "slidebeam/fem/nodal_shape.hpp"
 #include "slidebeam/frame/model.hpp"
@@ -61,11 +62,13 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
           throw InputError("damping", "Rayleigh damping is not available for updated Lagrangian beams; use springs with damping");
         if (model_.rotary_inertia())
           throw InputError("mass.rotary_inertia", "rotary inertia is not available for updated Lagrangian beams");
+        beam_slot_.push_back({true, group<UpdatedLagrangianBeam2D>().size()});
         group<UpdatedLagrangianBeam2D>().add(UpdatedLagrangianBeam2D(X[b.node1], X[b.node2], b.section), g);
         continue;
       }
       CorotationalBeam2D beam(X[b.node1], X[b.node2], b.section, b.measure, model_.mass_model(), model_.rotary_inertia());
       beam.set_rayleigh(model_.rayleigh_alpha(), model_.rayleigh_beta());
+      beam_slot_.push_back({false, group<CorotationalBeam2D>().size()});
       group<CorotationalBeam2D>().add(beam, g);
     }
     for (const auto& t : model_.trusses())
@@ -133,6 +136,30 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
       shape.x[k] = X[k].x() + shape.u1[k];
       shape.y[k] = X[k].y() + shape.u2[k];
     }
+  }
+
+  /// The section forces at both ends of every element at a state from its full-length
+  /// displacement vector (expand), in the convention of fem/element_forces.hpp. Elements are
+  /// numbered as the model lists them: its beams, then its trusses. Each kernel's elastic
+  /// internal force only (end_sections): inertia, damping and gravity (applied at the nodes)
+  /// are not in them, so in dynamics they are the stiffness part of the section force.
+  void element_forces(double time, const Vector& full_u, ElementForces2D& forces) const {
+    const int nb = static_cast<int>(beam_slot_.size());
+    forces.resize(nb + static_cast<int>(group<Truss2D>().size()));
+    forces.time = time;
+    for (int e = 0; e < nb; ++e) {
+      const BeamSlot& b = beam_slot_[e];
+      if (b.updated_lagrangian) {
+        const auto& g = group<UpdatedLagrangianBeam2D>();
+        forces.set(e, g.elements()[b.index].end_sections(g.gather(b.index, full_u)));
+      } else {
+        const auto& g = group<CorotationalBeam2D>();
+        forces.set(e, g.elements()[b.index].end_sections(g.gather(b.index, full_u)));
+      }
+    }
+    const auto& trusses = group<Truss2D>();
+    for (std::size_t k = 0; k < trusses.size(); ++k)
+      forces.set(nb + static_cast<int>(k), trusses.elements()[k].end_sections(trusses.gather(k, full_u)));
   }
 
   /// External load vector on the free equations at time / load factor t.
@@ -320,6 +347,12 @@ class BeamSystem2D : public ResidualSystem, public DiscreteStepSystem {
 
   Model2D model_;
   DofMap dofs_;
+  /// Where the model's beam k lives: its group (UL or co-rotational) and index there.
+  struct BeamSlot {
+    bool updated_lagrangian = false;
+    std::size_t index = 0;
+  };
+  std::vector<BeamSlot> beam_slot_;
   // The registration point of the planar element kinds: one group per kernel type
   // (docs/architecture.md "Adding an element kind").
   std::tuple<ElementGroup<CorotationalBeam2D>, ElementGroup<UpdatedLagrangianBeam2D>, ElementGroup<Truss2D>, ElementGroup<PointMass2D>,

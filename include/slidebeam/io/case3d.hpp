@@ -287,10 +287,12 @@ inline Frame3DCase parse_frame3d_case(const toml::table& root) {
   }
   c.tip_node = c.end_node;
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"tip_node", "nodes", "shape"});
+    const TableReader o(*ot, "output", {"tip_node", "nodes", "shape", "forces"});
     if (o.has("shape") && o.boolean("shape", false))
       throw InputError(o.field("shape"), "is not available for 3D frames yet (planar frames and sliding beams only); list the nodes "
                                          "to record in output.nodes (columns n<i>_u1 .. n<i>_r3)");
+    if (o.has("forces") && o.boolean("forces", false))
+      throw InputError(o.field("forces"), "is not available for 3D frames yet (planar frames and sliding beams only)");
     if (o.has("tip_node")) c.tip_node = detail3d::node_ref(o, "tip_node", c);
     if (const toml::node* n = o.node("nodes")) {
       const toml::array* arr = n->as_array();

@@ -62,6 +62,7 @@ struct FrameCase {
   std::vector<int> record_nodes;   ///< further nodes written as n<i>_u1, n<i>_u2, n<i>_theta
   bool reactions = false;          ///< [output] reactions: r<i>_f1, r<i>_f2, r<i>_moment of every supported node
   bool shape = false;              ///< [output] shape: every node's position, rotation and displacement per row (fem/nodal_shape.hpp)
+  bool forces = false;             ///< [output] forces: every element's end section forces N, V, M per row (fem/element_forces.hpp)
   /// The supported nodes, ascending, once each (the nodes of the reaction columns).
   std::vector<int> supported_nodes() const {
     std::vector<int> n;
@@ -402,10 +403,11 @@ inline CaseSpec parse_case(const toml::table& root, const std::string& source) {
   }
   c.tip_node = c.num_nodes() - 1;
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"tip_node", "nodes", "every", "reactions", "shape"});
+    const TableReader o(*ot, "output", {"tip_node", "nodes", "every", "reactions", "shape", "forces"});
     c.record_every = o.integer("every", 1);
     c.reactions = o.boolean("reactions", false);
     c.shape = o.boolean("shape", false);
+    c.forces = o.boolean("forces", false);
     if (c.record_every < 1) throw InputError("output.every", "must be >= 1, got " + std::to_string(c.record_every));
     if (o.has("tip_node")) c.tip_node = detail::node_ref(o, "tip_node", c);
     if (const toml::node* n = o.node("nodes")) {

@@ -12,6 +12,7 @@
 #include "slidebeam/io/result_table.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
 #include "slidebeam/io/ida_backend.hpp"
+#include "slidebeam/fem/element_forces.hpp"
 #include "slidebeam/fem/nodal_shape.hpp"
 
 namespace slidebeam::io {
@@ -103,7 +104,8 @@ inline void require_mass_on_free_dofs(BeamSystem2D& system, const FrameCase& c, 
 /// accumulated every step (trapezoidal in time), recorded every `record_every` steps.
 /// Fills `out` as it goes, so that the rows survive an AnalysisError (see run_case).
 inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {}) {
+                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {},
+                                  const ForcesObserver& on_forces = {}) {
   out.table.columns = result_columns(c);
   if (on_header) on_header(out.table.columns);
   BeamSystem2D system(build_model(c));
@@ -119,6 +121,7 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
   BalanceMonitor monitor(c.dyn.balance);
   Eigen::VectorXd full_u, full_v, full_a;
   NodalShape2D shape;  // [output] shape: filled at the written rows only
+  ElementForces2D forces;  // [output] forces: likewise
   bool first = true;
   double t_prev = s.t_start, h_last = 0.0;
   long accepted = 0;
@@ -165,6 +168,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
         system.nodal_shape(st.t, full_u, shape);
         on_shape(shape);
       }
+      if (c.forces && on_forces) {
+        system.element_forces(st.t, full_u, forces);
+        on_forces(forces);
+      }
       // T + U, W_ext - W_damp: the row's own columns (a violation stops after writing it).
       // Not with IDA (docs/integrators.md): its work columns are the trapezoidal rule on the
       // output grid, too coarse a quadrature for the test (a step load with dt = 0.5 s
@@ -191,9 +198,10 @@ inline void run_dynamic_case_into(const FrameCase& c, RunOutcome& out, const std
 }
 
 inline RunOutcome run_dynamic_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
-                                   const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {}) {
+                                   const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape = {},
+                                   const ForcesObserver& on_forces = {}) {
   RunOutcome out;
-  run_dynamic_case_into(c, out, on_header, on_row, on_shape);
+  run_dynamic_case_into(c, out, on_header, on_row, on_shape, on_forces);
   return out;
 }
 
@@ -210,15 +218,16 @@ inline void stopped_by(RunOutcome& out, const AnalysisError& e) {
 }  // namespace detail
 
 /// A static or dynamic run of a planar frame case; with [output] shape = true each row's
-/// nodal shape reaches `on_shape` right after the row.
+/// nodal shape reaches `on_shape` right after the row, with [output] forces = true its
+/// element forces reach `on_forces`.
 inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(const std::vector<std::string>&)>& on_header,
                                  const std::function<void(const std::vector<double>&)>& on_row, bool keep_rows = true,
-                                 const ShapeObserver& on_shape = {}) {
+                                 const ShapeObserver& on_shape = {}, const ForcesObserver& on_forces = {}) {
   RunOutcome out;
   out.table.keep_rows = keep_rows;
   try {
     if (c.dynamic) {
-      run_dynamic_case_into(c, out, on_header, on_row, on_shape);
+      run_dynamic_case_into(c, out, on_header, on_row, on_shape, on_forces);
       return out;
     }
     out.table.columns = result_columns(c);
@@ -233,6 +242,7 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
     load_norm = std::sqrt(load_norm);
     Eigen::VectorXd full;
     NodalShape2D shape;  // [output] shape: filled at the written rows only
+    ElementForces2D forces;  // [output] forces: likewise
     auto record = [&](const StaticStep& s) {
       full = system.expand(s.u);
       std::vector<double> row = {s.load_factor, full[dofs.index(c.tip_node, U1)], full[dofs.index(c.tip_node, U2)],
@@ -248,6 +258,10 @@ inline RunOutcome run_frame_case(const FrameCase& c, const std::function<void(co
       if (c.shape && on_shape) {
         system.nodal_shape(s.load_factor, full, shape);
         on_shape(shape);
+      }
+      if (c.forces && on_forces) {
+        system.element_forces(s.load_factor, full, forces);
+        on_forces(forces);
       }
     };
     StaticSettings settings = c.analysis;
@@ -281,15 +295,16 @@ RunOutcome model_run(const Model& m, Runner&& runner, const std::function<void(c
 /// keep_rows = false the outcome's table only counts them and holds the last (memory
 /// independent of the run length; the CLI streams the rows to its CSV). Planar frame and
 /// sliding cases with [output] shape = true hand each row's nodal shape to `on_shape`
-/// right after the row (case_wants_shape).
+/// right after the row (case_wants_shape), and with [output] forces = true the element
+/// forces to `on_forces` (case_wants_forces).
 inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std::vector<std::string>&)>& on_header = {},
                            const std::function<void(const std::vector<double>&)>& on_row = {}, bool keep_rows = true,
-                           const ShapeObserver& on_shape = {}) {
+                           const ShapeObserver& on_shape = {}, const ForcesObserver& on_forces = {}) {
   const auto sliding = [&](const SlidingCase& m, ResultTable& table, const std::function<void(const std::vector<std::string>&)>& header,
                            const std::function<void(const std::vector<double>&)>& row) {
-    return run_sliding_case(m, table, header, row, on_shape);
+    return run_sliding_case(m, table, header, row, on_shape, on_forces);
   };
-  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row, keep_rows, on_shape); },
+  return std::visit(overloaded{[&](const FrameCase& m) { return run_frame_case(m, on_header, on_row, keep_rows, on_shape, on_forces); },
                                [&](const GalerkinCase& m) { return detail::model_run(m, run_galerkin_case, on_header, on_row, keep_rows); },
                                [&](const SlidingCase& m) { return detail::model_run(m, sliding, on_header, on_row, keep_rows); },
                                [&](const Frame3DCase& m) { return detail::model_run(m, run_frame3d_case, on_header, on_row, keep_rows); }},
@@ -299,6 +314,13 @@ inline RunOutcome run_case(const CaseSpec& c, const std::function<void(const std
 /// Whether a case records the nodal shape ([output] shape = true; planar frames and sliding beams).
 inline bool case_wants_shape(const CaseSpec& c) {
   return std::visit(overloaded{[](const FrameCase& m) { return m.shape; }, [](const SlidingCase& m) { return m.shape; },
+                               [](const auto&) { return false; }},
+                    c.model);
+}
+
+/// Whether a case records the element forces ([output] forces = true; planar frames and sliding beams).
+inline bool case_wants_forces(const CaseSpec& c) {
+  return std::visit(overloaded{[](const FrameCase& m) { return m.forces; }, [](const SlidingCase& m) { return m.forces; },
                                [](const auto&) { return false; }},
                     c.model);
 }

@@ -17,13 +17,17 @@
 
 namespace slidebeam::io {
 
-/// out.csv -> out-shape.csv (dir/run -> dir/run-shape.csv): the folder of the main CSV.
-inline std::string shape_csv_path(const std::string& csv_path) {
+/// A file beside the main CSV named by its stem and a suffix: (out.csv, "-shape") ->
+/// out-shape.csv, (dir/run, "-shape") -> dir/run-shape.csv.
+inline std::string companion_csv_path(const std::string& csv_path, const std::string& suffix) {
   const auto slash = csv_path.find_last_of('/');
   const auto dot = csv_path.rfind('.');
   const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
-  return (has_ext ? csv_path.substr(0, dot) : csv_path) + "-shape.csv";
+  return (has_ext ? csv_path.substr(0, dot) : csv_path) + suffix + ".csv";
 }
+
+/// out.csv -> out-shape.csv (dir/run -> dir/run-shape.csv): the folder of the main CSV.
+inline std::string shape_csv_path(const std::string& csv_path) { return companion_csv_path(csv_path, "-shape"); }
 
 /// The columns of the shape file; `time` is the main table's first column (t or load_factor).
 inline std::vector<std::string> shape_columns(const std::string& time, bool channel) {

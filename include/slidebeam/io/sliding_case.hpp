@@ -19,7 +19,8 @@
 //   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc, rho_inf = 1), beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step), reactions = true (the exit_* columns),
-//              shape = true (every node at each written row: channel frame and global, fem/nodal_shape.hpp)
+//              shape = true (every node at each written row: channel frame and global, fem/nodal_shape.hpp),
+//              forces = true (every element's end section forces N, V, M at each written row, fem/element_forces.hpp)
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -67,6 +68,7 @@ struct SlidingCase {
   double initial_amplitude = 0.0;  ///< its largest deflection [m]
   bool reactions = false;          ///< [output] reactions: exit_f1, exit_f2, exit_moment columns
   bool shape = false;              ///< [output] shape: every node's shape per row, channel frame and global (fem/nodal_shape.hpp)
+  bool forces = false;             ///< [output] forces: every element's end section forces per row (fem/element_forces.hpp)
 };
 
 struct SlidingRunStatus : RunStatus {
@@ -249,10 +251,11 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
       if (a.has(k)) require_finite(a.field(k), a.number(k));
   }
   if (const toml::table* ot = top.subtable("output", false)) {
-    const TableReader o(*ot, "output", {"every", "reactions", "shape"});
+    const TableReader o(*ot, "output", {"every", "reactions", "shape", "forces"});
     c.run.time.record_every = o.integer("every", 1);
     c.reactions = o.boolean("reactions", false);
     c.shape = o.boolean("shape", false);
+    c.forces = o.boolean("forces", false);
     if (c.run.time.record_every < 1)
       throw InputError("output.every", "must be >= 1, got " + std::to_string(c.run.time.record_every));
   }
@@ -304,7 +307,8 @@ namespace detail {
 
 template <class E>
 SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, ResultTable& table,
-                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape) {
+                                  const std::function<void(const std::vector<double>&)>& on_row, const ShapeObserver& on_shape,
+                                  const ForcesObserver& on_forces) {
   SlidingRunStatus st;
   SlidingRunSettings rs = c.run;
   try {
@@ -339,6 +343,7 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
       LB = std::max(LB, c.motion.motion.at(rs.time.t_start + (rs.time.t_end - rs.time.t_start) * k / 64.0).L);
     const double gravity_scale = 0.5 * c.section.rho * c.section.A * c.gravity.norm() * LB * LB;
     NodalShape2D shape;  // [output] shape: filled at the written rows only (its vectors keep their size)
+    ElementForces2D forces;  // [output] forces: likewise
     auto out = run_sliding(
         sys, rs,
         [&](const DynamicState& s, const SlidingOutputs& o) {
@@ -356,6 +361,10 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
             sys.nodal_shape(s.t, s.u, shape);
             c.channel.place(shape);
             on_shape(shape);
+          }
+          if (c.forces && on_forces) {
+            sys.element_forces(s.t, s.u, forces);
+            on_forces(forces);
           }
           if (first_row) E_start = o.kinetic + o.strain + o.gravity;
           first_row = false;
@@ -396,23 +405,24 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
 }  // namespace detail
 
 /// Runs a sliding case, streaming rows to `on_row` as they are computed and, with
-/// [output] shape = true, each row's nodal shape to `on_shape` right after it.
+/// [output] shape = true, each row's nodal shape to `on_shape` right after it (and with
+/// [output] forces = true its element forces to `on_forces`).
 inline SlidingRunStatus run_sliding_case(const SlidingCase& c, ResultTable& table,
                                          const std::function<void(const std::vector<std::string>&)>& on_header,
                                          const std::function<void(const std::vector<double>&)>& on_row,
-                                         const ShapeObserver& on_shape = {}) {
+                                         const ShapeObserver& on_shape = {}, const ForcesObserver& on_forces = {}) {
   table.columns = sliding_columns(c);
   if (on_header) on_header(table.columns);
   switch (c.formulation) {
     case SlidingFormulation::Corotational:
-      return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row, on_shape);
+      return detail::run_sliding_with(c, SlidingCorotationalBeam2D(c.section, c.measure, c.gravity), table, on_row, on_shape, on_forces);
     case SlidingFormulation::UpdatedLagrangian:
-      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape);
+      return detail::run_sliding_with(c, SlidingULBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape, on_forces);
     case SlidingFormulation::Stretched:
-      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape);
+      return detail::run_sliding_with(c, SlidingStretchedBeam2D(c.section, c.gravity, c.membrane), table, on_row, on_shape, on_forces);
     case SlidingFormulation::Linear:
       // with the axial force of the inextensible beam: Tabarrok's (3.1.54)
-      return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row, on_shape);
+      return detail::run_sliding_with(c, SlidingLinearBeam2D(c.section, c.gravity, true), table, on_row, on_shape, on_forces);
   }
   return {};
 }

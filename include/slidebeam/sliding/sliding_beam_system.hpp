@@ -49,6 +49,7 @@
 #include "slidebeam/modal/yuh_young.hpp"
 #include "slidebeam/fem/axial_motion.hpp"
 #include "slidebeam/fem/element_contract.hpp"
+#include "slidebeam/fem/element_forces.hpp"
 #include "slidebeam/fem/nodal_shape.hpp"
 
 namespace slidebeam {
@@ -399,6 +400,34 @@ class SlidingBeamSystem : public ResidualSystem {
       shape.theta[k] = E::rotation(SlidingElementMotion::at(st, std::max(k, 1), n_), full_u_[dofs_.index(k, 2)]);
       shape.x1[k] = s + shape.u1[k];
       shape.x2[k] = shape.u2[k];
+    }
+  }
+
+  /// The section forces at both ends of every element at (t, u), in the element's
+  /// co-rotated axes in the channel frame (e1 along the deformed chord between the mesh
+  /// points; convention of fem/element_forces.hpp). Element k (0 at the exit, n - 1 at the
+  /// tip) is the kernel's element k + 1. The end forces are the element's static residual
+  /// (dynamic = false: its elastic force minus its own weight's generalized load), i.e. the
+  /// forces its neighbours exert on it when it is in equilibrium with its weight; inertia,
+  /// the convective (sliding) terms and damping are not in them. A slope DOF's generalized
+  /// force is divided by dtheta/ddof3 at that node to give the moment (as exit_reaction), so
+  /// element 0's end 1 is minus the static exit reaction in the element's axes.
+  void element_forces(double t, const Vector& u, ElementForces2D& forces) {
+    dofs_.scatter_free(u, full_u_);
+    const AxialState st = motion_.at(t);
+    forces.resize(n_);
+    forces.time = t;
+    const Vec6 zero = Vec6::Zero();
+    Vec6 q, Re;
+    for (int e = 1; e <= n_; ++e) {
+      gather(e, full_u_, q);
+      const SlidingElementMotion m = SlidingElementMotion::at(st, e, n_);
+      element_.evaluate(m, q, zero, zero, false, Re, nullptr, nullptr, nullptr);
+      const double dth1 = E::rotation_derivatives(m, q[2])[0], dth2 = E::rotation_derivatives(m, q[5])[0];
+      const Eigen::Vector2d d(m.lo + q[3] - q[0], q[4] - q[1]);  // chord: mesh points s, s + lo displaced
+      const double l = d.norm();
+      forces.set(e - 1, end_sections_from_end_forces(Eigen::Vector3d(Re[0], Re[1], Re[2] / dth1),
+                                                     Eigen::Vector3d(Re[3], Re[4], Re[5] / dth2), d.x() / l, d.y() / l));
     }
   }
 
