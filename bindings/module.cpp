@@ -216,16 +216,44 @@ struct ShapeRecord {
   }
 };
 
+// The element forces of a run ([output] forces = true), one (rows, elements) array per end
+// force (fem/element_forces.hpp); slidebeam.results.ElementForceHistory names them.
+struct ForcesRecord {
+  static constexpr const char* kFields[] = {"N1", "V1", "M1", "N2", "V2", "M2"};
+  std::vector<double> values[6];
+  std::size_t rows = 0;
+  int elements = 0;
+
+  void add(const ElementForces2D& f) {
+    elements = f.elements();
+    const Eigen::VectorXd* v[6] = {&f.N1, &f.V1, &f.M1, &f.N2, &f.V2, &f.M2};
+    for (int k = 0; k < 6; ++k) values[k].insert(values[k].end(), v[k]->data(), v[k]->data() + elements);
+    ++rows;
+  }
+  py::object to_python() const {
+    if (rows == 0) return py::none();
+    py::dict d;
+    for (int k = 0; k < 6; ++k) {
+      py::array_t<double> a({rows, static_cast<std::size_t>(elements)});
+      std::copy(values[k].begin(), values[k].end(), a.mutable_data());
+      d[kFields[k]] = a;
+    }
+    return std::move(d);
+  }
+};
+
 // Runs a parsed case with the GIL released, polling Ctrl-C at every converged row;
 // returns (columns, rows, completed, message, interrupted, warnings) (Python raises
 // KeyboardInterrupt with the rows as .partial when interrupted), and with `with_shape` a
-// seventh entry: None, or with [output] shape = true the dict of ShapeRecord.
+// seventh and an eighth entry: None, or with [output] shape = true the dict of ShapeRecord,
+// and None, or with [output] forces = true the dict of ForcesRecord.
 py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false, const py::object& progress = py::none(),
                            bool observed = false) {
   io::RunOutcome r;
   InterruptPoller poller;
   ProgressCallback on_progress{progress};
   ShapeRecord shape;
+  ForcesRecord forces;
   clear_cancel();
   {
     py::gil_scoped_release release;
@@ -235,19 +263,19 @@ py::tuple run_case_polling(const io::CaseSpec& c, bool with_shape = false, const
           poller.poll();
           on_progress(row);
         },
-        true, [&](const NodalShape2D& s) { shape.add(s); });
+        true, [&](const NodalShape2D& s) { shape.add(s); }, [&](const ElementForces2D& f) { forces.add(f); });
   }
   const bool interrupted = r.interrupted || poller.interrupted || cancel_requested();
   clear_cancel();
   if (on_progress.error) std::rethrow_exception(on_progress.error);
-  if (observed)  // (columns, rows, completed, message, interrupted, warnings, shape, stopped by the callback)
+  if (observed)  // (columns, rows, completed, message, interrupted, warnings, shape, forces, stopped by the callback)
     return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message,
-                          interrupted && !on_progress.stopped, r.warnings, shape.to_python(), on_progress.stopped);
+                          interrupted && !on_progress.stopped, r.warnings, shape.to_python(), forces.to_python(), on_progress.stopped);
   if (!with_shape)
     return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
                           r.warnings);
   return py::make_tuple(r.table.columns, rows_to_array(r.table.rows, r.table.columns.size()), r.completed, r.message, interrupted,
-                        r.warnings, shape.to_python());
+                        r.warnings, shape.to_python(), forces.to_python());
 }
 
 // A [sliding] case whose axial motion is given by Python callables L(t), V(t), dV/dt(t)

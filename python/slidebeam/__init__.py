@@ -16,7 +16,8 @@ from __future__ import annotations
 
 from ._core import InputError, Model, Section
 from ._version import __version__  # noqa: F401  (slidebeam.__version__)
-from .results import AnalysisError, BalanceWarning, DynamicResult, NodalHistory, Result, StaticResult, Table
+from .results import (AnalysisError, BalanceWarning, DynamicResult, ElementForceHistory, NodalHistory, Result, StaticResult,
+                      Table)
 from .cases import case_with, example_case, examples, example_text, run_case, solve_dynamic, solve_static, validate_case
 
 __all__ = [
@@ -26,6 +27,7 @@ __all__ = [
     "InputError",
     "Model",
     "NodalHistory",
+    "ElementForceHistory",
     "Result",
     "Section",
     "StaticResult",

@@ -60,8 +60,9 @@ class _ChartOutput(TypedDict):
 
 # (columns, rows (n, columns), completed, message): the table the CLI writes to CSV.
 _RunOutput = tuple[list[str], _Array, bool, str, bool, list[str]]
-_RunOutputWithShape = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]]]
-_RunOutputObserved = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]], bool]
+_RunOutputWithShape = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]], Optional[dict[str, _Array]]]
+_RunOutputObserved = tuple[list[str], _Array, bool, str, bool, list[str], Optional[dict[str, _Array]], Optional[dict[str, _Array]],
+                           bool]
 
 class InputError(ValueError):
     """Invalid input; the message starts with the field, e.g. 'material.E: must be ... got -1'."""
@@ -141,7 +142,7 @@ def run_case_text(text: str, source: str = 'case') -> _RunOutput:
     """Parses and runs a TOML case (GIL released, Ctrl-C polled); returns (columns, rows, completed, message, interrupted, warnings)."""
 
 def run_case_text_with_shape(text: str, source: str = 'case') -> _RunOutputWithShape:
-    """As run_case_text, plus the nodal shape: None, or with [output] shape = true {"x", "y", "theta", "u1", "u2"[, "x1", "x2"]: (rows, nodes) arrays}."""
+    """As run_case_text, plus the nodal shape: None, or with [output] shape = true {"x", "y", "theta", "u1", "u2"[, "x1", "x2"]: (rows, nodes) arrays}, and the element forces: None, or with [output] forces = true {"N1", "V1", "M1", "N2", "V2", "M2": (rows, elements) arrays}."""
 
 def run_case_text_observed(text: str, source: str, progress: Callable[[dict[str, float]], Any]) -> _RunOutputObserved:
     """As run_case_text_with_shape, calling progress(row dict) at most every 0.1 s (False stops the run); the last entry: stopped by it."""
@@ -156,7 +157,7 @@ def run_sliding_case_text(text: str, source: str, L: Callable[[float], float], V
 
 def run_sliding_case_text_with_shape(text: str, source: str, L: Callable[[float], float], V: Callable[[float], float],
                                      dV: Callable[[float], float]) -> _RunOutputWithShape:
-    """As run_sliding_case_text, plus the nodal shape (see run_case_text_with_shape)."""
+    """As run_sliding_case_text, plus the nodal shape and the element forces (see run_case_text_with_shape)."""
 
 def validate_case_text(text: str, source: str = 'case') -> int:
     """Validates a TOML case without running it; returns the number of free DOFs (modes for Galerkin)."""

@@ -12,7 +12,9 @@ arrays (Table: "data" with attribute "columns", plus one dataset per column unde
 A Table with the nodal shape of its rows ([output] shape = true) adds the (rows, nodes)
 arrays nodal_x, nodal_y, nodal_theta, nodal_u1, nodal_u2 (and nodal_x1, nodal_x2 for
 sliding beams): npz entries of those names, h5 datasets /nodal/x, /nodal/y, ... (files
-without them read back as before)."""
+without them read back as before). With its element forces ([output] forces = true) it adds
+the (rows, elements) arrays forces_N1, forces_V1, forces_M1, forces_N2, forces_V2, forces_M2
+(h5: /forces/N1, ...)."""
 from __future__ import annotations
 
 import contextlib
@@ -28,7 +30,8 @@ from ._version import __version__
 FORMAT = 1
 #: The arrays each kind of result stores (the fields of the result classes of the same name).
 ARRAYS = {
-    "Table": ("data", "nodal_x", "nodal_y", "nodal_theta", "nodal_u1", "nodal_u2", "nodal_x1", "nodal_x2"),
+    "Table": ("data", "nodal_x", "nodal_y", "nodal_theta", "nodal_u1", "nodal_u2", "nodal_x1", "nodal_x2", "forces_N1",
+              "forces_V1", "forces_M1", "forces_N2", "forces_V2", "forces_M2"),
     "StaticResult": ("load_factor", "displacements", "iterations", "nodes"),
     "DynamicResult": ("t", "displacements", "velocities", "accelerations", "kinetic_energy", "strain_energy", "iterations",
                       "nodes"),
@@ -36,8 +39,12 @@ ARRAYS = {
 
 
 def _h5_name(array: str) -> str:
-    """The HDF5 path of an array: the nodal shape in the group /nodal (nodal_x -> nodal/x)."""
-    return "nodal/" + array[len("nodal_"):] if array.startswith("nodal_") else array
+    """The HDF5 path of an array: the nodal shape in the group /nodal (nodal_x -> nodal/x),
+    the element forces in /forces (forces_N1 -> forces/N1)."""
+    for group in ("nodal", "forces"):
+        if array.startswith(group + "_"):
+            return group + "/" + array[len(group) + 1:]
+    return array
 
 
 def format_of(path: str) -> str:

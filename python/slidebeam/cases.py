@@ -44,7 +44,9 @@ def run_case(case: Union[str, os.PathLike, dict], progress: Progress = None) -> 
     or a case dict (the same keys as a TOML case file) and returns the table the CLI
     writes to CSV. With [output] shape = true (planar frames and sliding beams) the table
     also holds every node's shape at each row: `table.nodal.x`, `.y`, `.theta`, ...
-    ((rows, nodes) arrays, slidebeam.results.NodalHistory).
+    ((rows, nodes) arrays, slidebeam.results.NodalHistory), and with [output] forces = true
+    every element's end section forces: `table.element_forces.N1`, ..., `.M2` ((rows,
+    elements) arrays, slidebeam.results.ElementForceHistory).
 
     progress=True shows a progress bar (tqdm if installed); a callable is called with the
     latest row as a dict {column: value} at most every 0.1 s, and returning False stops the
@@ -58,13 +60,14 @@ def run_case(case: Union[str, os.PathLike, dict], progress: Progress = None) -> 
     call, done = observer(progress, text)
     try:
         if call is None:
-            columns, rows, completed, message, stopped, warned, shape = _core.run_case_text_with_shape(text, source)
+            columns, rows, completed, message, stopped, warned, shape, forces = _core.run_case_text_with_shape(text, source)
             by_callback = False
         else:
-            columns, rows, completed, message, stopped, warned, shape, by_callback = _core.run_case_text_observed(text, source, call)
+            columns, rows, completed, message, stopped, warned, shape, forces, by_callback = _core.run_case_text_observed(
+                text, source, call)
     finally:
         done()
-    table = Table(columns, rows, completed, message, case_text=text, source=source, nodal=shape)
+    table = Table(columns, rows, completed, message, case_text=text, source=source, nodal=shape, element_forces=forces)
     warn_balances(table, warned)
     if by_callback:
         table.completed, table.message = False, stopped_message(table, span_of(text)[0])

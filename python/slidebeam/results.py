@@ -5,7 +5,8 @@ failure of a front-end function its type (InputError or AnalysisError with `.par
 Every run's result is a `Result` (Table from run_case / SlidingBeam.run / sweeps,
 StaticResult from solve_static, DynamicResult from solve_dynamic) with one interface:
 `t` (time, or load factor of a static run), columns by name (`result["tip_u2"]`,
-`result.columns`), `nodal` (the whole shape at the saved rows, NodalHistory), `to_table()`,
+`result.columns`), `nodal` (the whole shape at the saved rows, NodalHistory),
+`element_forces` (the end section forces of every element, ElementForceHistory), `to_table()`,
 `to_pandas()`, `to_xarray()` (units as attributes) and `save()` (slidebeam.load reads it
 back). Every plot and animation of slidebeam.plot takes any of them."""
 from __future__ import annotations
@@ -54,6 +55,23 @@ class Result:
                              "(SlidingBeam.run(..., shape=True)); solve_static/solve_dynamic results always have it")
         return nod
 
+    @property
+    def has_element_forces(self) -> bool:
+        """Whether the result holds the element forces of its rows (see `element_forces`)."""
+        return self.to_table()._forces is not None
+
+    @property
+    def element_forces(self) -> "ElementForceHistory":
+        """The section forces at both ends of every element at the saved rows:
+        ElementForceHistory of (rows, elements) arrays N1, V1, M1, N2, V2, M2 (co-rotated
+        element axes; docs/case-files.md "Element forces"). Case runs record them when the
+        case says [output] forces = true (SlidingBeam.run(..., forces=True))."""
+        forces = self.to_table()._forces
+        if forces is None:
+            raise ValueError("result: this run recorded no element forces; set [output] forces = true in its case "
+                             "(SlidingBeam.run(..., forces=True))")
+        return forces
+
     def to_pandas(self):
         """A pandas DataFrame of the columns (pandas must be installed); the nodal shape is
         `result.nodal.to_pandas()` (long format)."""
@@ -76,6 +94,11 @@ class Result:
             coords["node"] = ("node", nod.node)
             for f in nod.fields:
                 data_vars[f] = ((dim, "node"), getattr(nod, f), {"units": nod.units[f], "long_name": NODAL_DESCRIPTIONS[f]})
+        if tab._forces is not None:
+            forces = tab._forces
+            coords["element"] = ("element", forces.element)
+            for f in FORCE_FIELDS:
+                data_vars[f] = ((dim, "element"), getattr(forces, f), {"units": forces.units[f], "long_name": FORCE_DESCRIPTIONS[f]})
         attrs = {"completed": int(tab.completed), "message": tab.message, "source": tab.source, "case_text": tab.case_text}
         return xr.Dataset(data_vars, coords=coords, attrs=attrs)
 
@@ -235,6 +258,96 @@ class NodalHistory:
         return xr.Dataset(data_vars, coords=coords)
 
 
+FORCE_FIELDS = ("N1", "V1", "M1", "N2", "V2", "M2")
+FORCE_DESCRIPTIONS = {
+    "N1": "axial force at end 1 along the element chord e1 (tension > 0)",
+    "V1": "shear force at end 1 along e2 (e1 turned +90 degrees)",
+    "M1": "bending moment at end 1 (counter-clockwise > 0)",
+    "N2": "axial force at end 2 along the element chord e1 (tension > 0)",
+    "V2": "shear force at end 2 along e2 (e1 turned +90 degrees)",
+    "M2": "bending moment at end 2 (counter-clockwise > 0)",
+}
+
+
+class ElementForceHistory:
+    """The section forces at both ends of every element at the saved rows of a run:
+    (rows, elements) numpy arrays N1, V1, M1 (end 1) and N2, V2, M2 (end 2).
+
+    Axes: the element's co-rotated local axes at that row, e1 along the deformed chord
+    from end 1 to end 2, e2 = e1 turned +90 degrees (sliding beams: in the channel frame).
+    At each end N, V are the components along e1, e2 of the force that the part beyond the
+    section (towards end 2 and on) exerts on the part before it, M its moment
+    (counter-clockwise > 0): N > 0 is tension, M = EI dtheta/ds for small strains. The
+    elastic (stiffness) part only: no inertia or damping forces (docs/case-files.md
+    "Element forces"). Elements as the model lists them (frames: beams, then trusses;
+    sliding beams: 0 at the exit). time: the rows' t (or load factor), element:
+    0..elements-1, units: field -> unit (SI for sliding beams, the model's for frames)."""
+
+    N1: np.ndarray
+    V1: np.ndarray
+    M1: np.ndarray
+    N2: np.ndarray
+    V2: np.ndarray
+    M2: np.ndarray
+
+    def __init__(self, time, arrays: Dict[str, np.ndarray], time_name: str = "t", si: bool = True):
+        self.time = np.asarray(time, dtype=float)
+        self.time_name = time_name
+        for f in FORCE_FIELDS:
+            a = arrays.get(f)
+            if a is None:
+                raise ValueError(f"element_forces: field {f!r} is missing")
+            setattr(self, f, np.asarray(a, dtype=float).reshape(len(self.time), -1))
+        force, moment = ("N", "N m") if si else ("force", "force length")
+        self.units = {f: (moment if f.startswith("M") else force) for f in FORCE_FIELDS}
+        self.units[time_name] = "s" if time_name == "t" else "1"
+
+    @property
+    def fields(self) -> List[str]:
+        return list(FORCE_FIELDS)
+
+    @property
+    def element(self) -> np.ndarray:
+        return np.arange(self.N1.shape[1])
+
+    @property
+    def elements(self) -> int:
+        return int(self.N1.shape[1])
+
+    def __len__(self) -> int:
+        return int(self.N1.shape[0])
+
+    def __repr__(self) -> str:
+        return f"ElementForceHistory({len(self)} rows x {self.elements} elements, fields={self.fields})"
+
+    def arrays(self) -> Dict[str, np.ndarray]:
+        return {f: getattr(self, f) for f in FORCE_FIELDS}
+
+    def rows(self, index) -> "ElementForceHistory":
+        """The same history at the rows `index` (a slice, an index array or a boolean mask)."""
+        idx = np.arange(len(self))[index]
+        return ElementForceHistory(self.time[idx], {f: a[idx] for f, a in self.arrays().items()}, self.time_name,
+                                   self.units["N1"] == "N")
+
+    def to_pandas(self):
+        """A long DataFrame: one line per row and element (time, element, N1, ..., M2), as
+        the CLI's <stem>-forces.csv."""
+        pd = optional_module("pandas", "ElementForceHistory.to_pandas")
+        n, k = len(self), self.elements
+        out = {self.time_name: np.repeat(self.time, k), "element": np.tile(self.element, n)}
+        out.update({f: a.reshape(-1) for f, a in self.arrays().items()})
+        return pd.DataFrame(out)
+
+    def to_xarray(self):
+        """An xarray Dataset over (time, element) with units in the attrs."""
+        xr = optional_module("xarray", "ElementForceHistory.to_xarray")
+        dim = self.time_name
+        data_vars = {f: ((dim, "element"), a, {"units": self.units[f], "long_name": FORCE_DESCRIPTIONS[f]})
+                     for f, a in self.arrays().items()}
+        coords = {dim: (dim, self.time, {"units": self.units[dim]}), "element": ("element", self.element)}
+        return xr.Dataset(data_vars, coords=coords)
+
+
 class Table(Result):
     """A result table: named columns (numpy arrays) of equal length, as the CLI writes
     to CSV (`load_factor`, `tip_u1`, `tip_u2`, `tip_theta`, `iterations`, ...).
@@ -244,7 +357,8 @@ class Table(Result):
     .npz or .h5 (slidebeam.load reads it back)."""
 
     def __init__(self, columns: List[str], data: np.ndarray, completed: bool = True, message: str = "",
-                 case_text: str = "", source: str = "", nodal: Optional[Dict[str, np.ndarray]] = None):
+                 case_text: str = "", source: str = "", nodal: Optional[Dict[str, np.ndarray]] = None,
+                 element_forces: Optional[Dict[str, np.ndarray]] = None):
         self.columns = list(columns)
         data = np.asarray(data, dtype=float)
         self.data = data.reshape(-1, len(self.columns)) if self.columns else data.reshape(0, 0)
@@ -257,6 +371,9 @@ class Table(Result):
         self._nodal: Optional[NodalHistory] = None
         if nodal is not None:
             self.set_nodal(nodal)
+        self._forces: Optional[ElementForceHistory] = None
+        if element_forces is not None:
+            self.set_element_forces(element_forces)
 
     def set_nodal(self, nodal) -> None:
         """Attaches the nodal shape of the rows: a NodalHistory, or the dict of (rows, nodes)
@@ -268,6 +385,17 @@ class Table(Result):
             self._nodal = NodalHistory(self[tc], nodal, tc, uses_si_units(self.columns))
         if self._nodal is not None and len(self._nodal) != len(self):
             raise ValueError(f"nodal: {len(self._nodal)} rows of shapes for a table of {len(self)} rows")
+
+    def set_element_forces(self, forces) -> None:
+        """Attaches the element forces of the rows: an ElementForceHistory, or the dict of
+        (rows, elements) arrays a case run returns ([output] forces = true)."""
+        if forces is None or isinstance(forces, ElementForceHistory):
+            self._forces = forces
+        else:
+            tc = independent_column(self.columns)
+            self._forces = ElementForceHistory(self[tc], forces, tc, uses_si_units(self.columns))
+        if self._forces is not None and len(self._forces) != len(self):
+            raise ValueError(f"element_forces: {len(self._forces)} rows of forces for a table of {len(self)} rows")
 
     def to_table(self) -> "Table":
         return self
@@ -299,8 +427,8 @@ class Table(Result):
         return loads(self.case_text, self.source or "case")
 
     def save(self, path) -> str:
-        """Writes columns, data, completed, message, case_text, the nodal shape (when
-        recorded) and the slidebeam version to `path`: .npz (numpy, no pickles) or
+        """Writes columns, data, completed, message, case_text, the nodal shape and the
+        element forces (when recorded) and the slidebeam version to `path`: .npz (numpy, no pickles) or
         .h5/.hdf5 (h5py). Returns the path."""
         return write_result(self, path)
 
@@ -534,6 +662,8 @@ def _file_contents(result):
         arrays = {"data": result.data}
         if result._nodal is not None:  # [output] shape = true: datasets nodal_x, nodal_y, ...
             arrays.update({"nodal_" + f: a for f, a in result._nodal.arrays().items()})
+        if result._forces is not None:  # [output] forces = true: datasets forces_N1, ...
+            arrays.update({"forces_" + f: a for f, a in result._forces.arrays().items()})
         strings = {"case_text": result.case_text, "source": result.source}
         return "Table", arrays, strings, list(result.columns)
     for kind in ("StaticResult", "DynamicResult"):

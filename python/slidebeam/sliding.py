@@ -149,9 +149,11 @@ class SlidingBeam:
     def case(self, motion: Union[dict, UserMotion], t_end: float, dt: float, *, t_start: float = 0.0,
              damping: Union[None, str, dict] = None, loads: Sequence[dict] = (),
              initial: Optional[dict] = None, integrator: str = "newmark", rho_inf: Optional[float] = None,
-             output_every: int = 1, shape: bool = False, **analysis) -> dict:
+             output_every: int = 1, shape: bool = False, forces: bool = False, **analysis) -> dict:
         """The case dict (the keys of a TOML case file) for these settings; shape = True
-        records every node at each written row ([output] shape, the table's `.nodal`)."""
+        records every node at each written row ([output] shape, the table's `.nodal`),
+        forces = True every element's end section forces ([output] forces, the table's
+        `.element_forces`)."""
         beam = {"E": self.E, "A": self.A, "I": self.I, "rho": self.rho}
         if self.total_length is not None:
             beam["total_length"] = self.total_length
@@ -176,6 +178,8 @@ class SlidingBeam:
                 "motion": mot, "sliding": sliding, "analysis": an, "output": {"every": output_every}}
         if shape:
             case["output"]["shape"] = shape
+        if forces:
+            case["output"]["forces"] = forces
         if damping is not None:
             case["damping"] = {"kind": damping} if isinstance(damping, str) else dict(damping)
         if loads:
@@ -192,7 +196,9 @@ class SlidingBeam:
         t, L, V, tip_u1, tip_u2, tip_theta, tip_deflection, tip_x, tip_y, kinetic_energy,
         strain_energy, gravity_energy, drive_force, drive_power, load_power, damping_power,
         iterations); with shape=True also every node at each row (`table.nodal`: x, y global,
-        x1, x2 in the channel frame, theta, u1, u2; (rows, nodes) arrays). progress: True for a
+        x1, x2 in the channel frame, theta, u1, u2; (rows, nodes) arrays), with forces=True every
+        element's end section forces (`table.element_forces`: N1, V1, M1, N2, V2, M2; (rows,
+        elements) arrays, element 0 at the exit). progress: True for a
         progress bar, or a callable of the latest row (dict) that stops the run by returning
         False (as slidebeam.run_case). Raises InputError for bad input and AnalysisError (with `.partial`)
         when the run stops early; Ctrl-C raises KeyboardInterrupt with `.partial`."""
@@ -202,14 +208,14 @@ class SlidingBeam:
         call, done = observer(progress, text)
         try:
             if isinstance(motion, UserMotion):
-                columns, rows, completed, message, stopped, warned, nodal, by_callback = _core.run_sliding_case_text_observed(
-                    text, "sliding", motion.L, motion.V, motion.dV, call)
+                columns, rows, completed, message, stopped, warned, nodal, forces, by_callback = (
+                    _core.run_sliding_case_text_observed(text, "sliding", motion.L, motion.V, motion.dV, call))
             else:
-                columns, rows, completed, message, stopped, warned, nodal, by_callback = _core.run_case_text_observed(
+                columns, rows, completed, message, stopped, warned, nodal, forces, by_callback = _core.run_case_text_observed(
                     text, "sliding", call)
         finally:
             done()
-        table = Table(columns, rows, completed, message, nodal=nodal)
+        table = Table(columns, rows, completed, message, nodal=nodal, element_forces=forces)
         warn_balances(table, warned)
         if by_callback:
             table.completed, table.message = False, stopped_message(table, "t")

@@ -41,6 +41,9 @@ def _build(kind: str, arrays: Dict[str, Any], meta: Dict[str, Any], columns, pat
         nodal = {n[len("nodal_"):]: a for n, a in arrays.items() if n.startswith("nodal_")}
         if nodal:
             t.set_nodal(nodal)
+        forces = {n[len("forces_"):]: a for n, a in arrays.items() if n.startswith("forces_")}
+        if forces:
+            t.set_element_forces(forces)
     elif kind in _resultfile.ARRAYS:
         cls = StaticResult if kind == "StaticResult" else DynamicResult
         kw: Dict[str, Any] = {n: arrays.get(n) for n in _resultfile.ARRAYS[kind]}
