@@ -13,7 +13,8 @@
 //    (SlidingBeamSystem::exit_reaction, from the assembled exit equations), and the free
 //    part's statics gives the root moment P (L + tip_u1).
 // Tolerances: Newton's energy test leaves residual forces of ~1e-10 of the load here
-// (measured below, see each check), so 1e-8 relative.
+// (measured below, see each check), so 1e-8 relative. Everything is in the namespace
+// element_forces_test (the io tests share unity translation units).
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -68,9 +69,6 @@ Eigen::Vector2d node(const NodalShape2D& s, int k) { return {s.x[k], s.y[k]}; }
 /// The updated Lagrangian beam takes the k = 10 load in 60 increments (examples/ul-tip-load.toml).
 std::string increments(const std::string& formulation) { return formulation == "ul" ? "analysis.increments=60" : "analysis.increments=10"; }
 
-}  // namespace element_forces_test
-
-using namespace element_forces_test;
 
 TEST_CASE("element forces: the tip-loaded elastica's free part is in equilibrium at every element end", "[io][forces]") {
   // tip-load example: L = 100 in, P = 833.33 lb = 10 EI/L^2 upward at the tip (k = 10). The
@@ -211,7 +209,6 @@ TEST_CASE("element forces: an axially loaded column and truss bar carry N = the 
   }
 }
 
-namespace element_forces_test {
 // The dissertation's aluminium strip (section 6.3), held at constant length, under a tip
 // force P across the channel applied at t = 0, with mass-proportional damping alpha = 90/s
 // (critical for the first mode, omega_1 = 45 rad/s; its amplitude decays as exp(-alpha t/2))
@@ -227,7 +224,6 @@ std::string sliding_settled(const std::string& formulation, double P) {
          "[[loads]]\nf2 = " + slidebeam::detail::format_value(P) + "\n"
          "[analysis]\nt_end = 0.6\ndt = 2.0e-3\nintegrator = \"generalized-alpha\"\nrho_inf = 0.0\n[output]\nevery = 100\nreactions = true\nforces = true\nshape = true\n";
 }
-}  // namespace element_forces_test
 
 TEST_CASE("element forces of a sliding beam: the root section is the exit reaction, the root moment the free part's statics", "[io][forces][sliding]") {
   // P = 2 EI/L^2 (a large deflection). The exit reaction columns come from the assembled
@@ -282,3 +278,5 @@ TEST_CASE("output.forces: a boolean, refused by name; 3D frames refuse it; off b
   CHECK(forces_csv_path("dir.v2/run") == "dir.v2/run-forces.csv");
   CHECK(forces_columns("t") == std::vector<std::string>{"t", "element", "N1", "V1", "M1", "N2", "V2", "M2"});
 }
+
+}  // namespace element_forces_test
