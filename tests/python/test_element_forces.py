@@ -61,7 +61,7 @@ def test_cli_writes_the_forces_file_beside_the_csv(tmp_path):
     with open(tmp_path / "tip-shape.csv") as f:
         shape = list(csv.DictReader(f))
     assert list(rows[0].keys()) == ["load_factor", "element", "N1", "V1", "M1", "N2", "V2", "M2"]
-    assert len(rows) == 10 * 16  # 10 load steps x 16 elements, in order
+    assert len(rows) == 11 * 16  # the unloaded start and 10 load steps x 16 elements, in order
     assert [int(r["element"]) for r in rows[:16]] == list(range(16))
     last = [r for r in rows if float(r["load_factor"]) == 1.0]
     nodes = [r for r in shape if float(r["load_factor"]) == 1.0]

@@ -29,14 +29,15 @@ struct ElementForces2D {
   void resize(int n) {
     for (Eigen::VectorXd* v : {&N1, &V1, &M1, &N2, &V2, &M2}) v->resize(n);
   }
-  /// Stores element e's sections (N1, V1, M1, N2, V2, M2).
+  /// Stores element e's sections (N1, V1, M1, N2, V2, M2); + 0.0 writes an unloaded
+  /// section's -0 (a negated zero force) as 0.
   void set(int e, const std::array<double, 6>& s) {
-    N1[e] = s[0];
-    V1[e] = s[1];
-    M1[e] = s[2];
-    N2[e] = s[3];
-    V2[e] = s[4];
-    M2[e] = s[5];
+    N1[e] = s[0] + 0.0;
+    V1[e] = s[1] + 0.0;
+    M1[e] = s[2] + 0.0;
+    N2[e] = s[3] + 0.0;
+    V2[e] = s[4] + 0.0;
+    M2[e] = s[5] + 0.0;
   }
 };
 
