@@ -125,3 +125,24 @@ def test_sliding_beam_exit_section_is_the_exit_reaction():
     np.testing.assert_allclose(-root, [reacted["exit_f1"][-1], reacted["exit_f2"][-1]], rtol=0, atol=1e-8 * P)
     np.testing.assert_allclose(-ef.M1[-1, 0], reacted["exit_moment"][-1], rtol=0, atol=1e-8 * P * L)
     np.testing.assert_allclose(ef.M1[-1, 0], P * (L + tab["tip_u1"][-1]), rtol=1e-8)
+
+
+def test_dynamic_frame_tip_section_is_newtons_second_law_of_the_tip_mass():
+    # cantilever-ramp with lumped masses: the part beyond the last element's end 2 is the
+    # tip node, a point mass m = rho A lo / 2 and rotary inertia J = rho A lo^3 / 78
+    # (elements/corotational_beam2d.hpp's lumped masses) under the tip load F(t). Its
+    # equation of motion gives the section without the element: (F - m a, -J alpha), a the
+    # tip_a* columns. The element forces are elastic only; the inertia m a reaches 29 % of
+    # P here, the agreement measured is 1.4e-12 P (Newton's tolerance), checked to 1e-9.
+    tab = sb.run_case(sb.case_with("cantilever-ramp", overrides={"mass.model": "lumped", "output.forces": True,
+                                                                 "output.shape": True, "analysis.t_end": 0.1}))
+    ef, nod = tab.element_forces, tab.nodal
+    assert ef.N2.shape == (len(tab), 4)
+    np.testing.assert_array_equal(ef.time, tab["t"])
+    rhoA, lo, P = 7.3e-4 * 25.0, 25.0, 312500.0
+    m, J = 0.5 * rhoA * lo, rhoA * lo**3 / 78.0
+    F = P * np.minimum(tab["t"] / 0.03, 1.0)  # history "ramp-constant", t1 = 0.03
+    f = _global(ef.N2[:, -1], ef.V2[:, -1], nod.x[:, -2], nod.y[:, -2], nod.x[:, -1], nod.y[:, -1])
+    np.testing.assert_allclose(f[0], -m * tab["tip_a1"], rtol=0, atol=1e-9 * P)
+    np.testing.assert_allclose(f[1], F - m * tab["tip_a2"], rtol=0, atol=1e-9 * P)
+    np.testing.assert_allclose(ef.M2[:, -1], -J * tab["tip_atheta"], rtol=0, atol=1e-9 * P * 100.0)
