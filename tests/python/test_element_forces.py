@@ -102,7 +102,8 @@ def test_element_forces_to_pandas_and_xarray():
     xr = pytest.importorskip("xarray")
     tab = sb.run_case(sb.case_with("tip-load", overrides={"output.forces": True, "analysis.increments": 2}))
     df = tab.element_forces.to_pandas()
-    assert isinstance(df, pd.DataFrame) and list(df.columns)[:2] == ["load_factor", "element"] and len(df) == 3 * 16  # the start and 2 steps
+    assert isinstance(df, pd.DataFrame) and list(df.columns)[:2] == ["load_factor", "element"]
+    assert len(df) == 3 * 16  # the unloaded start and 2 load steps, 16 elements each
     ds = tab.element_forces.to_xarray()
     assert ds["M1"].dims == ("load_factor", "element") and ds["M1"].attrs["units"] == "force length"
     assert isinstance(tab.to_xarray()["N2"], xr.DataArray)
