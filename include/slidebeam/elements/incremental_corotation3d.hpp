@@ -14,10 +14,12 @@
 // With the rigid part removed, every remaining local rotation is a deformation of the
 // increment (small), and the element force is exact under rigid motion.
 //
-// The generic scalar S carries the derivatives with respect to the increment's nine
-// independent quantities (chord, two rotation vectors): Dual<9> gives B = d u_bar / d q,
-// NestedDual<Dual<9>, 9> also every d^2 u_bar_i / dq dq, so that the global force B^T f_bar
-// and its tangent B^T K_bar B + sum_i f_bar_i d^2 u_bar_i / dq^2 are exact.
+// The global force B^T f_bar and its tangent B^T K_bar B + sum_i f_bar_i d^2 u_bar_i / dq^2
+// need B = d u_bar / dq and the second derivatives: the element takes them in closed form
+// (incremental_corotation3d_derivatives.hpp). The functions here are generic in the scalar
+// so that nested dual numbers over the increment's nine independent quantities (chord, two
+// rotation vectors), NestedDual<Dual<9>, 9>, give the same derivatives as a reference
+// (tests/elements/ul_beam3d_derivatives.test.cpp).
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
@@ -138,12 +140,18 @@ struct CorotationReference {
   Eigen::Matrix<double, 12, 1> q;
 };
 
-/// Deformational local DOFs (see the header), in the element's ordering
-/// [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2], from the increment's nine
-/// independent quantities z = [chord c = x2 - x1 (3), w1 = r1 - r1t (3), w2 = r2 - r2t (3)]:
-/// translations enter only through the chord, so 9 dual directions suffice.
+/// The frame that follows the current chord (see the header) for the increment's nine
+/// quantities z: e1 along the chord c, e3 normal to e1 and to a = R1 a1 + R2 a2 (the nodal
+/// section vectors turned by the increment's nodal rotations), e2 = e3 x e1.
 template <class S>
-Eigen::Matrix<S, 12, 1> deformation_from_chord(const Eigen::Matrix<S, 9, 1>& z, const CorotationReference& ref) {
+struct ChordFrame {
+  corotation_detail::V3<S> e1, e2, e3, a;
+  corotation_detail::M3<S> R1, R2;
+  S lc;  ///< chord length
+};
+
+template <class S>
+ChordFrame<S> chord_frame(const Eigen::Matrix<S, 9, 1>& z, const CorotationReference& ref) {
   using namespace corotation_detail;
   using std::sqrt;
   V3<S> c, w1, w2;
@@ -152,23 +160,37 @@ Eigen::Matrix<S, 12, 1> deformation_from_chord(const Eigen::Matrix<S, 9, 1>& z, 
     w1[i] = z[3 + i];
     w2[i] = z[6 + i];
   }
-  const S lc = sqrt(dot(c, c));
-  const V3<S> e1 = c / lc;
-  const M3<S> R1 = rotation_exp(w1), R2 = rotation_exp(w2);
-  V3<S> a;
+  ChordFrame<S> F;
+  F.lc = sqrt(dot(c, c));
+  F.e1 = c / F.lc;
+  F.R1 = rotation_exp(w1);
+  F.R2 = rotation_exp(w2);
   for (int i = 0; i < 3; ++i) {
-    a[i] = S(0.0);
-    for (int k = 0; k < 3; ++k) a[i] += R1(i, k) * ref.a1[k] + R2(i, k) * ref.a2[k];
+    F.a[i] = S(0.0);
+    for (int k = 0; k < 3; ++k) F.a[i] += F.R1(i, k) * ref.a1[k] + F.R2(i, k) * ref.a2[k];
   }
-  V3<S> e3 = cross(e1, a);
-  e3 = e3 / sqrt(dot(e3, e3));
-  const V3<S> e2 = cross(e3, e1);
-  const V3<S>* E[3] = {&e1, &e2, &e3};
+  F.e3 = cross(F.e1, F.a);
+  F.e3 = F.e3 / sqrt(dot(F.e3, F.e3));
+  F.e2 = cross(F.e3, F.e1);
+  return F;
+}
+
+/// Deformational local DOFs (see the header), in the element's ordering
+/// [u1, v1, w1, tx1, ty1, tz1, u2, v2, w2, tx2, ty2, tz2], from the increment's nine
+/// independent quantities z = [chord c = x2 - x1 (3), w1 = r1 - r1t (3), w2 = r2 - r2t (3)]:
+/// translations enter only through the chord. Generic in the scalar: with the nested duals
+/// of the header's last paragraph it is the reference for the closed-form derivatives
+/// (incremental_corotation3d_derivatives.hpp) that the element uses.
+template <class S>
+Eigen::Matrix<S, 12, 1> deformation_from_chord(const Eigen::Matrix<S, 9, 1>& z, const CorotationReference& ref) {
+  using namespace corotation_detail;
+  const ChordFrame<S> F = chord_frame(z, ref);
+  const V3<S>* E[3] = {&F.e1, &F.e2, &F.e3};
   Eigen::Matrix<S, 12, 1> ub;
   for (int i = 0; i < 12; ++i) ub[i] = S(0.0);
-  ub[6] = lc - ref.length;
+  ub[6] = F.lc - ref.length;
   for (int n = 0; n < 2; ++n) {
-    const M3<S>& R = n == 0 ? R1 : R2;
+    const M3<S>& R = n == 0 ? F.R1 : F.R2;
     // D = L_c R L_t^T: rows of L_c are e1, e2, e3; (R L_t^T)(k, j) = sum_m R(k, m) L_t(j, m).
     M3<S> RLt;
     for (int k = 0; k < 3; ++k)

@@ -58,6 +58,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/element_contract.hpp"
 #include "slidebeam/elements/incremental_corotation3d.hpp"
+#include "slidebeam/elements/incremental_corotation3d_derivatives.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {
@@ -148,6 +149,8 @@ class UpdatedLagrangianBeam3D {
   /// Rows e1, e2, e3 of the local frame at the last committed configuration.
   const Eigen::Matrix3d& reference_frame() const noexcept { return ref_.L; }
   const Vec<double>& committed_dofs() const noexcept { return ref_.q; }
+  /// The committed configuration the increment is measured from (incremental_corotation3d.hpp).
+  const CorotationReference& corotation_reference() const noexcept { return ref_; }
 
   /// The increment's deformational local DOFs (incremental_corotation3d.hpp): the rigid
   /// rotation of the increment removed, local axes of the current chord frame.
@@ -329,47 +332,31 @@ class UpdatedLagrangianBeam3D {
   }
 
   /// Global force f = B^T f_bar(u_bar(q)) and tangent K = B^T K_bar B + sum_i f_bar_i
-  /// d^2 u_bar_i / dq^2, B = d u_bar / dq, from the deformational increment u_bar(q)
-  /// (incremental_corotation3d.hpp) differentiated by dual numbers: the exact derivative of f.
+  /// d^2 u_bar_i / dq^2, B = d u_bar / dq, from the deformational increment u_bar(q) and its
+  /// closed-form derivatives (incremental_corotation3d_derivatives.hpp): the exact derivative
+  /// of f. The increment's nine quantities z carry all the dependence (dz/dq = Z).
   template <class S>
   void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
     static_assert(std::is_same<S, double>::value, "UpdatedLagrangianBeam3D::internal_force is evaluated in double");
     const Eigen::Matrix<double, 9, 1> z = increment_chord_and_rotations(q, ref_);
-    static const Eigen::Matrix<double, 9, 12> Z = chord_jacobian();
-    Vec<double> ub, fb;
-    Eigen::Matrix<double, 12, 9> Bz;  // d u_bar / dz
+    DeformationalIncrementDerivatives d;
+    deformational_increment_derivatives(z, ref_, d);
+    Vec<double> fb;
     if (K) {
-      using Inner = Dual<9>;
-      using Nested = NestedDual<Inner, 9>;
-      Eigen::Matrix<Nested, 9, 1> zn;
-      for (int j = 0; j < 9; ++j) {
-        zn[j] = Nested(Inner::variable(z[j], j));
-        zn[j].d[j] = Inner(1.0);
-      }
-      const Vec<Nested> un = deformation_from_chord<Nested>(zn, ref_);
-      for (int i = 0; i < 12; ++i) {
-        ub[i] = un[i].v.v;
-        Bz.row(i) = un[i].v.d.transpose();
-      }
       Mat<double> Kb;
-      local_force<double>(ub, fb, &Kb);
-      Eigen::Matrix<double, 9, 9> Kz = Bz.transpose() * Kb * Bz;
-      for (int i : kActiveDofs)
-        for (int j = 0; j < 9; ++j)
-          for (int k = 0; k < 9; ++k) Kz(j, k) += fb[i] * un[i].d[j].d[k];
-      K->noalias() = Z.transpose() * Kz * Z;
+      local_force<double>(d.ub, fb, &Kb);
+      Eigen::Matrix<double, 9, 9> Kz = deformational_increment_hessian(d, fb);
+      Kz.noalias() += d.B.transpose() * Kb * d.B;
+      scatter_chord_matrix(Kz, *K);
     } else {
-      using D = Dual<9>;
-      Eigen::Matrix<D, 9, 1> zd;
-      for (int j = 0; j < 9; ++j) zd[j] = D::variable(z[j], j);
-      const Vec<D> ud = deformation_from_chord<D>(zd, ref_);
-      for (int i = 0; i < 12; ++i) {
-        ub[i] = ud[i].v;
-        Bz.row(i) = ud[i].d.transpose();
-      }
-      local_force<double>(ub, fb, nullptr);
+      local_force<double>(d.ub, fb, nullptr);
     }
-    f.noalias() = Z.transpose() * (Bz.transpose() * fb);
+    const Eigen::Matrix<double, 9, 1> fz = d.B.transpose() * fb;
+    // f = Z^T fz: the chord moves with d2 and against d1.
+    f.template segment<3>(0) = -fz.template segment<3>(0);
+    f.template segment<3>(3) = fz.template segment<3>(3);
+    f.template segment<3>(6) = fz.template segment<3>(0);
+    f.template segment<3>(9) = fz.template segment<3>(6);
   }
 
   /// Consistent mass (section 2.2.1) in global axes for the frame at t.
@@ -473,8 +460,14 @@ class UpdatedLagrangianBeam3D {
     ref_.L.row(2) = e3.transpose();
   }
 
-  /// Local DOFs of u_bar that the chord frame leaves free (the rest are zero by construction).
-  static constexpr int kActiveDofs[7] = {3, 4, 5, 6, 9, 10, 11};
+  /// K = Z^T Kz Z (chord_jacobian): the chord's 3 x 3 blocks enter d1 with a minus sign.
+  static void scatter_chord_matrix(const Eigen::Matrix<double, 9, 9>& Kz, Mat<double>& K) {
+    const int rows[4] = {0, 3, 0, 6};  // z block of each node block d1, r1, d2, r2
+    const double sign[4] = {-1.0, 1.0, 1.0, 1.0};
+    for (int I = 0; I < 4; ++I)
+      for (int J = 0; J < 4; ++J)
+        K.template block<3, 3>(3 * I, 3 * J) = (sign[I] * sign[J]) * Kz.template block<3, 3>(rows[I], rows[J]);
+  }
 
   Eigen::Vector3d X1_, X2_, a0_;
   CorotationReference ref_;  ///< committed configuration: nodes, section vectors, frame, chord, DOFs
