@@ -218,6 +218,7 @@ class UpdatedLagrangianBeam3D {
       const S pv[6] = {at, at1, -aw1, -aw2, av1, av2};
       C7 fc = C7::Zero();                                   // force coefficients of the station
       Eigen::Matrix<S, 7, 7> Cm = Eigen::Matrix<S, 7, 7>::Zero();  // tangent coefficients
+      S m11[6] = {S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};  // W S11 times 1, y, z, y^2, z^2, y z
       for (int j = 0; j < ns; ++j)
         for (int k = 0; k < ns; ++k) {
           const double y = 0.5 * h_ * ul_detail::gauss3_x[j], z = 0.5 * b_ * ul_detail::gauss3_x[k];
@@ -297,8 +298,14 @@ class UpdatedLagrangianBeam3D {
             Cm.noalias() += (wG * d3) * d3.transpose();
             // K_g (2.1.33)-(2.1.34)
             const S s11 = W * S11, s12 = W * (S12 + q12_), s13 = W * (S13 + q13_);
-            for (int c = 0; c < 7; ++c)
-              for (int r = 0; r < 7; ++r) Cm(r, c) += s11 * (g1[r] * g1[c] + g2[r] * g2[c] + g3[r] * g3[c]);
+            // s11 (g1 g1^T + g2 g2^T + g3 g3^T) is quadratic in (y, z): its section moments
+            // are added once per station (below).
+            m11[0] += s11;
+            m11[1] += s11 * y;
+            m11[2] += s11 * z;
+            m11[3] += s11 * (y * y);
+            m11[4] += s11 * (z * z);
+            m11[5] += s11 * (y * z);
             // sym(g1, g4) s12 + sym(g3, g5) s12 + sym(g1, g6) s13 + sym(g2, g7) s13
             for (int r = 0; r < 7; ++r) {
               const S gv = -s12 * g1[r], g5v = s12 * g3[r], g6v = -s13 * g1[r], g7v = -s13 * g2[r];
@@ -318,6 +325,26 @@ class UpdatedLagrangianBeam3D {
             }
           }
         }
+      if (K) {
+        // sum W S11 (g1 g1^T + g2 g2^T + g3 g3^T), g1 = n_u' - y n_v'' - z n_w'',
+        // g2 = n_v' - z n_theta', g3 = n_w' + y n_theta' (the rows of Theta, 2.1.13).
+        Cm(U1, U1) += m11[0];
+        Cm(V1, V1) += m11[0];
+        Cm(W1, W1) += m11[0];
+        Cm(U1, V2) -= m11[1];
+        Cm(V2, U1) -= m11[1];
+        Cm(U1, W2) -= m11[2];
+        Cm(W2, U1) -= m11[2];
+        Cm(V2, V2) += m11[3];
+        Cm(W2, W2) += m11[4];
+        Cm(V2, W2) += m11[5];
+        Cm(W2, V2) += m11[5];
+        Cm(V1, TH1) -= m11[2];
+        Cm(TH1, V1) -= m11[2];
+        Cm(W1, TH1) += m11[1];
+        Cm(TH1, W1) += m11[1];
+        Cm(TH1, TH1) += m11[3] + m11[4];
+      }
       // f += sum_a fc_a n_a; K += sum_ab C_ab n_a n_b^T, on the non-zeros.
       for (int s = 0; s < 7; ++s)
         for (int k = 0; k < nnz[s]; ++k) f[idx[s][k]] += fc[s] * val[s][k];
@@ -342,16 +369,24 @@ class UpdatedLagrangianBeam3D {
     DeformationalIncrementDerivatives d;
     deformational_increment_derivatives(z, ref_, d);
     Vec<double> fb;
+    // u_bar's rows other than the seven active ones are zero (the chord frame fixes them).
+    Eigen::Matrix<double, 7, 9> Ba;
+    for (int i = 0; i < 7; ++i) Ba.row(i) = d.B.row(kActiveDofs[i]);
     if (K) {
       Mat<double> Kb;
       local_force<double>(d.ub, fb, &Kb);
+      Eigen::Matrix<double, 7, 7> Ka;
+      for (int j = 0; j < 7; ++j)
+        for (int i = 0; i < 7; ++i) Ka(i, j) = Kb(kActiveDofs[i], kActiveDofs[j]);
       Eigen::Matrix<double, 9, 9> Kz = deformational_increment_hessian(d, fb);
-      Kz.noalias() += d.B.transpose() * Kb * d.B;
+      Kz.noalias() += Ba.transpose() * (Ka * Ba);
       scatter_chord_matrix(Kz, *K);
     } else {
       local_force<double>(d.ub, fb, nullptr);
     }
-    const Eigen::Matrix<double, 9, 1> fz = d.B.transpose() * fb;
+    Eigen::Matrix<double, 7, 1> fa;
+    for (int i = 0; i < 7; ++i) fa[i] = fb[kActiveDofs[i]];
+    const Eigen::Matrix<double, 9, 1> fz = Ba.transpose() * fa;
     // f = Z^T fz: the chord moves with d2 and against d1.
     f.template segment<3>(0) = -fz.template segment<3>(0);
     f.template segment<3>(3) = fz.template segment<3>(3);
@@ -460,6 +495,8 @@ class UpdatedLagrangianBeam3D {
     ref_.L.row(2) = e3.transpose();
   }
 
+  /// Local DOFs of u_bar that the chord frame leaves free (the rest are zero by construction).
+  static constexpr int kActiveDofs[7] = {3, 4, 5, 6, 9, 10, 11};
   /// K = Z^T Kz Z (chord_jacobian): the chord's 3 x 3 blocks enter d1 with a minus sign.
   static void scatter_chord_matrix(const Eigen::Matrix<double, 9, 9>& Kz, Mat<double>& K) {
     const int rows[4] = {0, 3, 0, 6};  // z block of each node block d1, r1, d2, r2
