@@ -202,24 +202,25 @@ inline Eigen::Matrix<double, 9, 9> deformational_increment_hessian(const Deforma
     const Eigen::Matrix<double, 3, 9> NB = N * d.B.block<3, 9>(3 + 6 * n, 0);
     H.noalias() += d.S[n].transpose() * NB;                       // (1)
     const Vec3d gn = d.Q * g;
-    H.noalias() += d.Omega.transpose() * (skew(gn) * d.A[n]);     // (2)
+    // (2) with A_n = J(w_n) on the w_n columns - Omega: the Omega part summed over n below.
+    H.block<9, 3>(0, 3 + 3 * n).noalias() += d.Omega.transpose() * (skew(gn) * d.T[n]);
     H.block<3, 3>(3 + 3 * n, 3 + 3 * n) += left_jacobian_derivative_form(gn, d.w[n], d.kw[n]);  // (3)
     gamma += gn;
   }
+  H.noalias() -= d.Omega.transpose() * (skew(gamma) * d.Omega);  // (2), the Omega part
   // (4): -Y, Y(delta, dz) = gamma . DOmega[delta] dz, term by term of
   //   gamma . omega = gamma . (e1 x dc) / lc + (gamma . e1) X(dz).
   const Mat39 E1d = -skew(e1) * d.Omega, E2d = -skew(e2) * d.Omega, E3d = -skew(e3) * d.Omega;  // delta e_i
-  Mat39 TE[2], Abd[2];  // J(w_n) delta w_n; delta abar_n
+  // delta abar_n = (J(w_n) delta w_n) x abar_n = Ab_n delta w_n; delta a = Ad delta.
+  Mat3d Ab[2];
   Mat39 Ad = Mat39::Zero();
-  Eigen::Matrix<double, 1, 9> X = Eigen::Matrix<double, 1, 9>::Zero();  // q X as a row in dz
+  Eigen::Matrix<double, 1, 9> X;  // q X as a row in dz
+  X.segment<3>(0) = -(p / lc) * e3.transpose();
   for (int n = 0; n < 2; ++n) {
-    TE[n].setZero();
-    TE[n].block<3, 3>(0, 3 + 3 * n) = d.T[n];
-    Abd[n].noalias() = -skew(d.abar[n]) * TE[n];
-    Ad += Abd[n];
+    Ab[n].noalias() = -skew(d.abar[n]) * d.T[n];
+    Ad.block<3, 3>(0, 3 + 3 * n) = Ab[n];
     X.segment<3>(3 + 3 * n) = d.abar[n].cross(e3).transpose() * d.T[n];
   }
-  X.segment<3>(0) = -(p / lc) * e3.transpose();
   const double ge = gamma.dot(e1);
   Mat9 Y = Mat9::Zero();
   // delta e1 x dc / lc and delta (1/lc)
@@ -232,9 +233,10 @@ inline Eigen::Matrix<double, 9, 9> deformational_increment_hessian(const Deforma
   // (gamma . e1) / q delta (q X)
   Mat9 dX = Mat9::Zero();
   for (int n = 0; n < 2; ++n) {
-    dX.noalias() += Abd[n].transpose() * (skew(e3) * TE[n]);
-    dX.noalias() -= E3d.transpose() * (skew(d.abar[n]) * TE[n]);
-    dX.block<3, 3>(3 + 3 * n, 3 + 3 * n) += left_jacobian_derivative_form(d.abar[n].cross(e3), d.w[n], d.kw[n]);
+    const int j = 3 + 3 * n;
+    dX.block<3, 3>(j, j).noalias() += Ab[n].transpose() * (skew(e3) * d.T[n]);
+    dX.block<9, 3>(0, j).noalias() -= E3d.transpose() * (skew(d.abar[n]) * d.T[n]);
+    dX.block<3, 3>(j, j) += left_jacobian_derivative_form(d.abar[n].cross(e3), d.w[n], d.kw[n]);
   }
   const Eigen::Matrix<double, 1, 9> dp = e1.transpose() * Ad + d.a.transpose() * E1d;
   dX.block<9, 3>(0, 0) -= dp.transpose() * e3.transpose() / lc;
