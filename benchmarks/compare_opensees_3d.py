@@ -6,7 +6,10 @@ radius 100 in in the x-y plane from (0, 0, 0), tangent +x at the clamp, centre (
 1 x 1 in section, E = 1e7 psi, G = 5e6 psi, J = 0.140577 in^4 (St Venant, square), tip load
 600 lb along +z. Prints the tip displacement (ux, uy, uz) for a few meshes.
 
-Usage: python3 benchmarks/compare_opensees_3d.py [elements] [increments]"""
+Usage: python3 benchmarks/compare_opensees_3d.py [elements] [increments]
+       python3 benchmarks/compare_opensees_3d.py --time 8,64,512 [increments]
+The second form prints one JSON line per mesh with the wall and CPU seconds of the analysis
+(model building included), to set against bench_ul3d's "ul3d_bend45" lines in one run."""
 import math
 import sys
 
@@ -48,7 +51,22 @@ def version():
         return "unknown"
 
 
+def timed(ns, increments):
+    import json
+    import time
+
+    for n in ns:
+        w0, c0 = time.perf_counter(), time.process_time()
+        ux, uy, uz = bend_tip(n, increments)
+        wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+        print(json.dumps({"benchmark": "opensees_bend45", "openseespy": version(), "n": n, "increments": increments,
+                          "wall_s": round(wall, 3), "cpu_s": round(cpu, 3), "tip": [round(ux, 6), round(uy, 6), round(uz, 6)]}))
+
+
 if __name__ == "__main__":
+    if len(sys.argv) > 1 and sys.argv[1] == "--time":
+        timed([int(x) for x in sys.argv[2].split(",")], int(sys.argv[3]) if len(sys.argv) > 3 else 60)
+        sys.exit(0)
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 8
     inc = int(sys.argv[2]) if len(sys.argv) > 2 else 60
     print("openseespy", version())
