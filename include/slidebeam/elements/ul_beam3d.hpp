@@ -58,6 +58,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/element_contract.hpp"
 #include "slidebeam/elements/incremental_corotation3d.hpp"
+#include "slidebeam/elements/incremental_corotation3d_derivatives.hpp"
 #include "slidebeam/elements/ul_beam2d.hpp"
 
 namespace slidebeam {
@@ -148,6 +149,8 @@ class UpdatedLagrangianBeam3D {
   /// Rows e1, e2, e3 of the local frame at the last committed configuration.
   const Eigen::Matrix3d& reference_frame() const noexcept { return ref_.L; }
   const Vec<double>& committed_dofs() const noexcept { return ref_.q; }
+  /// The committed configuration the increment is measured from (incremental_corotation3d.hpp).
+  const CorotationReference& corotation_reference() const noexcept { return ref_; }
 
   /// The increment's deformational local DOFs (incremental_corotation3d.hpp): the rigid
   /// rotation of the increment removed, local axes of the current chord frame.
@@ -215,6 +218,7 @@ class UpdatedLagrangianBeam3D {
       const S pv[6] = {at, at1, -aw1, -aw2, av1, av2};
       C7 fc = C7::Zero();                                   // force coefficients of the station
       Eigen::Matrix<S, 7, 7> Cm = Eigen::Matrix<S, 7, 7>::Zero();  // tangent coefficients
+      S m11[6] = {S(0.0), S(0.0), S(0.0), S(0.0), S(0.0), S(0.0)};  // W S11 times 1, y, z, y^2, z^2, y z
       for (int j = 0; j < ns; ++j)
         for (int k = 0; k < ns; ++k) {
           const double y = 0.5 * h_ * ul_detail::gauss3_x[j], z = 0.5 * b_ * ul_detail::gauss3_x[k];
@@ -294,8 +298,14 @@ class UpdatedLagrangianBeam3D {
             Cm.noalias() += (wG * d3) * d3.transpose();
             // K_g (2.1.33)-(2.1.34)
             const S s11 = W * S11, s12 = W * (S12 + q12_), s13 = W * (S13 + q13_);
-            for (int c = 0; c < 7; ++c)
-              for (int r = 0; r < 7; ++r) Cm(r, c) += s11 * (g1[r] * g1[c] + g2[r] * g2[c] + g3[r] * g3[c]);
+            // s11 (g1 g1^T + g2 g2^T + g3 g3^T) is quadratic in (y, z): its section moments
+            // are added once per station (below).
+            m11[0] += s11;
+            m11[1] += s11 * y;
+            m11[2] += s11 * z;
+            m11[3] += s11 * (y * y);
+            m11[4] += s11 * (z * z);
+            m11[5] += s11 * (y * z);
             // sym(g1, g4) s12 + sym(g3, g5) s12 + sym(g1, g6) s13 + sym(g2, g7) s13
             for (int r = 0; r < 7; ++r) {
               const S gv = -s12 * g1[r], g5v = s12 * g3[r], g6v = -s13 * g1[r], g7v = -s13 * g2[r];
@@ -315,6 +325,26 @@ class UpdatedLagrangianBeam3D {
             }
           }
         }
+      if (K) {
+        // sum W S11 (g1 g1^T + g2 g2^T + g3 g3^T), g1 = n_u' - y n_v'' - z n_w'',
+        // g2 = n_v' - z n_theta', g3 = n_w' + y n_theta' (the rows of Theta, 2.1.13).
+        Cm(U1, U1) += m11[0];
+        Cm(V1, V1) += m11[0];
+        Cm(W1, W1) += m11[0];
+        Cm(U1, V2) -= m11[1];
+        Cm(V2, U1) -= m11[1];
+        Cm(U1, W2) -= m11[2];
+        Cm(W2, U1) -= m11[2];
+        Cm(V2, V2) += m11[3];
+        Cm(W2, W2) += m11[4];
+        Cm(V2, W2) += m11[5];
+        Cm(W2, V2) += m11[5];
+        Cm(V1, TH1) -= m11[2];
+        Cm(TH1, V1) -= m11[2];
+        Cm(W1, TH1) += m11[1];
+        Cm(TH1, W1) += m11[1];
+        Cm(TH1, TH1) += m11[3] + m11[4];
+      }
       // f += sum_a fc_a n_a; K += sum_ab C_ab n_a n_b^T, on the non-zeros.
       for (int s = 0; s < 7; ++s)
         for (int k = 0; k < nnz[s]; ++k) f[idx[s][k]] += fc[s] * val[s][k];
@@ -329,47 +359,39 @@ class UpdatedLagrangianBeam3D {
   }
 
   /// Global force f = B^T f_bar(u_bar(q)) and tangent K = B^T K_bar B + sum_i f_bar_i
-  /// d^2 u_bar_i / dq^2, B = d u_bar / dq, from the deformational increment u_bar(q)
-  /// (incremental_corotation3d.hpp) differentiated by dual numbers: the exact derivative of f.
+  /// d^2 u_bar_i / dq^2, B = d u_bar / dq, from the deformational increment u_bar(q) and its
+  /// closed-form derivatives (incremental_corotation3d_derivatives.hpp): the exact derivative
+  /// of f. The increment's nine quantities z carry all the dependence (dz/dq = Z).
   template <class S>
   void internal_force(const Vec<S>& q, Vec<S>& f, Mat<S>* K) const {
     static_assert(std::is_same<S, double>::value, "UpdatedLagrangianBeam3D::internal_force is evaluated in double");
     const Eigen::Matrix<double, 9, 1> z = increment_chord_and_rotations(q, ref_);
-    static const Eigen::Matrix<double, 9, 12> Z = chord_jacobian();
-    Vec<double> ub, fb;
-    Eigen::Matrix<double, 12, 9> Bz;  // d u_bar / dz
+    DeformationalIncrementDerivatives d;
+    deformational_increment_derivatives(z, ref_, d);
+    Vec<double> fb;
+    // u_bar's rows other than the seven active ones are zero (the chord frame fixes them).
+    Eigen::Matrix<double, 7, 9> Ba;
+    for (int i = 0; i < 7; ++i) Ba.row(i) = d.B.row(kActiveDofs[i]);
     if (K) {
-      using Inner = Dual<9>;
-      using Nested = NestedDual<Inner, 9>;
-      Eigen::Matrix<Nested, 9, 1> zn;
-      for (int j = 0; j < 9; ++j) {
-        zn[j] = Nested(Inner::variable(z[j], j));
-        zn[j].d[j] = Inner(1.0);
-      }
-      const Vec<Nested> un = deformation_from_chord<Nested>(zn, ref_);
-      for (int i = 0; i < 12; ++i) {
-        ub[i] = un[i].v.v;
-        Bz.row(i) = un[i].v.d.transpose();
-      }
       Mat<double> Kb;
-      local_force<double>(ub, fb, &Kb);
-      Eigen::Matrix<double, 9, 9> Kz = Bz.transpose() * Kb * Bz;
-      for (int i : kActiveDofs)
-        for (int j = 0; j < 9; ++j)
-          for (int k = 0; k < 9; ++k) Kz(j, k) += fb[i] * un[i].d[j].d[k];
-      K->noalias() = Z.transpose() * Kz * Z;
+      local_force<double>(d.ub, fb, &Kb);
+      Eigen::Matrix<double, 7, 7> Ka;
+      for (int j = 0; j < 7; ++j)
+        for (int i = 0; i < 7; ++i) Ka(i, j) = Kb(kActiveDofs[i], kActiveDofs[j]);
+      Eigen::Matrix<double, 9, 9> Kz = deformational_increment_hessian(d, fb);
+      Kz.noalias() += Ba.transpose() * (Ka * Ba);
+      scatter_chord_matrix(Kz, *K);
     } else {
-      using D = Dual<9>;
-      Eigen::Matrix<D, 9, 1> zd;
-      for (int j = 0; j < 9; ++j) zd[j] = D::variable(z[j], j);
-      const Vec<D> ud = deformation_from_chord<D>(zd, ref_);
-      for (int i = 0; i < 12; ++i) {
-        ub[i] = ud[i].v;
-        Bz.row(i) = ud[i].d.transpose();
-      }
-      local_force<double>(ub, fb, nullptr);
+      local_force<double>(d.ub, fb, nullptr);
     }
-    f.noalias() = Z.transpose() * (Bz.transpose() * fb);
+    Eigen::Matrix<double, 7, 1> fa;
+    for (int i = 0; i < 7; ++i) fa[i] = fb[kActiveDofs[i]];
+    const Eigen::Matrix<double, 9, 1> fz = Ba.transpose() * fa;
+    // f = Z^T fz: the chord moves with d2 and against d1.
+    f.template segment<3>(0) = -fz.template segment<3>(0);
+    f.template segment<3>(3) = fz.template segment<3>(3);
+    f.template segment<3>(6) = fz.template segment<3>(0);
+    f.template segment<3>(9) = fz.template segment<3>(6);
   }
 
   /// Consistent mass (section 2.2.1) in global axes for the frame at t.
@@ -475,6 +497,14 @@ class UpdatedLagrangianBeam3D {
 
   /// Local DOFs of u_bar that the chord frame leaves free (the rest are zero by construction).
   static constexpr int kActiveDofs[7] = {3, 4, 5, 6, 9, 10, 11};
+  /// K = Z^T Kz Z (chord_jacobian): the chord's 3 x 3 blocks enter d1 with a minus sign.
+  static void scatter_chord_matrix(const Eigen::Matrix<double, 9, 9>& Kz, Mat<double>& K) {
+    const int rows[4] = {0, 3, 0, 6};  // z block of each node block d1, r1, d2, r2
+    const double sign[4] = {-1.0, 1.0, 1.0, 1.0};
+    for (int I = 0; I < 4; ++I)
+      for (int J = 0; J < 4; ++J)
+        K.template block<3, 3>(3 * I, 3 * J) = (sign[I] * sign[J]) * Kz.template block<3, 3>(rows[I], rows[J]);
+  }
 
   Eigen::Vector3d X1_, X2_, a0_;
   CorotationReference ref_;  ///< committed configuration: nodes, section vectors, frame, chord, DOFs
