@@ -38,14 +38,24 @@ def test_energy_conserving_sliding_run_has_the_newmark_columns_and_closes_its_ba
     assert np.max(np.abs(E - E[0] - W)) < 0.1 * E[0]
 
 
-def test_energy_conserving_sliding_refuses_other_formulations_and_rho_inf():
+def test_energy_conserving_sliding_refuses_other_formulations():
     case = _large_amplitude(integrator="energy-conserving")
     case["sliding"]["formulation"] = "ul"
     with pytest.raises(sb.InputError, match=r"sliding.formulation: integrator = \"energy-conserving\" needs the consistent co-rotational"):
         sb.run_case(case)
-    case = _large_amplitude(integrator="energy-conserving", rho_inf=0.9)
-    with pytest.raises(sb.InputError, match=r"analysis.rho_inf: the energy-conserving step of sliding beams has no energy-decaying variant"):
-        sb.run_case(case)
+
+
+def test_energy_conserving_sliding_with_rho_inf_below_one_runs_the_energy_decaying_variant():
+    # rho_inf < 1: (D32)-(D35) of docs/derivations/energy-conserving.md section 9. The same
+    # columns and the same start; the step differs (xi > 0 in the kinematics), so the history
+    # does too, and the run's own balance check (on, the default) passes: its account
+    # subtracts the audited numerical dissipation, so the residual stays at the Newton tolerance.
+    ec = sb.run_case(_large_amplitude(integrator="energy-conserving"))
+    ed = sb.run_case(_large_amplitude(integrator="energy-conserving", rho_inf=0.8))
+    assert ed.completed
+    assert ed.columns == ec.columns
+    assert ed["tip_deflection"][0] == ec["tip_deflection"][0]
+    assert not np.array_equal(ed["tip_deflection"], ec["tip_deflection"])
 
 
 def test_sliding_beam_run_passes_the_integrator_through():

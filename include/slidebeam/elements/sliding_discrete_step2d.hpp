@@ -15,10 +15,19 @@
 // Identity (exact algebra, (D28)): dz . r = (T1 - T0) + (U1 - U0) + delta (pL1 - pL0)/h,
 // delta = dL - h (V0 + V1)/2, whenever dq = h (v0 + v1)/2.
 //
+// Energy-decaying variant (xi > 0, (D32)-(D35)): the kinematics (D1) with xi, and f replaced by
+//     f_xi(z) = (1/2 - xi) zd0^T Mh(z) zd1 + xi zd1^T Mh(z) zd1
+//             = [T(z, (1 - 2 xi) zd0 + (1 + 2 xi) zd1) - (1 - 2 xi)^2 T(z, zd0 - zd1)] / 4   (D32)
+// (f_0 = f of (D25)), so that dz . r = (T1 - T0) + (U1 - U0) + W_kin + delta_xi (pL1 - pL0)/h
+// with W_kin = xi dzd^T Mh(z0) dzd >= 0, dzd = zd1 - zd0, delta_xi = dL - h ((1/2 - xi) V0 +
+// (1/2 + xi) V1) (D33). f_xi(z1) = (1/2 - xi) zd0 . p1 + 2 xi T1 comes from the momenta,
+// f_xi(z0) = (1/2 - xi) p0 . zd1 + 2 xi T(z0, zd1) needs one first-order evaluation more.
+//
 // Derivatives by nested dual numbers through lagrangian_parts (base/nested_dual.hpp): the
 // inner Dual<7> gives the gradients (p by zd at z1, grad f and grad U by z at z_m), the outer
 // six directions are q1, moving z1 by e_j, v1 by (dv1/dq1) e_j and z_m by e_j/2, so that
-// J = dr/dq1 is exact. Cost: 3 nested and 1 first-order Lagrangian evaluations.
+// J = dr/dq1 is exact. Cost: 3 nested and 1 first-order Lagrangian evaluations (xi > 0: one
+// first-order more, and one in doubles for the audit).
 #include <Eigen/Core>
 #include <cmath>
 #include <type_traits>
@@ -34,7 +43,9 @@ struct SlidingStepElementInput {
   Eigen::Matrix<double, 6, 1> q0, q1, v0, v1;  ///< element DOFs and rates at t0, t1 (v1 from (D1))
   double L0 = 0.0, L1 = 0.0, V0 = 0.0, V1 = 0.0;  ///< prescribed free length and its rate at t0, t1
   double h = 0.0;
-  double dv_dq = 0.0;  ///< dv1/dq1 of the kinematics (2/h)
+  double dv_dq = 0.0;  ///< dv1/dq1 of the kinematics (D1): 2/h, or 1/((1/2 + xi) h)
+  double xi = 0.0;     ///< 0: energy-conserving; > 0: the energy-decaying variant (D32)-(D33)
+  bool audit = false;  ///< fill kinetic_dissipation (one more evaluation, only the step audit needs it)
 };
 
 struct SlidingStepElementOutput {
@@ -42,6 +53,7 @@ struct SlidingStepElementOutput {
   Eigen::Matrix<double, 7, 6> J;  ///< dr/dq1
   double T0 = 0.0, T1 = 0.0, Pi0 = 0.0, Pi1 = 0.0, Vg0 = 0.0, Vg1 = 0.0;
   double pL0 = 0.0, pL1 = 0.0;  ///< dT/dV at the two ends (the delta term of (D28))
+  double kinetic_dissipation = 0.0;  ///< W_kin = xi dzd^T Mh(z0) dzd = 2 xi T(z0, zd1 - zd0) >= 0 (D33), with audit
   bool midpoint = false;        ///< (D27) fell back to the midpoint gradient
 };
 
@@ -97,19 +109,22 @@ SLIDEBEAM_FLATTEN void sliding_step_element(const E& el, const SlidingElementMot
   }
   D6 U1(out.Pi1 + out.Vg1);
   for (int j = 0; j < 6; ++j) U1.d[j] = e1[1].d[j].v + e1[2].d[j].v;
-  // z_m with zd0 + zd1 and zd0 - zd1: grad f (D25) and grad U by z, with their q1-derivatives.
+  // z_m with the rates a = (1 - 2 xi) zd0 + (1 + 2 xi) zd1 and b = (1 - 2 xi)(zd0 - zd1) (zd0 +- zd1
+  // for xi = 0): grad f_xi = [grad T(z_m, a) - grad T(z_m, b)]/4 ((D25), (D32)) and grad U by z,
+  // with their q1-derivatives.
+  const double ca = 1.0 - 2.0 * in.xi, cb = 1.0 + 2.0 * in.xi;
   Eigen::Matrix<O, 6, 1> qm, qs, qd;
   for (int i = 0; i < 6; ++i) {
     qm[i] = O(D7::variable(0.5 * (in.q0[i] + in.q1[i]), i));
     qm[i].d[i] = D7(0.5);
-    qs[i] = O(D7(in.v0[i] + in.v1[i]));
-    qs[i].d[i] = D7(in.dv_dq);
-    qd[i] = O(D7(in.v0[i] - in.v1[i]));
-    qd[i].d[i] = D7(-in.dv_dq);
+    qs[i] = O(D7(ca * in.v0[i] + cb * in.v1[i]));
+    qs[i].d[i] = D7(cb * in.dv_dq);
+    qd[i] = O(D7(ca * (in.v0[i] - in.v1[i])));
+    qd[i].d[i] = D7(-(ca * in.dv_dq));
   }
   const O Lm(D7::variable(0.5 * (in.L0 + in.L1), 6));
-  const auto es = el.template lagrangian_parts<O, O>(m, qm, qs, Lm, O(D7(in.V0 + in.V1)));
-  const auto ed = el.template lagrangian_parts<O, O>(m, qm, qd, Lm, O(D7(in.V0 - in.V1)));
+  const auto es = el.template lagrangian_parts<O, O>(m, qm, qs, Lm, O(D7(ca * in.V0 + cb * in.V1)));
+  const auto ed = el.template lagrangian_parts<O, O>(m, qm, qd, Lm, O(D7(ca * (in.V0 - in.V1))));
   D6 gf[7], gU[7];
   for (int k = 0; k < 7; ++k) {
     gf[k] = D6(0.25 * (es[0].v.d[k] - ed[0].v.d[k]));
@@ -119,13 +134,34 @@ SLIDEBEAM_FLATTEN void sliding_step_element(const E& el, const SlidingElementMot
       gU[k].d[j] = es[1].d[j].d[k] + es[2].d[j].d[k];
     }
   }
-  // f at the two ends from the momenta: f(z1) = zd0 . p1 / 2, f(z0) = p0 . zd1 / 2.
+  // f at the two ends from the momenta: f(z1) = (1/2 - xi) zd0 . p1 + 2 xi T1,
+  // f(z0) = (1/2 - xi) p0 . zd1 + 2 xi T(z0, zd1) (xi = 0: zd0 . p1 / 2 and p0 . zd1 / 2).
   const double zd0[7] = {in.v0[0], in.v0[1], in.v0[2], in.v0[3], in.v0[4], in.v0[5], in.V0};
-  D6 f1(0.0), f0(0.5 * p0[6] * in.V1);
-  for (int k = 0; k < 7; ++k) f1 += (0.5 * zd0[k]) * p1[k];
+  const double c0 = 0.5 - in.xi;
+  D6 f1(0.0), f0(c0 * p0[6] * in.V1);
+  for (int k = 0; k < 7; ++k) f1 += (c0 * zd0[k]) * p1[k];
   for (int k = 0; k < 6; ++k) {
-    f0.v += 0.5 * p0[k] * in.v1[k];
-    f0.d[k] = 0.5 * p0[k] * in.dv_dq;
+    f0.v += c0 * p0[k] * in.v1[k];
+    f0.d[k] = c0 * p0[k] * in.dv_dq;
+  }
+  out.kinetic_dissipation = 0.0;
+  if (in.xi != 0.0) {
+    D6 T1(out.T1);
+    for (int j = 0; j < 6; ++j) T1.d[j] = e1[0].d[j].v;
+    f1 += (2.0 * in.xi) * T1;
+    // T(z0, zd1) with its q1-derivative through zd1 (z0 is fixed)
+    Eigen::Matrix<D6, 6, 1> qz, qv;
+    for (int i = 0; i < 6; ++i) {
+      qz[i] = D6(in.q0[i]);
+      qv[i] = D6(in.v1[i]);
+      qv[i].d[i] = in.dv_dq;
+    }
+    const auto e01 = el.template lagrangian_parts<D6, D6>(m, qz, qv, D6(in.L0), D6(in.V1));
+    f0 += (2.0 * in.xi) * e01[0];
+    if (in.audit) {
+      const Eigen::Matrix<double, 6, 1> dv = in.v1 - in.v0;
+      out.kinetic_dissipation = 2.0 * in.xi * el.template lagrangian_parts<double, double>(m, in.q0, dv, in.L0, in.V1 - in.V0)[0];
+    }
   }
   const D6 U0(out.Pi0 + out.Vg0);
   // (D27): the metric, unit-consistent (lengths over the mid-step element length).

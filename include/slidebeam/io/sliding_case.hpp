@@ -16,7 +16,7 @@
 //   [initial]  tip_load = [f1, f2, moment] or tip_deflection = d (transverse, solved for f2):
 //              static deflection released at t_start (section 6.3); or mode = k, amplitude = a
 //              (sliding/mode_shape_start.hpp); velocity = "mesh" | "material"
-//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc, rho_inf = 1), beta, gamma,
+//   [analysis] t_end, dt, t_start, integrator = "newmark" | "generalized-alpha" | "ida" | "energy-conserving" (cc), beta, gamma,
 //              rho_inf, newton, tolerances, max_cutbacks (as dynamic cases); ida: rtol, atol, max_order
 //   [output]   every = k (write every k-th step), reactions = true (the exit_* columns),
 //              shape = true (every node at each written row: channel frame and global, fem/nodal_shape.hpp)
@@ -237,10 +237,6 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
         throw InputError("sliding.formulation", "integrator = \"energy-conserving\" needs the consistent co-rotational element "
                                                 "(formulation = \"cc\"): the \"ul\", \"stretched\" and \"linear\" sliding elements "
                                                 "have no Lagrangian to take discrete gradients of");
-      if (a.has("rho_inf") && a.number("rho_inf") != 1.0)
-        throw InputError(a.field("rho_inf"), "the energy-conserving step of sliding beams has no energy-decaying variant yet: use rho_inf = 1 "
-                                             "(or \"generalized-alpha\" with rho_inf < 1 for numerical dissipation), got " +
-                                                 slidebeam::detail::format_value(a.number("rho_inf")));
       if (c.options.tip_mass > 0.0 || c.options.tip_rotary_inertia > 0.0)
         throw InputError("tip.mass", "a tip body is not in the energy-conserving step of sliding beams yet: use integrator = "
                                      "\"generalized-alpha\" (or \"newmark\") with [tip]");
@@ -373,8 +369,10 @@ SlidingRunStatus run_sliding_with(const SlidingCase& c, const E& element, Result
       std::ostringstream os;
       os.precision(3);
       os << "energy-conserving step audit: largest per-step defect |E1 - E0 - W_step| / E = " << balance.max_step_defect()
-         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start
-         << " J); with W by the step-midpoint rule (the account of the other schemes) " << balance.energy() - E_start - balance.midpoint_work()
+         << "; at the end E - E0 - W = " << balance.energy() - E_start - balance.work() << " J (E0 = " << E_start << " J";
+      if (balance.numerical_dissipation() != 0.0)  // rho_inf < 1: W is net of it
+        os << "; W includes the numerical dissipation -" << balance.numerical_dissipation() << " J";
+      os << "); with W by the step-midpoint rule (the account of the other schemes) " << balance.energy() - E_start - balance.midpoint_work()
          << " J, by the trapezoid of the states " << balance.energy() - E_start - balance.trapezoid_work() << " J";
       st.notes.push_back(os.str());
     }

@@ -63,18 +63,23 @@ class SlidingEnergyBalance {
   /// The energy of a state whose step's work is already in (add_step_work).
   void set_energy(const SlidingOutputs& o) { E_ = o.kinetic + o.strain + o.gravity; }
   /// The energy-conserving integrator's audit of one step (fem/discrete_step.hpp): its drive,
-  /// load and damping work, by which E - E0 = W closes to the Newton tolerance. Once used,
-  /// the account takes its work from the audits only (as FrameEnergyBalance::add_step);
-  /// the largest per-step defect |E1 - E0 - W| / max(E0, E1) is kept.
+  /// load and damping work and (rho_inf < 1) its numerical dissipation W_num >= 0, by which
+  /// E - E0 = W closes to the Newton tolerance (W net of W_num, so that the balance check
+  /// still sees any energy the step creates). Once used, the account takes its work from the
+  /// audits only (as FrameEnergyBalance::add_step); the largest per-step defect
+  /// |E1 - E0 - W| / max(E0, E1) is kept.
   void add_step(const StepBalance& b) {
     audited_ = true;
-    W_ += b.drive_work + b.load_work - b.damping_work;
-    W_abs_ += std::abs(b.drive_work) + std::abs(b.load_work) + std::abs(b.damping_work);
+    W_ += b.drive_work + b.load_work - b.damping_work - b.numerical_dissipation;
+    W_num_ += b.numerical_dissipation;
+    W_abs_ += std::abs(b.drive_work) + std::abs(b.load_work) + std::abs(b.damping_work) + std::abs(b.numerical_dissipation);
     const double scale = std::max(std::abs(b.E0), std::abs(b.E1));
     if (scale > 0.0) max_step_defect_ = std::max(max_step_defect_, std::abs(b.defect()) / scale);
   }
   /// The largest relative per-step defect of the audited steps (0 without audits).
   double max_step_defect() const noexcept { return max_step_defect_; }
+  /// The audited steps' numerical dissipation (energy-decaying variant; 0 for rho_inf = 1).
+  double numerical_dissipation() const noexcept { return W_num_; }
   double energy() const noexcept { return E_; }
   double work() const noexcept { return W_; }
   double absolute_work() const noexcept { return W_abs_; }
@@ -90,7 +95,7 @@ class SlidingEnergyBalance {
   }
   bool started_ = false, audited_ = false, every_state_ = true;
   double max_step_defect_ = 0.0;
-  double E_ = 0.0, W_ = 0.0, W_abs_ = 0.0, W_midpoint_ = 0.0, W_trapezoid_ = 0.0, P_prev_ = 0.0, P_abs_prev_ = 0.0, t_prev_ = 0.0;
+  double E_ = 0.0, W_ = 0.0, W_num_ = 0.0, W_abs_ = 0.0, W_midpoint_ = 0.0, W_trapezoid_ = 0.0, P_prev_ = 0.0, P_abs_prev_ = 0.0, t_prev_ = 0.0;
 };
 
 }  // namespace slidebeam

@@ -439,13 +439,15 @@ class SlidingBeamSystem : public ResidualSystem {
       (void)st, (void)u1, (void)R, (void)J, (void)audit;
       throw std::logic_error("SlidingBeamSystem::evaluate_step: " + discrete_step_unsupported());
     } else {
-      if (st.xi != 0.0)
-        throw InputError("analysis.rho_inf", "the energy-conserving step of sliding beams has no energy-decaying variant yet: use rho_inf = 1");
-      const double h = st.h, t0 = st.t0, t1 = st.t0 + h;
+      const double h = st.h, t0 = st.t0, t1 = st.t0 + h, xi = st.xi;
       dofs_.scatter_free(*st.u0, step_u0_);
       dofs_.scatter_free(u1, full_u_);
       dofs_.scatter_free(*st.v0, step_v0_);
-      step_v1_ = 2.0 * (full_u_ - step_u0_) / h - step_v0_;  // (D1), xi = 0; prescribed DOFs stay 0
+      // (D1); prescribed DOFs stay 0
+      if (xi == 0.0)
+        step_v1_ = 2.0 * (full_u_ - step_u0_) / h - step_v0_;
+      else
+        step_v1_ = ((full_u_ - step_u0_) / h - (0.5 - xi) * step_v0_) / st.a();
       const AxialState A0 = motion_.at(t0), A1 = motion_.at(t1), Am = motion_.at(t0 + 0.5 * h);
       check_state(A0, t0);
       check_state(A1, t1);
@@ -459,9 +461,11 @@ class SlidingBeamSystem : public ResidualSystem {
       in.V0 = A0.V;
       in.V1 = A1.V;
       in.h = h;
-      in.dv_dq = 2.0 / h;
+      in.dv_dq = xi == 0.0 ? 2.0 / h : 1.0 / (st.a() * h);
+      in.xi = xi;
+      in.audit = audit != nullptr;
       SlidingStepElementOutput out;
-      double F_bar = 0.0, dpL = 0.0, W_damp = 0.0, E0 = 0.0, E1 = 0.0;
+      double F_bar = 0.0, dpL = 0.0, W_damp = 0.0, W_num = 0.0, E0 = 0.0, E1 = 0.0;
       Vec6 Re;
       Mat6 Je;
       for (int e = 1; e <= n_; ++e) {
@@ -481,6 +485,17 @@ class SlidingBeamSystem : public ResidualSystem {
           Re += fd;
           Je += Cd / h;
           W_damp += dq.dot(fd);
+        }
+        if (xi > 0.0) {
+          // (D34): the strain part of the numerical dissipation, xi K_d(q_m) dq with K_d the
+          // element's PSD stiffness-damping matrix (B^T K_l B for CC), its q-dependence left out of J.
+          const SlidingElementMotion mm = SlidingElementMotion::at(Am, e, n_);
+          const Vec6 qm = 0.5 * (in.q0 + in.q1), dq = in.q1 - in.q0;
+          const Mat6 Kd = element_.stiffness_damping_matrix(mm, qm);
+          const Vec6 fn = xi * (Kd * dq);
+          Re += fn;
+          Je += xi * Kd;
+          W_num += dq.dot(fn) + out.kinetic_dissipation;
         }
         F_bar += out.r[6];
         dpL += out.pL1 - out.pL0;
@@ -506,11 +521,14 @@ class SlidingBeamSystem : public ResidualSystem {
           const double LB = std::max(total_length(), a.L);
           return 0.5 * rhoA * (LB - a.L) * a.V * a.V + 0.5 * rhoA * g1 * (LB - a.L) * (LB - a.L);
         };
-        const double dL = A1.L - A0.L, delta = dL - 0.5 * h * (A0.V + A1.V);
+        // delta_xi of (D33) (delta of (D28) for xi = 0)
+        const double dL = A1.L - A0.L,
+                     delta = xi == 0.0 ? dL - 0.5 * h * (A0.V + A1.V) : dL - h * ((0.5 - xi) * A0.V + (0.5 + xi) * A1.V);
         audit->E0 = E0 + rigid(A0);
         audit->E1 = E1 + rigid(A1);
-        audit->drive_work = dL * F_bar - delta * dpL / h + rigid(A1) - rigid(A0);  // (D30)
+        audit->drive_work = dL * F_bar - delta * dpL / h + rigid(A1) - rigid(A0);  // (D30), (D35)
         audit->damping_work = W_damp;
+        audit->numerical_dissipation = W_num;
         double W = 0.0;
         for (int c = 0; c < 3; ++c)
           if (dofs_.equation(tip[c]) >= 0) W += P[c] * (full_u_[tip[c]] - step_u0_[tip[c]]);
