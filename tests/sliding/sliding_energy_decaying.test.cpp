@@ -7,11 +7,15 @@
 //    with E from the closed-form outputs (energies(), not the Lagrangian the step
 //    differentiates), W_num >= 0: an exact identity, to round-off;
 //  * a run: V = 0, constant L, undamped: T + U never grows (beyond the Newton tolerance), and
-//    what it loses is the audited W_num.
+//    what it loses is the audited W_num;
+//  * a tip body ([tip] mass, rotary_inertia; (D36)): the same step balance with rho_inf = 1 and
+//    < 1, its energies from outputs() (the body's own closed-form terms), and at V = 0 and
+//    rho_inf = 1 T + U of beam and body kept to the Newton tolerance.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/elements/sliding_discrete_step2d.hpp"
@@ -116,25 +120,21 @@ TEST_CASE("sliding EC rho_inf < 1, element: the decaying identity (D33) and the 
   CHECK(min_kin > 0.0);  // xi dzd^T Mh(z0) dzd: positive for every pair with dzd != 0
 }
 
-TEST_CASE("sliding EC rho_inf < 1, system: step balance with W_num >= 0 on random large-rotation pairs", "[sliding][energy-conserving]") {
-  const BeamSection2D sec = spaghetti_section();
-  const CC el(sec, StrainMeasure::GreenLagrange, Eigen::Vector2d(-2.0, -9.81));
-  SlidingBeamOptions opt;
-  opt.elements = 5;
-  opt.total_length = 1.5;
-  opt.damping = SlidingDamping::Rayleigh;
-  opt.alpha = 0.7;
-  opt.beta = 2e-3;
-  SlidingTipLoad load;
-  load.f1 = 0.3;
-  load.f2 = -0.8;
-  load.moment = 0.05;
-  load.history.kind = HistoryKind::Ramp;  // changes over the step
-  load.history.t1 = 0.5;
-  SlidingBeamSystem<CC> sys(el, AxialMotion::quadratic(0.5, 0.2, -1.5), opt, {load});
-  std::mt19937 gen(5);
+namespace sliding_energy_decaying_test {
+
+struct PairAudit {
+  double worst = 0.0;          ///< largest |E1 - E0 - W - du . R| / scale
+  double min_numerical = 1e300;
+  double worst_E0 = 0.0;       ///< largest |audit E0 - outputs E0| / |E0|
+};
+
+/// (D35) on random large-rotation state pairs of `sys` (rigid rotations to +-3 rad, L0 != L1,
+/// V0 != V1), xi from rho_inf alternating over `rho`: E from the closed-form outputs
+/// (energies(), and the tip body's own terms), not from the Lagrangian the step differentiates.
+PairAudit random_pair_audit(SlidingBeamSystem<CC>& sys, const std::vector<double>& rho, unsigned seed) {
+  std::mt19937 gen(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  double worst = 0.0, min_num = 1e300, min_rel = 1e300;
+  PairAudit out;
   for (int trial = 0; trial < 30; ++trial) {
     const double t0 = 0.1 + 0.2 * std::abs(U(gen)), h = 0.01 * (1.0 + std::abs(U(gen)));
     const AxialState s0 = sys.motion().at(t0), s1 = sys.motion().at(t0 + h);
@@ -150,7 +150,7 @@ TEST_CASE("sliding EC rho_inf < 1, system: step balance with W_num >= 0 on rando
     st.h = h;
     st.u0 = &u0;
     st.v0 = &v0;
-    st.xi = energy_decay_xi(trial % 2 ? 0.9 : 0.5);
+    st.xi = energy_decay_xi(rho[trial % rho.size()]);
     Eigen::VectorXd R, v1;
     sys.evaluate_step(st, u1, st.coefficients(), &R, nullptr);
     st.end_velocity(u1, v1);
@@ -162,56 +162,131 @@ TEST_CASE("sliding EC rho_inf < 1, system: step balance with W_num >= 0 on rando
     const double r = E1 - E0 - (b.drive_work + b.load_work - b.damping_work - b.numerical_dissipation) - Ru;
     const double scale = std::abs(E0) + std::abs(E1) + std::abs(b.drive_work) + std::abs(b.load_work) + std::abs(b.damping_work) +
                          b.numerical_dissipation + std::abs(Ru);
-    worst = std::max(worst, std::abs(r) / scale);
-    min_num = std::min(min_num, b.numerical_dissipation);
-    min_rel = std::min(min_rel, b.numerical_dissipation / scale);
-    CHECK(std::abs(b.E0 - E0) <= 1e-12 * std::abs(E0));  // the audit's energies are the outputs'
+    out.worst = std::max(out.worst, std::abs(r) / scale);
+    if (st.xi > 0.0) out.min_numerical = std::min(out.min_numerical, b.numerical_dissipation);
+    out.worst_E0 = std::max(out.worst_E0, std::abs(b.E0 - E0) / std::abs(E0));
   }
-  INFO("worst relative defect " << worst << ", smallest W_num " << min_num << " (relative " << min_rel << ")");
-  CHECK(worst < 1e-13);
-  CHECK(min_num > 0.0);  // (D34): xi (dzd^T Mh(z0) dzd + dq^T K_d dq), both PSD
+  return out;
 }
 
-TEST_CASE("sliding EC rho_inf = 0.8: a free beam at V = 0 loses energy only, and exactly the audited W_num", "[sliding][energy-conserving]") {
+/// The strip under gravity (-2, -9.81) on an accelerating motion, with Rayleigh damping and a
+/// ramped tip load (changing over the step), optionally carrying a tip body.
+SlidingBeamSystem<CC> loaded_beam(double tip_mass, double tip_inertia) {
+  const CC el(spaghetti_section(), StrainMeasure::GreenLagrange, Eigen::Vector2d(-2.0, -9.81));
+  SlidingBeamOptions opt;
+  opt.elements = 5;
+  opt.total_length = 1.5;
+  opt.damping = SlidingDamping::Rayleigh;
+  opt.alpha = 0.7;
+  opt.beta = 2e-3;
+  opt.tip_mass = tip_mass;
+  opt.tip_rotary_inertia = tip_inertia;
+  SlidingTipLoad load;
+  load.f1 = 0.3;
+  load.f2 = -0.8;
+  load.moment = 0.05;
+  load.history.kind = HistoryKind::Ramp;
+  load.history.t1 = 0.5;
+  return SlidingBeamSystem<CC>(el, AxialMotion::quadratic(0.5, 0.2, -1.5), opt, {load});
+}
+
+}  // namespace sliding_energy_decaying_test
+
+TEST_CASE("sliding EC rho_inf < 1, system: step balance with W_num >= 0 on random large-rotation pairs", "[sliding][energy-conserving]") {
+  SlidingBeamSystem<CC> sys = loaded_beam(0.0, 0.0);
+  const PairAudit a = random_pair_audit(sys, {0.9, 0.5}, 5);
+  INFO("worst relative defect " << a.worst << ", smallest W_num " << a.min_numerical);
+  CHECK(a.worst < 1e-13);
+  CHECK(a.min_numerical > 0.0);  // (D34): xi (dzd^T Mh(z0) dzd + dq^T K_d dq), both PSD
+  CHECK(a.worst_E0 < 1e-12);     // the audit's energies are the outputs'
+}
+
+TEST_CASE("sliding EC with a tip body: step balance (D36) on random large-rotation pairs, rho_inf = 1 and < 1", "[sliding][energy-conserving][tip]") {
+  // 20 g at the tip (a tenth of the free part's mass) with rotary inertia 2e-5 kg m^2
+  SlidingBeamSystem<CC> sys = loaded_beam(0.02, 2e-5);
+  REQUIRE(sys.discrete_step_unsupported().empty());
+  const PairAudit c = random_pair_audit(sys, {1.0}, 11), d = random_pair_audit(sys, {0.8, 0.5}, 13);
+  INFO("worst relative defect rho_inf = 1: " << c.worst << ", < 1: " << d.worst << ", smallest W_num " << d.min_numerical);
+  CHECK(c.worst < 1e-13);
+  CHECK(d.worst < 1e-13);
+  CHECK(d.min_numerical > 0.0);
+  CHECK(c.worst_E0 < 1e-12);  // the outputs' tip-body energies are the step's
+}
+
+namespace sliding_energy_decaying_test {
+
+struct FreeRun {
+  double E0 = 0.0, E_end = 0.0, worst_growth = 0.0, worst_change = 0.0, W_num = 0.0, W_drive = 0.0, iterations = 0.0;
+};
+
+/// An undamped, unloaded free beam at V = 0 and constant L (6 elements, L = 0.5 m) turned by
+/// 0.6 rad and swinging back at 1 m/s at the tip (large rotations, every mode rung), with an
+/// optional tip body, by the EC step at dt = 2 ms to 0.5 s; E from the closed-form outputs.
+FreeRun free_run(double rho_inf, double tip_mass, double tip_inertia) {
   const CC el(spaghetti_section(), StrainMeasure::GreenLagrange);
   SlidingBeamOptions opt;
   opt.elements = 6;
+  opt.tip_mass = tip_mass;
+  opt.tip_rotary_inertia = tip_inertia;
   SlidingBeamSystem<CC> sys(el, AxialMotion::constant(0.5), opt);
   sys.check_motion(0.0, 0.5);
-  // turned by 0.6 rad and swinging back across at 1 m/s at the tip: large rotations, every mode rung
   const Eigen::VectorXd u0 = turned(sys, 0.5, 0.6);
   Eigen::VectorXd v0 = Eigen::VectorXd::Zero(sys.size());
   for (int k = 1; k <= opt.elements; ++k) v0[sys.dofs().equation(sys.dofs().index(k, 1))] = -1.0 * k / opt.elements;
+  v0[sys.dofs().equation(sys.dofs().index(opt.elements, 2))] = -2.0;  // the tip section turning too
   EnergyConservingSettings s;
   s.dt = 2e-3;
   s.t_end = 0.5;
-  s.rho_inf = 0.8;
+  s.rho_inf = rho_inf;
   s.newton.energy_tolerance = 1e-24;
   s.newton.residual_tolerance = 1e-12;
   SlidingStepSystem<CC> step(sys);
   EnergyConservingIntegrator ec(step, s);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(sys.size());
   const SlidingOutputs o0 = sys.outputs(0.0, u0, v0, zero);
-  const double E0 = o0.kinetic + o0.strain;
-  double E_prev = E0, worst_growth = 0.0, W_num = 0.0, W_drive = 0.0, E_end = E0;
+  FreeRun out;
+  out.E0 = out.E_end = o0.kinetic + o0.strain;
+  double E_prev = out.E0;
   const auto res = ec.run(
       u0, v0,
       [&](const DynamicState& st) {
         const SlidingOutputs o = sys.outputs(st.t, st.u, st.v, zero);
         const double E = o.kinetic + o.strain;
-        worst_growth = std::max(worst_growth, (E - E_prev) / E0);
-        E_prev = E_end = E;
+        out.worst_growth = std::max(out.worst_growth, (E - E_prev) / out.E0);
+        out.worst_change = std::max(out.worst_change, std::abs(E - out.E0) / out.E0);
+        E_prev = out.E_end = E;
       },
       [&](double, const StepBalance& b) {
-        W_num += b.numerical_dissipation;
-        W_drive += std::abs(b.drive_work);
+        out.W_num += b.numerical_dissipation;
+        out.W_drive += std::abs(b.drive_work);
       });
   INFO(res.message);
   REQUIRE(res.completed);
-  INFO("E_end / E0 = " << E_end / E0 << ", W_num / E0 = " << W_num / E0 << ", largest step growth / E0 " << worst_growth << ", "
-                       << double(res.total_iterations) / res.steps << " iterations/step");
-  CHECK(W_drive == 0.0);                 // no drive work without motion
-  CHECK(worst_growth < 1e-12);           // every step's W_num >= 0: the energy never grows
-  CHECK(E_end < 0.999 * E0);             // and it does decay here
-  CHECK(std::abs(E0 - E_end - W_num) < 1e-10 * E0);  // by exactly what the audit says
+  out.iterations = double(res.total_iterations) / res.steps;
+  return out;
+}
+
+}  // namespace sliding_energy_decaying_test
+
+TEST_CASE("sliding EC rho_inf = 0.8: a free beam at V = 0 loses energy only, and exactly the audited W_num", "[sliding][energy-conserving]") {
+  const FreeRun r = free_run(0.8, 0.0, 0.0);
+  INFO("E_end / E0 = " << r.E_end / r.E0 << ", W_num / E0 = " << r.W_num / r.E0 << ", largest step growth / E0 " << r.worst_growth
+                       << ", " << r.iterations << " iterations/step");
+  CHECK(r.W_drive == 0.0);                                   // no drive work without motion
+  CHECK(r.worst_growth < 1e-12);                             // every step's W_num >= 0: the energy never grows
+  CHECK(r.E_end < 0.999 * r.E0);                             // and it does decay here
+  CHECK(std::abs(r.E0 - r.E_end - r.W_num) < 1e-10 * r.E0);  // by exactly what the audit says
+}
+
+TEST_CASE("sliding EC with a tip body at V = 0: T + U kept (rho_inf = 1), or lost by exactly W_num (0.8)", "[sliding][energy-conserving][tip]") {
+  // 20 g and 2e-5 kg m^2 at the tip; E includes the body's kinetic energy (outputs())
+  const FreeRun c = free_run(1.0, 0.02, 2e-5), d = free_run(0.8, 0.02, 2e-5);
+  INFO("rho_inf = 1: max |E - E0| / E0 = " << c.worst_change << " (" << c.iterations << " iterations/step); 0.8: E_end / E0 = "
+                                           << d.E_end / d.E0 << ", W_num / E0 = " << d.W_num / d.E0 << " (" << d.iterations
+                                           << " iterations/step)");
+  CHECK(c.W_drive == 0.0);
+  CHECK(c.W_num == 0.0);
+  CHECK(c.worst_change < 1e-10);
+  CHECK(d.worst_growth < 1e-12);
+  CHECK(std::abs(d.E0 - d.E_end - d.W_num) < 1e-10 * d.E0);
 }

@@ -169,13 +169,9 @@ balance_check = "off"
   CHECK(d1 / d2 == Approx(4.0).epsilon(0.25));
 }
 
-TEST_CASE("tip body: refused with the energy-conserving step, which does not contain it yet", "[sliding][tip]") {
+TEST_CASE("tip body: accepted with the energy-conserving step, which contains it ((D36))", "[sliding][tip]") {
+  // its step balance and energy: tests/sliding/sliding_energy_decaying.test.cpp
   const std::string text = "[beam]\nE = 68.96e9\nA = 4.3434e-5\nI = 1.059e-11\nrho = 3144.3858\n[motion]\nkind = \"constant\"\nL0 = 0.5\n"
                            "[sliding]\nelements = 4\n[tip]\nmass = 0.01\n[analysis]\nt_end = 0.01\ndt = 0.001\nintegrator = \"energy-conserving\"\n";
-  try {
-    (void)io::parse_case(text);
-    FAIL("no InputError");
-  } catch (const InputError& e) {
-    CHECK(e.field() == "tip.mass");
-  }
+  CHECK_NOTHROW(io::parse_case(text));
 }

@@ -232,14 +232,13 @@ inline SlidingCase parse_sliding_case(const toml::table& root) {
     read_dynamic_analysis(a, c.run.time, &c.ida);
     read_balance_check(a, c.balance, true);
     if (c.run.time.scheme == TimeScheme::EnergyConserving) {
-      // The discrete-gradient step needs the element Lagrangian (docs/derivations/energy-conserving.md section 8).
+      // The discrete-gradient step needs the element Lagrangian as a templated function of
+      // (q, qd, L, V) (docs/derivations/energy-conserving.md sections 8 and 11).
       if (c.formulation != SlidingFormulation::Corotational)
         throw InputError("sliding.formulation", "integrator = \"energy-conserving\" needs the consistent co-rotational element "
                                                 "(formulation = \"cc\"): the \"ul\", \"stretched\" and \"linear\" sliding elements "
-                                                "have no Lagrangian to take discrete gradients of");
-      if (c.options.tip_mass > 0.0 || c.options.tip_rotary_inertia > 0.0)
-        throw InputError("tip.mass", "a tip body is not in the energy-conserving step of sliding beams yet: use integrator = "
-                                     "\"generalized-alpha\" (or \"newmark\") with [tip]");
+                                                "have no Lagrangian to take discrete gradients of (their generated energies take "
+                                                "L and V as fixed numbers, so the step cannot differentiate them in L)");
     }
     for (const char* k : {"beta", "gamma", "rho_inf"})  // checked there only for the scheme that uses them
       if (a.has(k)) require_finite(a.field(k), a.number(k));

@@ -27,8 +27,9 @@
 //    prescribed coordinate L). Without damping and loads d(T + Pi + Vg)/dt = F V exactly.
 //  * The discrete-step seam (fem/discrete_step.hpp) for integrator = "energy-conserving":
 //    the element steps of elements/sliding_discrete_step2d.hpp in the extended coordinates
-//    (q, L), damping at the mid-step state, tip loads averaged; the L rows define the
-//    discrete drive force (docs/derivations/energy-conserving.md section 8).
+//    (q, L), damping at the mid-step state, tip loads averaged, the tip body's constant-mass
+//    rows (D36); the L rows define the discrete drive force (docs/derivations/
+//    energy-conserving.md sections 8-10; rho_inf < 1: (D32)-(D35)).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -368,7 +369,10 @@ class SlidingBeamSystem : public ResidualSystem {
     if constexpr (!detail::has_lagrangian_parts<E>::value)
       return "the sliding element has no templated Lagrangian (lagrangian_parts) to take discrete gradients of; use "
              "sliding.formulation = \"cc\"";
-    if (has_tip_body()) return "a tip body ([tip] mass, rotary_inertia) is not in the energy-conserving step yet; use \"generalized-alpha\"";
+    // (D36) takes the tip rotation as the third DOF itself (theta' = dof3', a constant mass)
+    const Eigen::Vector2d r = E::rotation_derivatives(SlidingElementMotion{}, 0.5);
+    if (opt_.tip_rotary_inertia > 0.0 && (r[0] != 1.0 || r[1] != 0.0))
+      return "a tip body's rotary inertia needs a rotation DOF (the element's third DOF is a slope); use \"generalized-alpha\"";
     return {};
   }
   void evaluate_step(const DiscreteStep& st, const Vector& u1, const JacobianCoefficients&, Vector* R, Matrix* J) {
@@ -433,7 +437,8 @@ class SlidingBeamSystem : public ResidualSystem {
     add(i3, c.M * Jr * r[0] * r[0] + c.C * 2.0 * Jr * r[0] * r[1] * full_v_[i3]);
   }
   /// One pass over the elements for the step residual (D29) and its exact Jacobian dR/du1
-  /// (the damping matrix's q-dependence left out, as in evaluate), or for the audit (D30).
+  /// (the damping matrix's q-dependence left out, as in evaluate, and that of K_d in the
+  /// numerical dissipation (D34)), or for the audit (D30), (D35).
   void step_pass(const DiscreteStep& st, const Vector& u1, Vector* R, Matrix* J, StepBalance* audit) {
     if constexpr (!detail::has_lagrangian_parts<E>::value) {
       (void)st, (void)u1, (void)R, (void)J, (void)audit;
@@ -505,9 +510,46 @@ class SlidingBeamSystem : public ResidualSystem {
           for (int i = 0; i < 6; ++i) full_R_[global(e, i)] += Re[i];
         if (J) assembler_.scatter(e - 1, Je, *J);
       }
+      const int tip[3] = {dofs_.index(n_, 0), dofs_.index(n_, 1), dofs_.index(n_, 2)};
+      if (has_tip_body()) {
+        // (D36): the tip body in the extended coordinates (u1, u2, theta; L) of the tip node,
+        // T = 1/2 m |(V + u1', u2')|^2 + 1/2 J theta'^2 with a CONSTANT mass (no configuration
+        // term) and Vg = -m g.(L + u1, u2), linear (its gradient is its discrete gradient):
+        // rows (p1 - p0)/h + grad Vg, with the L row (the body's part of F_bar) equal to the u1 row.
+        const double m = opt_.tip_mass, Jr = opt_.tip_rotary_inertia;
+        const Eigen::Vector2d g = element_.gravity();
+        const double w0 = A0.V + step_v0_[tip[0]], w1 = A1.V + step_v1_[tip[0]];  // the body's axial speed
+        const double r1 = m * (w1 - w0) / h - m * g.x(), r2 = m * (step_v1_[tip[1]] - step_v0_[tip[1]]) / h - m * g.y();
+        const double r3 = Jr * (step_v1_[tip[2]] - step_v0_[tip[2]]) / h;
+        if (R) {
+          full_R_[tip[0]] += r1;
+          full_R_[tip[1]] += r2;
+          full_R_[tip[2]] += r3;
+        }
+        if (J) {
+          const double c = in.dv_dq / h;
+          const double diag[3] = {m * c, m * c, Jr * c};
+          for (int k = 0; k < 3; ++k) {
+            const int eq = dofs_.equation(tip[k]);
+            if (eq >= 0 && diag[k] != 0.0) J->coeffRef(eq, eq) += diag[k];
+          }
+        }
+        F_bar += r1;
+        dpL += m * (w1 - w0);
+        auto body_energy = [&](const AxialState& a, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+          const double w = a.V + v[tip[0]];
+          return 0.5 * m * (w * w + v[tip[1]] * v[tip[1]]) + 0.5 * Jr * v[tip[2]] * v[tip[2]] -
+                 m * (g.x() * (a.L + u[tip[0]]) + g.y() * u[tip[1]]);
+        };
+        E0 += body_energy(A0, step_u0_, step_v0_);
+        E1 += body_energy(A1, full_u_, step_v1_);
+        if (xi > 0.0) {  // xi dzd^T M dzd of (D33) with the body's constant M
+          const double d1 = w1 - w0, d2 = step_v1_[tip[1]] - step_v0_[tip[1]], d3 = step_v1_[tip[2]] - step_v0_[tip[2]];
+          W_num += xi * (m * (d1 * d1 + d2 * d2) + Jr * d3 * d3);
+        }
+      }
       // Tip loads: the step average (the tip moment on the rotation DOF, dtheta/ddof3 = 1 for CC).
       const Eigen::Vector3d P = 0.5 * (tip_load(t0) + tip_load(t1));
-      const int tip[3] = {dofs_.index(n_, 0), dofs_.index(n_, 1), dofs_.index(n_, 2)};
       if (R) {
         for (int c = 0; c < 3; ++c) full_R_[tip[c]] -= P[c];
         R->resize(dofs_.num_free());
