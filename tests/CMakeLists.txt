@@ -174,6 +174,13 @@ if(TARGET slidebeam_cli_exe)
                                                      --set analysis.integrator=energy-conserving --set analysis.t_end=0.2 --set sliding.elements=8
                                                      -o ${CMAKE_CURRENT_BINARY_DIR}/cli-energy-conserving-sliding.csv)
   set_tests_properties(cli_energy_conserving_sliding PROPERTIES PASS_REGULAR_EXPRESSION "states written")
+  # rho_inf < 1 (derivation section 9) with a tip body (section 10): the run completes with its
+  # balance check on and its audit note accounts for the numerical dissipation
+  add_test(NAME cli_energy_decaying_sliding_tip_body COMMAND slidebeam_cli_exe run ${CMAKE_CURRENT_SOURCE_DIR}/io/cases/large_amplitude_reverse_spaghetti.toml
+                                                          --set analysis.integrator=energy-conserving --set analysis.rho_inf=0.9 --set analysis.t_end=0.2
+                                                          --set sliding.elements=8 --set tip.mass=0.01 --set tip.rotary_inertia=1e-6
+                                                          -o ${CMAKE_CURRENT_BINARY_DIR}/cli-energy-decaying-sliding.csv)
+  set_tests_properties(cli_energy_decaying_sliding_tip_body PROPERTIES PASS_REGULAR_EXPRESSION "W includes the numerical dissipation -[0-9]")
 endif()
 
 # Statics at scale (issue #22 item 11, docs/reliability.md "Static Newton on fine meshes"):

@@ -21,6 +21,7 @@
 #include "slidebeam/elements/sliding_discrete_step2d.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/sliding/sliding_step_system.hpp"
+#include "slidebeam/sliding/sliding_run.hpp"
 #include "slidebeam/solvers/energy_conserving.hpp"
 #include "support/reference_strip.hpp"
 
@@ -289,4 +290,56 @@ TEST_CASE("sliding EC with a tip body at V = 0: T + U kept (rho_inf = 1), or los
   CHECK(c.worst_change < 1e-10);
   CHECK(d.worst_growth < 1e-12);
   CHECK(std::abs(d.E0 - d.E_end - d.W_num) < 1e-10 * d.E0);
+}
+
+namespace sliding_energy_decaying_test {
+
+/// The reverse-spaghetti beam and motion (examples/reverse-spaghetti.toml, section 6.1.1) with 8
+/// elements and Yuh & Young damping, carrying 10 g and 1e-6 kg m^2 at the tip, released from
+/// the static deflection under a 0.28 N tip load, to t = 0.4 s; the tip deflection at the 4 ms grid.
+std::vector<double> tip_body_history(TimeScheme scheme, double dt) {
+  SlidingBeamOptions opt;
+  opt.elements = 8;
+  opt.damping = SlidingDamping::YuhYoung;
+  opt.tip_mass = 0.01;
+  opt.tip_rotary_inertia = 1e-6;
+  SlidingBeamSystem<CC> sys(CC(spaghetti_section()), AxialMotion::quadratic(0.4255, 0.041), opt);
+  SlidingRunSettings rs;
+  rs.time.scheme = scheme;
+  rs.time.dt = dt;
+  rs.time.t_end = 0.4;
+  rs.time.newton.energy_tolerance = 1e-24;
+  rs.time.newton.residual_tolerance = 1e-12;
+  rs.initial.static_preload = true;
+  rs.initial.preload.f2 = 0.28;
+  rs.time.record_every = static_cast<int>(std::lround(4e-3 / dt));
+  std::vector<double> tip;
+  const auto out = run_sliding(sys, rs, [&](const DynamicState&, const SlidingOutputs& o) { tip.push_back(o.tip_deflection); });
+  REQUIRE(out.result.completed);
+  return tip;
+}
+
+}  // namespace sliding_energy_decaying_test
+
+TEST_CASE("sliding EC with a tip body: the same solution as Newmark's trapezoidal rule as dt -> 0", "[sliding][energy-conserving][tip]") {
+  // An independent scheme on the same equations (Newmark's residual form with add_tip_body):
+  // in the linear limit both are the midpoint rule (derivation sections 6 and 10: the body's
+  // mass is constant), so their difference falls faster than either one's own error.
+  const double dts[3] = {4e-3, 2e-3, 1e-3};
+  double d[3], tip = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const std::vector<double> ec = tip_body_history(TimeScheme::EnergyConserving, dts[k]), nm = tip_body_history(TimeScheme::Newmark, dts[k]);
+    REQUIRE(ec.size() == nm.size());
+    d[k] = 0.0;
+    for (std::size_t i = 0; i < ec.size(); ++i) {
+      d[k] = std::max(d[k], std::abs(ec[i] - nm[i]));
+      tip = std::max(tip, std::abs(nm[i]));
+    }
+  }
+  INFO("max |tip| " << tip << "; max |EC - Newmark| " << d[0] << ", " << d[1] << ", " << d[2] << " (ratios " << d[0] / d[1] << ", "
+                    << d[1] / d[2] << ")");
+  CHECK(tip > 5e-3);
+  CHECK(d[2] < 1e-3 * tip);
+  CHECK(d[0] / d[1] > 3.4);  // at least second order (dt^2: 4 per halving)
+  CHECK(d[1] / d[2] > 3.4);
 }
