@@ -25,6 +25,8 @@
 #include "slidebeam/solvers/energy_conserving.hpp"
 #include "support/reference_strip.hpp"
 
+// Everything, the test cases too, in this namespace: the file shares a unity translation unit
+// with the other sliding tests (tests/CMakeLists.txt).
 namespace sliding_energy_decaying_test {
 
 using namespace slidebeam;
@@ -49,10 +51,6 @@ Eigen::VectorXd turned(const SlidingBeamSystem<CC>& sys, double L, double angle)
   for (int i = 0; i < sys.size(); ++i) u[i] = full[sys.dofs().global_of_equation(i)];
   return u;
 }
-
-}  // namespace sliding_energy_decaying_test
-
-using namespace sliding_energy_decaying_test;
 
 TEST_CASE("sliding EC rho_inf < 1, element: the decaying identity (D33) and the exact step Jacobian", "[sliding][energy-conserving]") {
   const CC el(spaghetti_section(), StrainMeasure::GreenLagrange, Eigen::Vector2d(-3.0, -9.81));
@@ -120,8 +118,6 @@ TEST_CASE("sliding EC rho_inf < 1, element: the decaying identity (D33) and the 
   CHECK(worst_J < 1e-7);
   CHECK(min_kin > 0.0);  // xi dzd^T Mh(z0) dzd: positive for every pair with dzd != 0
 }
-
-namespace sliding_energy_decaying_test {
 
 struct PairAudit {
   double worst = 0.0;          ///< largest |E1 - E0 - W - du . R| / scale
@@ -191,8 +187,6 @@ SlidingBeamSystem<CC> loaded_beam(double tip_mass, double tip_inertia) {
   return SlidingBeamSystem<CC>(el, AxialMotion::quadratic(0.5, 0.2, -1.5), opt, {load});
 }
 
-}  // namespace sliding_energy_decaying_test
-
 TEST_CASE("sliding EC rho_inf < 1, system: step balance with W_num >= 0 on random large-rotation pairs", "[sliding][energy-conserving]") {
   SlidingBeamSystem<CC> sys = loaded_beam(0.0, 0.0);
   const PairAudit a = random_pair_audit(sys, {0.9, 0.5}, 5);
@@ -213,8 +207,6 @@ TEST_CASE("sliding EC with a tip body: step balance (D36) on random large-rotati
   CHECK(d.min_numerical > 0.0);
   CHECK(c.worst_E0 < 1e-12);  // the outputs' tip-body energies are the step's
 }
-
-namespace sliding_energy_decaying_test {
 
 struct FreeRun {
   double E0 = 0.0, E_end = 0.0, worst_growth = 0.0, worst_change = 0.0, W_num = 0.0, W_drive = 0.0, iterations = 0.0;
@@ -267,8 +259,6 @@ FreeRun free_run(double rho_inf, double tip_mass, double tip_inertia) {
   return out;
 }
 
-}  // namespace sliding_energy_decaying_test
-
 TEST_CASE("sliding EC rho_inf = 0.8: a free beam at V = 0 loses energy only, and exactly the audited W_num", "[sliding][energy-conserving]") {
   const FreeRun r = free_run(0.8, 0.0, 0.0);
   INFO("E_end / E0 = " << r.E_end / r.E0 << ", W_num / E0 = " << r.W_num / r.E0 << ", largest step growth / E0 " << r.worst_growth
@@ -291,8 +281,6 @@ TEST_CASE("sliding EC with a tip body at V = 0: T + U kept (rho_inf = 1), or los
   CHECK(d.worst_growth < 1e-12);
   CHECK(std::abs(d.E0 - d.E_end - d.W_num) < 1e-10 * d.E0);
 }
-
-namespace sliding_energy_decaying_test {
 
 /// The reverse-spaghetti beam and motion (examples/reverse-spaghetti.toml, section 6.1.1) with 8
 /// elements and Yuh & Young damping, carrying 10 g and 1e-6 kg m^2 at the tip, released from
@@ -319,12 +307,11 @@ std::vector<double> tip_body_history(TimeScheme scheme, double dt) {
   return tip;
 }
 
-}  // namespace sliding_energy_decaying_test
-
 TEST_CASE("sliding EC with a tip body: the same solution as Newmark's trapezoidal rule as dt -> 0", "[sliding][energy-conserving][tip]") {
   // An independent scheme on the same equations (Newmark's residual form with add_tip_body):
   // in the linear limit both are the midpoint rule (derivation sections 6 and 10: the body's
-  // mass is constant), so their difference falls faster than either one's own error.
+  // mass is constant), so their difference falls faster than either one's own error
+  // (measured 2.8e-5, 2.0e-6, 1.7e-7 m of a 9.8 mm response: 14.2 and 11.4 per halving).
   const double dts[3] = {4e-3, 2e-3, 1e-3};
   double d[3], tip = 0.0;
   for (int k = 0; k < 3; ++k) {
@@ -343,3 +330,5 @@ TEST_CASE("sliding EC with a tip body: the same solution as Newmark's trapezoida
   CHECK(d[0] / d[1] > 3.4);  // at least second order (dt^2: 4 per halving)
   CHECK(d[1] / d[2] > 3.4);
 }
+
+}  // namespace sliding_energy_decaying_test
