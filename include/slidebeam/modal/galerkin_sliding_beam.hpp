@@ -35,6 +35,7 @@
 #include "slidebeam/base/error.hpp"
 #include "slidebeam/fem/residual_system.hpp"
 #include "slidebeam/modal/beam_modes.hpp"
+#include "slidebeam/modal/galerkin_quadrature.hpp"
 #include "slidebeam/modal/mode_integrals.hpp"
 #include "slidebeam/modal/tensor_contraction.hpp"
 #include "slidebeam/modal/yuh_young.hpp"
@@ -53,6 +54,12 @@ struct BeamProperties {
 
 enum class GalerkinModel { Linear, Nonlinear };
 
+/// How the cubic terms of the nonlinear model are evaluated: on Gauss points of S from the
+/// mode sums (modal/galerkin_quadrature.hpp, O(Q N^2) per evaluation), or by contracting the
+/// 4-index tensors of mode_integrals.hpp (O(N^4); the reference form). The stiffness and
+/// damping parts of the Jacobian (implicit solvers) always come from the tensors.
+enum class GalerkinCubicTerms { Quadrature, Tensor };
+
 /// Modal damping added to the discretized equations (section 4.1.4): c_i q'_i.
 struct ModalDamping {
   enum class Kind { None, Constant, YuhYoung };
@@ -69,6 +76,8 @@ struct GalerkinOptions {
   GalerkinModel model = GalerkinModel::Linear;
   ModalDamping damping{};
   double t_ref = 0.0;  ///< L0 = L(t_ref) is the length scale of (4.1.24) (t_ref > 0 for the parabolic law)
+  GalerkinCubicTerms cubic_terms = GalerkinCubicTerms::Quadrature;
+  int quadrature_points = 0;  ///< Gauss points of the quadrature form (0: galerkin_quadrature_points(modes))
 };
 
 class GalerkinSlidingBeam : public ResidualSystem {
@@ -97,13 +106,17 @@ class GalerkinSlidingBeam : public ResidualSystem {
     grav_ = rhoA_ * p.g * L0_ * L0_ * L0_ / EI_;  // (4.3.3)
     N_ = opt.modes;
     const bool nl = opt.model == GalerkinModel::Nonlinear;
-    I_ = ModeIntegrals(opt.support, N_, nl);
+    if (opt.quadrature_points < 0 || opt.quadrature_points > 2000)
+      throw InputError("modal.quadrature_points", "must be in 0..2000 (0: the default), got " + std::to_string(opt.quadrature_points));
+    I_ = ModeIntegrals(opt.support, N_, false);
     const int n = N_;
     A_.setZero(n, n);
     B_.setZero(n, n);
     Cd_.setZero(n);
     dense_.setZero(n, n);
-    if (nl) build_tensors();
+    E_.setZero(n);
+    if (nl && opt.cubic_terms == GalerkinCubicTerms::Tensor) ensure_tensors();
+    if (nl) quad_ = GalerkinQuadrature(opt.support, N_, opt.quadrature_points);
   }
 
   // --- ResidualSystem ---
@@ -143,7 +156,17 @@ class GalerkinSlidingBeam : public ResidualSystem {
       qd_.setZero(n);
       a_.setZero(n);
       if (dynamic) qd_ = qd_in, a_ = a_in;
-      nonlinear(s, q, R ? R->data() : nullptr, J ? &cf : nullptr, dynamic);
+      const bool stiffness = J && (cf.K != 0.0 || (dynamic && cf.C != 0.0));
+      if (opt_.cubic_terms == GalerkinCubicTerms::Tensor || stiffness) {
+        ensure_tensors();
+        nonlinear(s, q, R ? R->data() : nullptr, J ? &cf : nullptr, dynamic);
+      } else {
+        // (1/l) E and, for the explicit solver, (1/l) dE/dq'' (the only Jacobian part it asks for).
+        E_.setZero();
+        const double il = 1.0 / s.l;
+        quad_.cubic_terms(coefficients(s), q, qd_, a_, E_, J && dynamic && cf.M != 0.0 ? &dense_ : nullptr, cf.M * il);
+        if (R) R->noalias() += il * E_;
+      }
     }
     if (J) {
       if (J->nonZeros() != n * n) throw AnalysisError("GalerkinSlidingBeam: the Jacobian does not have the dense pattern of make_jacobian()");
@@ -159,7 +182,11 @@ class GalerkinSlidingBeam : public ResidualSystem {
   double time(double tau) const noexcept { return tau / c_; }
   double gravity_parameter() const noexcept { return grav_; }
   const AxialMotion& motion() const noexcept { return motion_; }
-  const ModeIntegrals& integrals() const noexcept { return I_; }
+  /// The mode integrals; for the nonlinear model this builds the 4-index tensors on first use.
+  const ModeIntegrals& integrals() {
+    if (opt_.model == GalerkinModel::Nonlinear) ensure_tensors();
+    return I_;
+  }
   const GalerkinOptions& options() const noexcept { return opt_; }
   const BeamProperties& properties() const noexcept { return prop_; }
 
@@ -204,8 +231,11 @@ class GalerkinSlidingBeam : public ResidualSystem {
     // H2 = 1/2 l q'q' - v^2/(2l) q^T H q + q^T K q/(2 l^3) + Gr/2 q^T D2 q (terms linear in q' drop out).
     double H = 0.5 * l * qd.squaredNorm() - 0.5 * v * v / l * q.dot(I_.H * q) + 0.5 / (l * l * l) * q.dot(I_.K * q) +
                0.5 * grav_ * q.dot(I_.D2 * q);
-    if (opt_.model == GalerkinModel::Nonlinear) {
+    if (opt_.model == GalerkinModel::Nonlinear && opt_.cubic_terms == GalerkinCubicTerms::Quadrature) {
+      H += quad_.quartic_energy(coefficients(s), q, qd);
+    } else if (opt_.model == GalerkinModel::Nonlinear) {
       // H4 = M(q,q,q',q') - W(q,q,q,q)  (the term linear in q' drops out)
+      ensure_tensors();
       const QuarticCoefficients k = coefficients(s);
       w_matrix(k, q);
       contract_first(MAA_, q, Ym_);
@@ -266,6 +296,13 @@ class GalerkinSlidingBeam : public ResidualSystem {
     return S / count;
   }
 
+  void ensure_tensors() {
+    if (tensors_) return;
+    I_ = ModeIntegrals(opt_.support, N_, true);
+    build_tensors();
+    tensors_ = true;
+  }
+
   // Time-independent parts of the quartic Lagrangian (see the header comment):
   //   W = (v^2/l^3) Wv - Wd/(2 l^5) - Gr/(8 l^2) Ww,  Gt = (v/l^2) Gs,  M = MAA/(2 l).
   void build_tensors() {
@@ -291,9 +328,6 @@ class GalerkinSlidingBeam : public ResidualSystem {
     E_.setZero(n);
   }
 
-  struct QuarticCoefficients {
-    double w_v, w_d, w_w, g0, g0d, m0, m0d;
-  };
   QuarticCoefficients coefficients(const Scalars& s) const {
     const double l = s.l, v = s.v, dv = s.dv, l2 = l * l, l3 = l2 * l;
     return {v * v / l3, -0.5 / (l3 * l2), -grav_ / (8.0 * l2), v / l2, dv / l2 - 2.0 * v * v / l3, 0.5 / l, -0.5 * v / l2};
@@ -419,6 +453,8 @@ class GalerkinSlidingBeam : public ResidualSystem {
   double L0_ = 0, EI_ = 0, rhoA_ = 0, c_ = 0, grav_ = 0;
   int N_ = 0;
   ModeIntegrals I_;
+  bool tensors_ = false;       // the 4-index tensors below are built (on first use)
+  GalerkinQuadrature quad_;    // the quadrature form of the cubic terms
   Eigen::MatrixXd A_, B_, dense_;
   Eigen::VectorXd Cd_;
   Eigen::VectorXd Wv_, Wd_, Ww_, Gs_, MAA_;         // time-independent quartic tensors
