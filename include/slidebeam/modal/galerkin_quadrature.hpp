@@ -83,7 +83,8 @@ class GalerkinQuadrature {
     f1_.resize(Q_), f2_.resize(Q_), f3_.resize(Q_);
     AqT_.resize(N_, Q_);
     AuT_.resize(N_, Q_);
-    wa_.resize(N_);
+    Aq_.resize(Q_, N_);
+    WAq_.resize(Q_, N_);
   }
 
   int points() const noexcept { return Q_; }
@@ -115,12 +116,16 @@ class GalerkinQuadrature {
     E.noalias() += Phi1_.transpose() * f1_;
     E.noalias() += Phi2_.transpose() * f2_;
     E.noalias() += AqT_ * f3_;
-    if (mass) {  // sum_g w_g (A_Sg q)(A_Sg q)^T as rank-1 updates (a GEMM's packing costs more at these sizes)
+    if (mass) {  // 2 m0 sum_g w_g (A_Sg q)(A_Sg q)^T: dot products of contiguous columns, lower triangle mirrored
+      Aq_ = AqT_.transpose();
+      WAq_.noalias() = W_.asDiagonal() * Aq_;
       const double c = 2.0 * k.m0 * mass_scale;
-      for (int g = 0; g < Q_; ++g) {
-        wa_.noalias() = (c * W_(g)) * AqT_.col(g);
-        mass->noalias() += AqT_.col(g) * wa_.transpose();
-      }
+      for (int j = 0; j < N_; ++j)
+        for (int i = j; i < N_; ++i) {
+          const double m = c * Aq_.col(i).dot(WAq_.col(j));
+          (*mass)(i, j) += m;
+          if (i != j) (*mass)(j, i) += m;
+        }
     }
   }
 
@@ -147,10 +152,21 @@ class GalerkinQuadrature {
     p_.noalias() = Phi1_ * q;
     d_.noalias() = Phi2_ * q;
     r_.noalias() = Phi1_ * u;
-    // Amat = [A_S1 ... A_SQ] (N x NQ), A_S symmetric: q^T Amat stacks the A_Sg q (two GEMVs).
-    const Eigen::Index nq = static_cast<Eigen::Index>(N_) * Q_;
-    Eigen::Map<Eigen::RowVectorXd>(AqT_.data(), nq).noalias() = q.transpose() * Amat_;
-    if (need_au) Eigen::Map<Eigen::RowVectorXd>(AuT_.data(), nq).noalias() = u.transpose() * Amat_;
+    // Amat = [A_S1 ... A_SQ] (N x NQ): column g of AqT is A_Sg q (A_S symmetric), summed
+    // column by column of each contiguous N x N block (one pass for q and q').
+    const double* Ag = Amat_.data();
+    for (int g = 0; g < Q_; ++g) {
+      double* yq = AqT_.col(g).data();
+      double* yu = AuT_.col(g).data();
+      for (int n = 0; n < N_; ++n) yq[n] = 0.0, yu[n] = 0.0;
+      for (int k = 0; k < N_; ++k, Ag += N_) {
+        const double qk = q(k), uk = u(k);
+        if (need_au)
+          for (int n = 0; n < N_; ++n) yq[n] += Ag[n] * qk, yu[n] += Ag[n] * uk;
+        else
+          for (int n = 0; n < N_; ++n) yq[n] += Ag[n] * qk;
+      }
+    }
     A_.noalias() = AqT_.transpose() * q;
     B_.noalias() = AqT_.transpose() * u;
   }
@@ -159,8 +175,8 @@ class GalerkinQuadrature {
   Eigen::VectorXd S_, W_;
   Eigen::MatrixXd Phi1_, Phi2_, Amat_;
   // workspace
-  Eigen::VectorXd p_, d_, r_, A_, B_, dB_, f1_, f2_, f3_, wa_;
-  Eigen::MatrixXd AqT_, AuT_;
+  Eigen::VectorXd p_, d_, r_, A_, B_, dB_, f1_, f2_, f3_;
+  Eigen::MatrixXd AqT_, AuT_, Aq_, WAq_;
 };
 
 }  // namespace slidebeam
