@@ -279,6 +279,7 @@ PYBIND11_MODULE(_core, m) {
   slidebeam::io::register_ida_backend();
 #endif
   void bind_modal(py::module_&); bind_modal(m);  // bindings/modal_bindings.cpp (Floquet analysis)
+  void bind_galerkin(py::module_&); bind_galerkin(m);  // bindings/galerkin_bindings.cpp (rhs and Jacobian of a Galerkin case)
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   // A native AnalysisError that no runner turned into a stopped run reaches Python as the
   // package's slidebeam.AnalysisError (one exception hierarchy); the front-end function

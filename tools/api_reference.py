@@ -27,6 +27,7 @@ MODULES = [
     ("slidebeam.results", "results.py"),
     ("slidebeam.sliding", "sliding.py"),
     ("slidebeam.modal", "modal.py"),
+    ("slidebeam.galerkin", "galerkin.py"),
     ("slidebeam.stability", "stability.py"),
     ("slidebeam.sweep", "sweep.py"),
     ("slidebeam.plot", "plot.py"),
@@ -36,7 +37,8 @@ MODULES = [
 ]
 # the native module's functions a user calls through the package's wrappers
 NATIVE_INTERNAL_PREFIXES = ("run_", "solve_", "validate_case_text", "modes_case_text", "floquet", "stability_chart",
-                            "sliding_", "galerkin_", "examples", "example_")
+                            "sliding_", "galerkin_", "examples", "example_",
+                            "GalerkinCaseModel")
 
 
 def signature(fn: ast.FunctionDef, skip_self: bool = False) -> str:

@@ -63,3 +63,8 @@ from . import modal  # noqa: E402
 from .modal import Modes, modes  # noqa: E402
 
 __all__ += ["modal", "Modes", "modes"]
+
+# The Galerkin model of a case as dy/dt = f(t, y) with its Jacobian, for outside integrators.
+from . import galerkin  # noqa: E402
+
+__all__ += ["galerkin"]
