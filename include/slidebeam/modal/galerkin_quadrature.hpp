@@ -66,7 +66,7 @@ class GalerkinQuadrature {
     // A_S at the nodes, accumulated over [S_{g-1}, S_g] with 16-point Gauss rules.
     Eigen::VectorXd xs, ws;
     gauss_legendre(16, xs, ws);
-    Amat_.setZero(N_, static_cast<Eigen::Index>(N_) * Q_);
+    AmatT_.setZero(static_cast<Eigen::Index>(N_) * Q_, N_);
     Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(N_, N_), F(N_, 16), dm(N_, 2);
     double a = 0.0;
     for (int g = 0; g < Q_; ++g) {
@@ -76,7 +76,7 @@ class GalerkinQuadrature {
         F.col(k) = dm.col(1) * std::sqrt(0.5 * h * ws(k));
       }
       acc.noalias() += F * F.transpose();
-      Amat_.middleCols(static_cast<Eigen::Index>(N_) * g, N_) = acc;
+      AmatT_.middleRows(static_cast<Eigen::Index>(N_) * g, N_) = acc;  // symmetric: rows = columns
       a = b;
     }
     p_.resize(Q_), d_.resize(Q_), r_.resize(Q_), A_.resize(Q_), B_.resize(Q_), dB_.resize(Q_);
@@ -152,28 +152,17 @@ class GalerkinQuadrature {
     p_.noalias() = Phi1_ * q;
     d_.noalias() = Phi2_ * q;
     r_.noalias() = Phi1_ * u;
-    // Amat = [A_S1 ... A_SQ] (N x NQ): column g of AqT is A_Sg q (A_S symmetric), summed
-    // column by column of each contiguous N x N block (one pass for q and q').
-    const double* Ag = Amat_.data();
-    for (int g = 0; g < Q_; ++g) {
-      double* yq = AqT_.col(g).data();
-      double* yu = AuT_.col(g).data();
-      for (int n = 0; n < N_; ++n) yq[n] = 0.0, yu[n] = 0.0;
-      for (int k = 0; k < N_; ++k, Ag += N_) {
-        const double qk = q(k), uk = u(k);
-        if (need_au)
-          for (int n = 0; n < N_; ++n) yq[n] += Ag[n] * qk, yu[n] += Ag[n] * uk;
-        else
-          for (int n = 0; n < N_; ++n) yq[n] += Ag[n] * qk;
-      }
-    }
+    // AmatT = [A_S1 ... A_SQ]^T (NQ x N), A_S symmetric: AmatT q stacks the A_Sg q (column-major GEMV).
+    const Eigen::Index nq = static_cast<Eigen::Index>(N_) * Q_;
+    Eigen::Map<Eigen::VectorXd>(AqT_.data(), nq).noalias() = AmatT_ * q;
+    if (need_au) Eigen::Map<Eigen::VectorXd>(AuT_.data(), nq).noalias() = AmatT_ * u;
     A_.noalias() = AqT_.transpose() * q;
     B_.noalias() = AqT_.transpose() * u;
   }
 
   int N_ = 0, Q_ = 0;
   Eigen::VectorXd S_, W_;
-  Eigen::MatrixXd Phi1_, Phi2_, Amat_;
+  Eigen::MatrixXd Phi1_, Phi2_, AmatT_;
   // workspace
   Eigen::VectorXd p_, d_, r_, A_, B_, dB_, f1_, f2_, f3_;
   Eigen::MatrixXd AqT_, AuT_, Aq_, WAq_;

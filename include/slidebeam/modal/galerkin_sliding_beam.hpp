@@ -56,9 +56,11 @@ enum class GalerkinModel { Linear, Nonlinear };
 
 /// How the cubic terms of the nonlinear model are evaluated: on Gauss points of S from the
 /// mode sums (modal/galerkin_quadrature.hpp, O(Q N^2) per evaluation), or by contracting the
-/// 4-index tensors of mode_integrals.hpp (O(N^4); the reference form). The stiffness and
-/// damping parts of the Jacobian (implicit solvers) always come from the tensors.
-enum class GalerkinCubicTerms { Quadrature, Tensor };
+/// 4-index tensors of mode_integrals.hpp (O(N^4); the reference form). Automatic takes the
+/// tensors up to 4 modes, where they are cheaper (measured per evaluation, N = 4: 1.28 us
+/// tensor, 1.44 us quadrature; N = 5: 2.39 against 1.87 us; docs/galerkin.md "Speed"). The
+/// stiffness and damping parts of the Jacobian (implicit solvers) always come from the tensors.
+enum class GalerkinCubicTerms { Automatic, Quadrature, Tensor };
 
 /// Modal damping added to the discretized equations (section 4.1.4): c_i q'_i.
 struct ModalDamping {
@@ -76,7 +78,7 @@ struct GalerkinOptions {
   GalerkinModel model = GalerkinModel::Linear;
   ModalDamping damping{};
   double t_ref = 0.0;  ///< L0 = L(t_ref) is the length scale of (4.1.24) (t_ref > 0 for the parabolic law)
-  GalerkinCubicTerms cubic_terms = GalerkinCubicTerms::Quadrature;
+  GalerkinCubicTerms cubic_terms = GalerkinCubicTerms::Automatic;
   int quadrature_points = 0;  ///< Gauss points of the quadrature form (0: galerkin_quadrature_points(modes))
 };
 
@@ -115,8 +117,11 @@ class GalerkinSlidingBeam : public ResidualSystem {
     Cd_.setZero(n);
     dense_.setZero(n, n);
     E_.setZero(n);
-    if (nl && opt.cubic_terms == GalerkinCubicTerms::Tensor) ensure_tensors();
-    if (nl) quad_ = GalerkinQuadrature(opt.support, N_, opt.quadrature_points);
+    cubic_ = opt.cubic_terms != GalerkinCubicTerms::Automatic ? opt.cubic_terms
+             : N_ <= 4                                       ? GalerkinCubicTerms::Tensor
+                                                             : GalerkinCubicTerms::Quadrature;
+    if (nl && cubic_ == GalerkinCubicTerms::Tensor) ensure_tensors();
+    if (nl && cubic_ == GalerkinCubicTerms::Quadrature) quad_ = GalerkinQuadrature(opt.support, N_, opt.quadrature_points);
   }
 
   // --- ResidualSystem ---
@@ -157,7 +162,7 @@ class GalerkinSlidingBeam : public ResidualSystem {
       a_.setZero(n);
       if (dynamic) qd_ = qd_in, a_ = a_in;
       const bool stiffness = J && (cf.K != 0.0 || (dynamic && cf.C != 0.0));
-      if (opt_.cubic_terms == GalerkinCubicTerms::Tensor || stiffness) {
+      if (cubic_ == GalerkinCubicTerms::Tensor || stiffness) {
         ensure_tensors();
         nonlinear(s, q, R ? R->data() : nullptr, J ? &cf : nullptr, dynamic);
       } else {
@@ -188,6 +193,8 @@ class GalerkinSlidingBeam : public ResidualSystem {
     return I_;
   }
   const GalerkinOptions& options() const noexcept { return opt_; }
+  /// The form of the cubic terms in use (Automatic resolved).
+  GalerkinCubicTerms cubic_terms() const noexcept { return cubic_; }
   const BeamProperties& properties() const noexcept { return prop_; }
 
   /// l, v, dv/dtau at tau.
@@ -231,7 +238,7 @@ class GalerkinSlidingBeam : public ResidualSystem {
     // H2 = 1/2 l q'q' - v^2/(2l) q^T H q + q^T K q/(2 l^3) + Gr/2 q^T D2 q (terms linear in q' drop out).
     double H = 0.5 * l * qd.squaredNorm() - 0.5 * v * v / l * q.dot(I_.H * q) + 0.5 / (l * l * l) * q.dot(I_.K * q) +
                0.5 * grav_ * q.dot(I_.D2 * q);
-    if (opt_.model == GalerkinModel::Nonlinear && opt_.cubic_terms == GalerkinCubicTerms::Quadrature) {
+    if (opt_.model == GalerkinModel::Nonlinear && cubic_ == GalerkinCubicTerms::Quadrature) {
       H += quad_.quartic_energy(coefficients(s), q, qd);
     } else if (opt_.model == GalerkinModel::Nonlinear) {
       // H4 = M(q,q,q',q') - W(q,q,q,q)  (the term linear in q' drops out)
@@ -453,6 +460,7 @@ class GalerkinSlidingBeam : public ResidualSystem {
   double L0_ = 0, EI_ = 0, rhoA_ = 0, c_ = 0, grav_ = 0;
   int N_ = 0;
   ModeIntegrals I_;
+  GalerkinCubicTerms cubic_ = GalerkinCubicTerms::Tensor;
   bool tensors_ = false;       // the 4-index tensors below are built (on first use)
   GalerkinQuadrature quad_;    // the quadrature form of the cubic terms
   Eigen::MatrixXd A_, B_, dense_;
