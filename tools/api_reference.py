@@ -37,8 +37,7 @@ MODULES = [
 ]
 # the native module's functions a user calls through the package's wrappers
 NATIVE_INTERNAL_PREFIXES = ("run_", "solve_", "validate_case_text", "modes_case_text", "floquet", "stability_chart",
-                            "sliding_", "galerkin_", "examples", "example_",
-                            "GalerkinCaseModel")
+                            "sliding_", "galerkin_", "examples", "example_")
 
 
 def signature(fn: ast.FunctionDef, skip_self: bool = False) -> str:
