@@ -64,7 +64,7 @@ def test_solve_ivp_with_our_rhs_reproduces_our_run(model):
     assert ours.completed
     m = sb.galerkin.model(case)
     t = np.asarray(ours["t"])
-    sol = scipy_integrate.solve_ivp(m.rhs, m.t_span, m.y0, method="DOP853", t_eval=t, rtol=1e-11, atol=1e-13, jac=m.jacobian)
+    sol = scipy_integrate.solve_ivp(m.rhs, m.t_span, m.y0, method="DOP853", t_eval=t, rtol=1e-11, atol=1e-13)
     assert sol.success
     tip = m.tip_deflection(sol.y)
     amp = np.abs(ours["tip_deflection"]).max()
