@@ -69,8 +69,8 @@ def main(argv=None):
         # atol acts on y = [q, dq/dt]; the case's atol is on [q, dq/dtau], dq/dt = c dq/dtau
         atol = np.concatenate([np.full(m.modes, a.atol), np.full(m.modes, a.atol * m.time_scale)])
         c0 = time.process_time()
-        sol = solve_ivp(m.rhs, m.t_span, m.y0, method=method, t_eval=t_eval, rtol=a.rtol, atol=atol,
-                        jac=m.jacobian if implicit else None)
+        extra = {"jac": m.jacobian} if implicit else {}  # the explicit methods warn about a jac
+        sol = solve_ivp(m.rhs, m.t_span, m.y0, method=method, t_eval=t_eval, rtol=a.rtol, atol=atol, **extra)
         cpu = time.process_time() - c0
         tip = m.tip_deflection(sol.y) if sol.success else None
         rows.append(report(method, cpu, tip, int(sol.nfev), int(sol.njev), sol.success and tip.shape == tip_ref.shape))

@@ -69,7 +69,7 @@ def test_solve_ivp_with_our_rhs_reproduces_our_run(model):
     tip = m.tip_deflection(sol.y)
     amp = np.abs(ours["tip_deflection"]).max()
     # Both runs integrate the same ODE with local tolerances 1e-11 over ~6 periods of mode 1
-    # and ~500 of mode 6: their global errors are a few 1e-10 of the amplitude.
+    # and ~500 of mode 6: their global errors are a few 1e-10 of the amplitude (measured 4e-11).
     assert np.abs(tip - ours["tip_deflection"]).max() < 1e-8 * amp
     q_ours = np.column_stack([ours[f"q{i + 1}"] for i in range(N)])
     assert np.abs(sol.y[:N].T - q_ours).max() < 1e-8 * np.abs(q_ours).max()
