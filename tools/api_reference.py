@@ -27,6 +27,7 @@ MODULES = [
     ("slidebeam.results", "results.py"),
     ("slidebeam.sliding", "sliding.py"),
     ("slidebeam.modal", "modal.py"),
+    ("slidebeam.galerkin", "galerkin.py"),
     ("slidebeam.stability", "stability.py"),
     ("slidebeam.sweep", "sweep.py"),
     ("slidebeam.plot", "plot.py"),
