@@ -11,6 +11,7 @@
 #include "slidebeam/elements/sliding_corotational_beam2d.hpp"
 #include "slidebeam/sliding/sliding_beam_system.hpp"
 #include "slidebeam/solvers/time_integration.hpp"
+#include "support/reference_strip.hpp"
 
 using namespace slidebeam;
 using namespace slidebeam::test;
