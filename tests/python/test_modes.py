@@ -93,7 +93,7 @@ def test_cli_modes_table(cli, tmp_path):
 
 def test_sliding_case_about_its_preload_from_python_and_the_cli(cli):
     """--loaded / loaded=True: the frozen sliding beam in static equilibrium under its
-    [initial] tip preload has the loaded frame cantilever's frequencies (the same structure
+    [initial] tip preload (2 N, about 20 % of L) has the loaded frame cantilever's frequencies (the same structure
     by BeamSystem2D; tests/io/case_modes.test.cpp checks them to 1e-8 in C++)."""
     sliding = """
 [beam]
@@ -109,7 +109,7 @@ V0 = 0.0
 formulation = "cc"
 elements = 16
 [initial]
-tip_load = [0.0, 0.05, 0.0]
+tip_load = [0.0, 2.0, 0.0]
 [analysis]
 t_end = 1.0
 dt = 0.01
@@ -131,7 +131,7 @@ node = "start"
 fix = ["u1", "u2", "theta"]
 [[loads]]
 node = "end"
-force = [0.0, 0.05]
+force = [0.0, 2.0]
 [analysis]
 type = "static"
 """

@@ -110,7 +110,7 @@ def test_mypy_stubtest_accepts_the_stubs(tmp_path):
     # pybind11 classes have the metaclass pybind11_type, which a stub cannot name: only that
     # class-level check is allowed (re.fullmatch, so the members are still checked).
     allow = tmp_path / "allowlist.txt"
-    allow.write_text("slidebeam\\._core\\.Model\nslidebeam\\._core\\.Section\n")
+    allow.write_text("slidebeam\\._core\\.Model\nslidebeam\\._core\\.Section\nslidebeam\\._core\\.GalerkinCaseModel\n")
     env = dict(os.environ, PYTHONPATH=os.path.dirname(PKG) + os.pathsep + os.environ.get("PYTHONPATH", ""))
     p = subprocess.run([sys.executable, "-m", "mypy.stubtest", "slidebeam._core", "--allowlist", str(allow),
                         "--mypy-config-file", os.devnull, "--ignore-unused-allowlist"],
