@@ -197,7 +197,9 @@ TEST_CASE("case modes: a sliding case about its preloaded or sagging state is th
   // Full gravity (sag 2.9 % of L) against the frame cantilever under [gravity]: two
   // discretisations of the weight (the sliding element's potential of the rotated element,
   // the frame's consistent nodal loads of the reference configuration) that agree to
-  // O(h^2): measured differences at 16 elements 1.3e-3 (sag) and 2e-6 (omega).
+  // O(h^2): the sag differs by 5.2e-3, 1.3e-3, 3.2e-4, 8.1e-5 at 8, 16, 32, 64 elements and
+  // omega_1 by 6.2e-6, 1.5e-6, 3.8e-7, 1.0e-7 (the sliding sag is the same to 1e-10 at every
+  // mesh; the frame's converges to it).
   const io::CaseSpec sagging = io::parse_case_with_overrides(sliding_strip("gravity = [0.0, -9.81]", ""), "g", {});
   const io::CaseSpec frame_g = io::parse_case_with_overrides(frame_strip("[gravity]\nacceleration = [0.0, -9.81]"), "fg", {});
   const io::CaseModes sag = io::case_modes(sagging, o);

@@ -125,3 +125,19 @@ def test_python_branch_check_and_arc_length():
         assert np.allclose(res.displacements[-1, tip, :2], fine.displacements[-1, tip, :2], atol=1e-7)
     with pytest.raises(sb.InputError, match="control"):
         sb.solve_static(m, control="riks")
+
+
+def test_cli_arc_length_stops_at_max_steps_with_the_path_kept(cli, tmp_path):
+    """max_steps reached before load_factor: exit 3, the message names the key, every
+    converged state of the path is in the CSV (each on the exact curve)."""
+    case = tmp_path / "truss.toml"
+    case.write_text(TRUSS)
+    out = tmp_path / "short.csv"
+    r = cli("run", str(case), "--set", "analysis.max_steps=3", "-o", str(out))
+    assert r.returncode == 3
+    assert "analysis.max_steps" in r.stderr and "not reached in 3 steps" in r.stderr
+    rows = rows_of(out)
+    assert len(rows) == 4  # the unloaded state and 3 steps
+    lam = np.array([float(x["load_factor"]) for x in rows])
+    w = np.array([float(x["tip_u2"]) for x in rows])
+    assert np.allclose(0.5 * w * (w + 1) * (w + 2), -0.3 * lam, atol=1e-12) and lam[-1] < 1.0
